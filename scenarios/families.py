@@ -1,0 +1,7 @@
+"""Family name (a scenario's ``diagram:`` key) -> module that defines ``FAMILY``.
+
+Imported lazily so that ``neuroadapt list`` stays fast.
+"""
+FAMILY_MODULES = {
+    "short_period_abnc": "scenarios.short_period",
+}
