@@ -1,0 +1,36 @@
+# The README's commands.  `make demo` and `make test` work on a fresh clone.
+PYTHON ?= python3
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+OUT    ?= out
+
+.PHONY: setup demo test bench clean graphviz
+
+$(VENV)/.installed: pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[test]'
+	touch $@
+
+setup: $(VENV)/.installed
+	@command -v dot >/dev/null 2>&1 || $(MAKE) --no-print-directory graphviz || \
+	  echo "note: graphviz 'dot' not found; diagrams are written as .dot only"
+
+# Graphviz renders the block diagrams to SVG (Debian package 'graphviz').
+graphviz:
+	@if [ "$$(id -u)" = "0" ] && command -v apt-get >/dev/null 2>&1; then \
+	  (apt-get install -y -qq graphviz >/dev/null 2>&1 || \
+	   (apt-get update -qq >/dev/null 2>&1 && apt-get install -y -qq graphviz >/dev/null 2>&1)); \
+	else echo "install graphviz (e.g. sudo apt-get install graphviz) to render diagram.svg"; fi
+
+demo: setup
+	$(VENV)/bin/neuroadapt run short-period --out $(OUT)/short-period
+
+test: setup
+	$(PY) -m pytest -q
+
+bench: setup
+	$(PY) benchmarks/run.py
+
+clean:
+	rm -rf $(OUT) .pytest_cache

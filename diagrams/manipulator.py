@@ -1,0 +1,192 @@
+"""Closed loops of paper 002: two-link arm with a nominal-model, adaptive-RBF or
+Elman controller.
+
+    reference ──► sliding_variable ──► controller ──┐
+        │  command        ▲   │                     ├─► torque_sum ─► [torque_limit] ─► arm
+        ▼                 │   └──► robust_sign_term ┘                       ▲ disturbance
+    disturbance ◄── state ┴──────────────────────────────────────── arm.state
+
+``build(config)`` -> ClosedLoop; ``config`` is a ``ManipulatorConfig`` (the YAML
+``config:`` mapping).  Remedies (off by default = the laws as printed):
+``prefilter_rate_per_s`` (reference starting at the initial state),
+``torque_limit_Nm`` (actuator saturation), ``leakage``/``sigma`` (RBF) and
+``elman_e_mod`` (Elman) (robust adaptive modification).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import Adder, LogVectorOutput, Saturation
+
+from diagrams.closed_loop import ClosedLoop
+from plants.manipulator import STATE_LABELS, ArmParams, ManipulatorPlant
+from systems.manipulator_control import (ELMAN_DIAG_LABELS, NOMINAL_DIAG_LABELS,
+                                         RBF_DIAG_LABELS, AdaptiveRbfController,
+                                         DisturbanceGenerator, DisturbanceParams,
+                                         ElmanController, ElmanParams, ManipulatorReference,
+                                         NominalModelController, NominalParams,
+                                         RbfParams, ReferenceParams, RobustSignTerm, RobustTermParams,
+                                         SlidingParams, SlidingVariable)
+from systems.validation import check_choice, check_nonnegative
+
+CONTROLLERS = ("nominal", "rbf", "elman")
+REF_LABELS = ([f"q{i}_ref [rad]" for i in (1, 2)] + [f"qd{i}_ref [rad/s]" for i in (1, 2)]
+              + [f"qdd{i}_ref [rad/s^2]" for i in (1, 2)])
+CMD_LABELS = [lab.replace("_ref", "_d") for lab in REF_LABELS]
+
+
+@dataclass
+class ManipulatorConfig:
+    """YAML ``config:`` of the manipulator family (defaults = paper 002 + readings).
+
+    controller : "nominal" (eqs. 6-7 with the wrong model), "rbf" (28)+(33),
+        "elman" (14)+(15).
+    Remedies: prefilter_rate_per_s (0 = off), torque_limit_Nm (0 = off),
+        leakage ("none" | "sigma" | "e") with sigma (RBF), elman_e_mod (Elman).
+    """
+
+    controller: str = "rbf"
+    q0_rad: list = field(default_factory=lambda: [0.6, 0.3])
+    qd0_rad_s: list = field(default_factory=lambda: [0.0, 0.0])
+    ref_offset_rad: list = field(default_factory=lambda: [1.0, 1.0])
+    ref_amplitude_rad: list = field(default_factory=lambda: [0.2, 0.2])
+    ref_phase_rad: list = field(default_factory=lambda: [0.0, -0.5 * np.pi])
+    ref_omega_rad_s: float = 0.5 * np.pi
+    prefilter_rate_per_s: float = 0.0
+    torque_limit_Nm: float = 0.0
+    d1: float = 2.0
+    d2: float = 3.0
+    d3: float = 6.0
+    controller_period_s: float = 1e-3
+    # nominal and RBF controllers (paper: K = 30 I, Lambda = 15 I, k_s = 0.5)
+    lam: list = field(default_factory=lambda: [15.0, 15.0])
+    K: list = field(default_factory=lambda: [30.0, 30.0])
+    k_s: float = 0.5
+    model_scale: float = 0.4
+    rbf_centres: list = field(default_factory=lambda: [-1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5])
+    rbf_width: float = 10.0
+    rbf_layout: str = "diagonal"
+    gamma_m: float = 2.0
+    q_c: float = 0.1
+    n_g: float = 5.0
+    leakage: str = "none"
+    sigma: float = 0.0
+    # Elman compensator (paper: alpha = 2, gamma = 20, c = -2..2, b = 3, W0 = 0.1)
+    elman_lam: list = field(default_factory=lambda: [2.0, 2.0])
+    elman_K_v: list = field(default_factory=lambda: [30.0, 30.0])
+    elman_robust_gain: float = 0.3      # eps_N + b_d
+    elman_centres: list = field(default_factory=lambda: [-2.0, -1.0, 0.0, 1.0, 2.0])
+    elman_width: float = 3.0
+    elman_feedback: float = 0.5
+    elman_gamma: float = 20.0
+    elman_e_mod: float = 0.0
+    elman_weight0: float = 0.1
+
+    def validate(self) -> None:
+        check_choice("controller", self.controller, CONTROLLERS)
+        check_nonnegative("torque_limit_Nm", self.torque_limit_Nm)
+
+
+def build(config: ManipulatorConfig) -> ClosedLoop:
+    """The closed loop of ``config.controller``; see the module docstring."""
+    config.validate()
+    c = config
+    arm = ArmParams()
+    period = c.controller_period_s
+    b = DiagramBuilder()
+    plant = b.AddNamedSystem("arm", ManipulatorPlant(arm))
+    ref = b.AddNamedSystem("reference", ManipulatorReference(ReferenceParams(
+        offset_rad=tuple(c.ref_offset_rad), amplitude_rad=tuple(c.ref_amplitude_rad),
+        phase_rad=tuple(c.ref_phase_rad), omega_rad_s=c.ref_omega_rad_s,
+        prefilter_rate_per_s=c.prefilter_rate_per_s, q0_rad=tuple(c.q0_rad),
+        qd0_rad_s=tuple(c.qd0_rad_s))))
+    dist = b.AddNamedSystem("disturbance", DisturbanceGenerator(
+        DisturbanceParams(c.d1, c.d2, c.d3)))
+    if c.controller == "elman":
+        lam, robust_gain = c.elman_lam, c.elman_robust_gain
+        ctrl = ElmanController(ElmanParams(
+            K_v=tuple(c.elman_K_v), centres=tuple(c.elman_centres), width=c.elman_width,
+            feedback=c.elman_feedback, gamma=c.elman_gamma, e_mod=c.elman_e_mod,
+            weight0=c.elman_weight0, period_s=period))
+        diag_labels, name = ELMAN_DIAG_LABELS, "elman_compensator"
+    elif c.controller == "rbf":
+        lam, robust_gain = c.lam, c.k_s
+        ctrl = AdaptiveRbfController(rbf_params(c))
+        diag_labels, name = RBF_DIAG_LABELS, "adaptive_rbf_controller"
+    else:
+        lam, robust_gain = c.lam, c.k_s
+        ctrl = NominalModelController(NominalParams(
+            K=tuple(c.K), model_scale=c.model_scale, period_s=period, arm=arm))
+        diag_labels, name = NOMINAL_DIAG_LABELS, "nominal_model_controller"
+    ctrl = b.AddNamedSystem(name, ctrl)
+    sliding = b.AddNamedSystem("sliding_variable", SlidingVariable(SlidingParams(tuple(lam))))
+    robust = b.AddNamedSystem("robust_sign_term", RobustSignTerm(
+        RobustTermParams((robust_gain, robust_gain), period)))
+    total = b.AddNamedSystem("torque_sum", Adder(2, 2))
+
+    state = plant.GetOutputPort("state")
+    b.Connect(ref.GetOutputPort("reference"), sliding.GetInputPort("reference"))
+    b.Connect(state, sliding.GetInputPort("state"))
+    b.Connect(state, dist.GetInputPort("state"))
+    b.Connect(ref.GetOutputPort("command"), dist.GetInputPort("command"))
+    b.Connect(dist.GetOutputPort("disturbance"), plant.GetInputPort("disturbance"))
+    b.Connect(state, ctrl.GetInputPort("state"))
+    b.Connect(sliding.GetOutputPort("sliding"), ctrl.GetInputPort("sliding"))
+    if c.controller == "elman":
+        b.Connect(ref.GetOutputPort("reference"), ctrl.GetInputPort("reference"))
+    b.Connect(sliding.GetOutputPort("sliding"), robust.GetInputPort("sliding"))
+    b.Connect(ctrl.GetOutputPort("torque"), total.get_input_port(0))
+    b.Connect(robust.GetOutputPort("torque"), total.get_input_port(1))
+    applied = total.get_output_port()
+    if c.torque_limit_Nm > 0:
+        lim = np.full(2, c.torque_limit_Nm)
+        sat = b.AddNamedSystem("torque_limit", Saturation(-lim, lim))
+        b.Connect(total.get_output_port(), sat.get_input_port())
+        applied = sat.get_output_port()
+    b.Connect(applied, plant.GetInputPort("torque"))
+
+    log_period = 0.005
+    loggers = {}
+    signals = {}
+
+    def log(key, port, labels):
+        lg = LogVectorOutput(port, b, log_period)
+        lg.set_name(f"log_{key}")
+        loggers[key] = lg
+        signals[key] = list(labels)
+
+    log("state", state, STATE_LABELS)
+    log("command", ref.GetOutputPort("command"), CMD_LABELS)
+    log("reference", ref.GetOutputPort("reference"), REF_LABELS)
+    log("torque", applied, ["tau1 [N m]", "tau2 [N m]"])
+    log("disturbance", dist.GetOutputPort("disturbance"), ["d1 [N m]", "d2 [N m]"])
+    log("network", ctrl.GetOutputPort("diagnostics"), diag_labels)
+    diagram = b.Build()
+    diagram.set_name(f"manipulator_{c.controller}")
+    x0 = np.concatenate([np.asarray(c.q0_rad, float), np.asarray(c.qd0_rad_s, float)])
+
+    def set_ic(ctx):
+        plant.set_state(ctx, x0)
+
+    def monitor(ctx):
+        x = plant.plant().GetPositionsAndVelocities(plant.plant().GetMyContextFromRoot(ctx))
+        if not np.all(np.isfinite(x)):
+            return "non-finite arm state"
+        if np.max(np.abs(x[2:])) > 1e3:
+            return f"joint speed {np.max(np.abs(x[2:])):.3g} rad/s > 1e3 rad/s"
+        return None
+
+    return ClosedLoop(diagram=diagram, loggers=loggers, signals=signals,
+                      systems={"arm": plant, "controller": ctrl, "reference": ref,
+                               "disturbance": dist, "sliding_variable": sliding,
+                               "robust_sign_term": robust},
+                      set_initial_conditions=set_ic, monitor=monitor)
+
+
+def rbf_params(c: ManipulatorConfig) -> RbfParams:
+    """The frozen RBF controller parameters of a config."""
+    return RbfParams(K=tuple(c.K), centres=tuple(c.rbf_centres), width=c.rbf_width,
+                     layout=c.rbf_layout, gamma_m=c.gamma_m, q_c=c.q_c, n_g=c.n_g,
+                     leakage=c.leakage, sigma=c.sigma, period_s=c.controller_period_s)

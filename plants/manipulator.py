@@ -1,0 +1,237 @@
+"""Planar two-link arm (paper 002) as a MultibodyPlant, and a model evaluator.
+
+Geometry: both revolute joints turn about the world z axis; the arm moves in the
+x-y plane; gravity is -g along world y.  q = 0 is the arm stretched along +x
+(horizontal), so gravity enters with cos(q1) and cos(q1 + q2) as in the paper's
+G(q).  Joint 2 sits at the tip of link 1 (distance l1 from joint 1).
+
+Default inertial parameters (``ArmParams``) are chosen so that the classical
+lumped parameters of the two-link arm
+
+    p1 = m1 lc1^2 + I1 + m2 l1^2,  p2 = m2 lc2^2 + I2,  p3 = m2 l1 lc2,
+    p4 = m1 lc1 + m2 l1,           p5 = m2 lc2
+
+equal (2.90, 0.76, 0.87, 3.04, 0.87): the values of the textbook example that
+paper 002 reproduces (its printed M, C, G are garbled, see
+/work/shared/papers/README.md, "002 Manipulator").  Then
+
+    M(q) = [[p1 + p2 + 2 p3 cos q2, p2 + p3 cos q2], [p2 + p3 cos q2, p2]]
+    C(q, qd) = p3 sin q2 [[-qd2, -(qd1 + qd2)], [qd1, 0]]
+    G(q) = g [p4 cos q1 + p5 cos(q1 + q2), p5 cos(q1 + q2)]
+
+(``analytic_terms`` below; used only by the tests to cross-check the plant).
+
+``ManipulatorPlant`` is a Diagram with named ports:
+
+    input  ``torque``       (2) joint torques tau [N m]
+    input  ``disturbance``  (2) disturbance torque d [N m]; the arm sees tau - d
+    output ``state``        (4) [q1, q2, qd1, qd2] [rad, rad, rad/s, rad/s]
+
+``ArmModel`` evaluates M(q), C(q, qd) (Christoffel form, so Mdot - 2C is skew),
+C(q, qd) w and G(q) through a MultibodyPlant context.  ``ArmModel(params,
+scale=0.4)`` is the controller's nominal model of paper 002: the same arm with
+every mass and rotational inertia scaled by 0.4, i.e. M0 = M - 0.6 M,
+C0 = C - 0.6 C, G0 = G - 0.6 G.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.math import RigidTransform
+from pydrake.multibody.plant import MultibodyPlant
+from pydrake.multibody.tree import (FixedOffsetFrame, RevoluteJoint, RotationalInertia,
+                                    SpatialInertia)
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import Adder, Gain
+
+from systems.validation import check_nonnegative, check_positive
+
+N_JOINTS = 2
+STATE_LABELS = ["q1 [rad]", "q2 [rad]", "qd1 [rad/s]", "qd2 [rad/s]"]
+
+
+@dataclass(frozen=True)
+class ArmParams:
+    """Inertial and geometric parameters of the planar two-link arm.
+
+    Attributes
+    ----------
+    m1, m2 : link masses [kg].
+    l1 : length of link 1 (joint 1 to joint 2) [m].
+    l2 : length of link 2 [m] (geometry only; does not enter the dynamics).
+    lc1, lc2 : distance from each link's joint to its centre of mass [m].
+    I1, I2 : rotational inertia of each link about its centre of mass, z axis [kg m^2].
+    g : gravitational acceleration [m/s^2] (paper: 9.8).
+    """
+
+    m1: float = 2.6
+    m2: float = 1.74
+    l1: float = 1.0
+    l2: float = 1.0
+    lc1: float = 0.5
+    lc2: float = 0.5
+    I1: float = 0.51
+    I2: float = 0.325
+    g: float = 9.8
+
+    def __post_init__(self):
+        for name in ("m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2"):
+            check_positive(name, getattr(self, name))
+        check_nonnegative("g", self.g)
+
+    def lumped(self) -> np.ndarray:
+        """The lumped parameters p1..p5 [kg m^2, kg m^2, kg m^2, kg m, kg m]."""
+        return np.array([
+            self.m1 * self.lc1 ** 2 + self.I1 + self.m2 * self.l1 ** 2,
+            self.m2 * self.lc2 ** 2 + self.I2,
+            self.m2 * self.l1 * self.lc2,
+            self.m1 * self.lc1 + self.m2 * self.l1,
+            self.m2 * self.lc2,
+        ])
+
+
+def build_arm_plant(params: ArmParams, scale: float = 1.0) -> MultibodyPlant:
+    """A finalized continuous-time MultibodyPlant of the arm.
+
+    Parameters
+    ----------
+    params : the arm.
+    scale : factor on every mass and rotational inertia (1 = true arm; 0.4 = the
+        paper's nominal model M0 = 0.4 M).  Lengths are unchanged.
+
+    Returns
+    -------
+    MultibodyPlant with bodies ``link1``, ``link2``, joints ``joint1``, ``joint2``
+    (about z) and actuators ``motor1``, ``motor2`` (actuation order = joint order).
+    """
+    check_positive("scale", scale)
+    plant = MultibodyPlant(time_step=0.0)
+    links = []
+    for i, (m, lc, inertia) in enumerate(((params.m1, params.lc1, params.I1),
+                                          (params.m2, params.lc2, params.I2)), start=1):
+        # A slender link along its body x axis: tiny Ixx, Iyy = Izz (valid inertia).
+        rot = RotationalInertia(1e-3 * inertia * scale, inertia * scale, inertia * scale)
+        spatial = SpatialInertia.MakeFromCentralInertia(m * scale, [lc, 0.0, 0.0], rot)
+        links.append(plant.AddRigidBody(f"link{i}", spatial))
+    axis = np.array([0.0, 0.0, 1.0])
+    j1 = plant.AddJoint(RevoluteJoint("joint1", plant.world_frame(), links[0].body_frame(), axis))
+    elbow = plant.AddFrame(FixedOffsetFrame("elbow", links[0].body_frame(),
+                                            RigidTransform([params.l1, 0.0, 0.0])))
+    j2 = plant.AddJoint(RevoluteJoint("joint2", elbow, links[1].body_frame(), axis))
+    plant.AddJointActuator("motor1", j1)
+    plant.AddJointActuator("motor2", j2)
+    plant.mutable_gravity_field().set_gravity_vector([0.0, -params.g, 0.0])
+    plant.Finalize()
+    return plant
+
+
+class ManipulatorPlant(Diagram):
+    """The arm with named ports ``torque`` (2), ``disturbance`` (2) -> ``state`` (4).
+
+    The MultibodyPlant (subsystem ``arm``) is driven by ``torque - disturbance``
+    (paper 002: M qdd + C qd + G = tau - d).  ``plant()`` gives the
+    MultibodyPlant, e.g. to set the initial state with ``set_state``.
+    """
+
+    def __init__(self, params: ArmParams = ArmParams()):
+        super().__init__()
+        self.params = params
+        builder = DiagramBuilder()
+        plant = builder.AddNamedSystem("arm", build_arm_plant(params))
+        neg = builder.AddNamedSystem("minus_disturbance", Gain(-1.0, N_JOINTS))
+        net = builder.AddNamedSystem("net_torque", Adder(2, N_JOINTS))
+        builder.Connect(neg.get_output_port(), net.get_input_port(1))
+        builder.Connect(net.get_output_port(), plant.get_actuation_input_port())
+        builder.ExportInput(net.get_input_port(0), "torque")
+        builder.ExportInput(neg.get_input_port(), "disturbance")
+        builder.ExportOutput(plant.get_state_output_port(), "state")
+        builder.BuildInto(self)
+        self._plant = plant
+
+    def plant(self) -> MultibodyPlant:
+        return self._plant
+
+    def set_state(self, root_context, x0) -> None:
+        """Write x0 = [q1, q2, qd1, qd2] into the arm's context inside ``root_context``
+        (a context of this Diagram or of any Diagram containing it)."""
+        ctx = self._plant.GetMyMutableContextFromRoot(root_context)
+        self._plant.SetPositionsAndVelocities(ctx, np.asarray(x0, dtype=float))
+
+
+class ArmModel:
+    """M(q), C(q, qd), G(q) of the arm, evaluated through a MultibodyPlant context.
+
+    Parameters
+    ----------
+    params : the arm.
+    scale : inertial scale (1 = true arm, 0.4 = paper 002's nominal model).
+
+    Conventions: M qdd + C(q, qd) qd + G(q) = tau.  Drake's ``CalcBiasTerm``
+    gives c(q, v) = C(q, v) v (quadratic in v) and ``CalcGravityGeneralizedForces``
+    gives -G(q).  The Christoffel-form matrix is recovered exactly by
+    polarisation: C(q, v) w = (c(q, v + w) - c(q, v - w)) / 4.
+    """
+
+    def __init__(self, params: ArmParams = ArmParams(), scale: float = 1.0):
+        self.params = params
+        self.scale = float(scale)
+        self.plant = build_arm_plant(params, scale)
+        self._ctx = self.plant.CreateDefaultContext()
+
+    def _set(self, q, v) -> None:
+        self.plant.SetPositionsAndVelocities(
+            self._ctx, np.concatenate([np.asarray(q, float), np.asarray(v, float)]))
+
+    def mass_matrix(self, q) -> np.ndarray:
+        """M(q) [kg m^2], shape (2, 2)."""
+        self._set(q, np.zeros(N_JOINTS))
+        return self.plant.CalcMassMatrix(self._ctx)
+
+    def bias(self, q, qd) -> np.ndarray:
+        """c(q, qd) = C(q, qd) qd [N m]."""
+        self._set(q, qd)
+        return self.plant.CalcBiasTerm(self._ctx)
+
+    def coriolis_times(self, q, qd, w) -> np.ndarray:
+        """C(q, qd) w [N m] for any w (Christoffel form, exact by polarisation)."""
+        qd = np.asarray(qd, float)
+        w = np.asarray(w, float)
+        return 0.25 * (self.bias(q, qd + w) - self.bias(q, qd - w))
+
+    def coriolis_matrix(self, q, qd) -> np.ndarray:
+        """C(q, qd) [N m s], shape (2, 2), column j = C e_j."""
+        eye = np.eye(N_JOINTS)
+        return np.column_stack([self.coriolis_times(q, qd, eye[:, j]) for j in range(N_JOINTS)])
+
+    def gravity(self, q) -> np.ndarray:
+        """G(q) [N m]."""
+        self._set(q, np.zeros(N_JOINTS))
+        return -self.plant.CalcGravityGeneralizedForces(self._ctx)
+
+    def nominal_torque(self, q, qd, qr_dot, qr_ddot) -> np.ndarray:
+        """tau_m = M(q) qr_ddot + C(q, qd) qr_dot + G(q) [N m] (paper eq. 7)."""
+        self._set(q, np.zeros(N_JOINTS))
+        m = self.plant.CalcMassMatrix(self._ctx)
+        g = -self.plant.CalcGravityGeneralizedForces(self._ctx)
+        return m @ np.asarray(qr_ddot, float) + self.coriolis_times(q, qd, qr_dot) + g
+
+    def norms(self, q, qd) -> np.ndarray:
+        """[||M||_F, ||C||_F, ||G||_2] at (q, qd)."""
+        return np.array([np.linalg.norm(self.mass_matrix(q)),
+                         np.linalg.norm(self.coriolis_matrix(q, qd)),
+                         np.linalg.norm(self.gravity(q))])
+
+
+def analytic_terms(params: ArmParams, q, qd):
+    """Textbook two-link M, C (Christoffel form), G from the lumped parameters.
+
+    For tests only (the controllers use ``ArmModel``, i.e. MultibodyPlant).
+    """
+    p1, p2, p3, p4, p5 = params.lumped()
+    c2, s2 = np.cos(q[1]), np.sin(q[1])
+    m = np.array([[p1 + p2 + 2 * p3 * c2, p2 + p3 * c2], [p2 + p3 * c2, p2]])
+    c = p3 * s2 * np.array([[-qd[1], -(qd[0] + qd[1])], [qd[0], 0.0]])
+    g = params.g * np.array([p4 * np.cos(q[0]) + p5 * np.cos(q[0] + q[1]),
+                             p5 * np.cos(q[0] + q[1])])
+    return m, c, g

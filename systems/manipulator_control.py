@@ -1,0 +1,493 @@
+"""Blocks of paper 002's manipulator controllers (two joints, joint space).
+
+Pure functions (the arithmetic) and thin LeafSystem adapters:
+
+* ``ManipulatorReference`` - the paper's joint command q_d(t) and, optionally, a
+  prefilter that makes the tracked reference start from the initial state;
+* ``SlidingVariable`` - e, e_dot, r = e_dot + Lambda e, qr_dot, qr_ddot (eqs. 3-4, 27);
+* ``RobustSignTerm`` - k sgn(r), sampled at the controller rate (eq. 7 / 14 / 28);
+* ``DisturbanceGenerator`` - d = d1 + d2 e + d3 e_dot (section 4);
+* ``NominalModelController`` - tau = M0 qr_ddot + C0 qr_dot + G0 + K r (eqs. 6-7, K_i = 0);
+* ``AdaptiveRbfController`` - tau = M_hat qr_ddot + C_hat qr_dot + G_hat + K r
+  (eq. 28 without its sign term) with the adaptive law (33);
+* ``ElmanController`` - tau = f_hat + K_v r (eq. 14 without its sign term) with law (15).
+
+The discrete controllers keep torque, learning state and diagnostics in discrete
+state groups, update them in a periodic event (explicit Euler on the adaptive
+laws at the controller period) and publish them with state output ports: the
+torque computed from the sample at t_k is held on [t_k, t_k+1).  The robust sign
+term is a separate block at the same rate, summed with the controller output.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from plants.manipulator import ArmModel, ArmParams
+from systems.networks.elman import elman_hidden, elman_law, elman_output
+from systems.networks.fixed_rbf import (LAYOUTS, gaussian_features, leakage, outer_law,
+                                        rbf_centres, rbf_output)
+from systems.validation import (check_choice, check_nonnegative, check_positive,
+                                check_range, check_size)
+
+N = 2  # joints
+REFERENCE_SIZE = 3 * N   # [q_ref, q_ref_dot, q_ref_ddot]
+SLIDING_SIZE = 5 * N     # [e, e_dot, r, qr_dot, qr_ddot]
+SLIDING_LABELS = ([f"e{i} [rad]" for i in (1, 2)] + [f"edot{i} [rad/s]" for i in (1, 2)]
+                  + [f"r{i} [rad/s]" for i in (1, 2)] + [f"qr_dot{i} [rad/s]" for i in (1, 2)]
+                  + [f"qr_ddot{i} [rad/s^2]" for i in (1, 2)])
+LEAKAGE_MODES = ("none", "sigma", "e")
+
+
+def _vec(field_name: str, value, size: int = N) -> tuple:
+    check_size(field_name, value, size)
+    return tuple(float(v) for v in value)
+
+
+# --------------------------------------------------------------------------- reference
+@dataclass(frozen=True)
+class ReferenceParams:
+    """q_d,i(t) = offset_i + amplitude_i sin(omega t + phase_i) [rad].
+
+    Paper 002: q1d = 1 + 0.2 sin(0.5 pi t), q2d = 1 - 0.2 cos(0.5 pi t).
+
+    prefilter_rate_per_s : a >= 0.  0: the controller tracks q_d itself (as printed).
+        a > 0: it tracks q_ref = q_d + delta, where delta is the free response of
+        delta'' + 2 a delta' + a^2 delta = 0 with delta(0) = q0 - q_d(0),
+        delta'(0) = qd0 - q_d'(0): a reference that starts at the initial state and
+        joins q_d with the critically damped time constant 1/a (no lag on q_d).
+    q0, qd0 : the arm's initial state [rad, rad/s] (used by the prefilter only).
+    """
+
+    offset_rad: tuple = (1.0, 1.0)
+    amplitude_rad: tuple = (0.2, 0.2)
+    phase_rad: tuple = (0.0, -0.5 * np.pi)
+    omega_rad_s: float = 0.5 * np.pi
+    prefilter_rate_per_s: float = 0.0
+    q0_rad: tuple = (0.6, 0.3)
+    qd0_rad_s: tuple = (0.0, 0.0)
+
+    def __post_init__(self):
+        for name in ("offset_rad", "amplitude_rad", "phase_rad", "q0_rad", "qd0_rad_s"):
+            object.__setattr__(self, name, _vec(name, getattr(self, name)))
+        check_nonnegative("omega_rad_s", self.omega_rad_s)
+        check_nonnegative("prefilter_rate_per_s", self.prefilter_rate_per_s)
+
+
+def command(p: ReferenceParams, t: float) -> np.ndarray:
+    """[q_d, q_d', q_d''] at t, shape (6,)."""
+    off, amp, ph = np.array(p.offset_rad), np.array(p.amplitude_rad), np.array(p.phase_rad)
+    w = p.omega_rad_s
+    s, c = np.sin(w * t + ph), np.cos(w * t + ph)
+    return np.concatenate([off + amp * s, amp * w * c, -amp * w * w * s])
+
+
+def reference(p: ReferenceParams, t: float) -> np.ndarray:
+    """The tracked reference [q_ref, q_ref', q_ref''] at t (prefiltered if a > 0)."""
+    qd = command(p, t)
+    a = p.prefilter_rate_per_s
+    if a == 0.0:
+        return qd
+    c0 = command(p, 0.0)
+    d0 = np.array(p.q0_rad) - c0[:N]
+    v0 = np.array(p.qd0_rad_s) - c0[N:2 * N]
+    k1 = a * d0 + v0                         # delta = (d0 + k1 t) exp(-a t)
+    ex = np.exp(-a * t)
+    delta = (d0 + k1 * t) * ex
+    ddelta = (k1 - a * (d0 + k1 * t)) * ex
+    dddelta = (-2.0 * a * k1 + a * a * (d0 + k1 * t)) * ex
+    return qd + np.concatenate([delta, ddelta, dddelta])
+
+
+class ManipulatorReference(LeafSystem):
+    """Outputs ``reference`` (6, tracked: [q_ref, q_ref', q_ref''] [rad, rad/s, rad/s^2])
+    and ``command`` (6, the paper's q_d with derivatives).  No inputs; depends on time."""
+
+    def __init__(self, params: ReferenceParams = ReferenceParams()):
+        super().__init__()
+        self.params = params
+        self.DeclareVectorOutputPort(
+            "reference", REFERENCE_SIZE,
+            lambda ctx, out: out.SetFromVector(reference(params, ctx.get_time())))
+        self.DeclareVectorOutputPort(
+            "command", REFERENCE_SIZE,
+            lambda ctx, out: out.SetFromVector(command(params, ctx.get_time())))
+
+
+# ------------------------------------------------------------------ sliding variable
+@dataclass(frozen=True)
+class SlidingParams:
+    """Lambda = diag(lam) > 0 [1/s] of r = e_dot + Lambda e."""
+
+    lam: tuple = (15.0, 15.0)
+
+    def __post_init__(self):
+        object.__setattr__(self, "lam", _vec("lam", self.lam))
+        for v in self.lam:
+            check_positive("lam", v)
+
+
+def sliding_variable(x, ref, lam) -> np.ndarray:
+    """[e, e_dot, r, qr_dot, qr_ddot] from state x = [q, q'] and ref = [q_d, q_d', q_d''].
+
+    e = q_d - q, r = e_dot + Lambda e, qr_dot = q_d' + Lambda e,
+    qr_ddot = q_d'' + Lambda e_dot (paper 002 eqs. 3, 4, 27).
+    """
+    x = np.asarray(x, dtype=float)
+    ref = np.asarray(ref, dtype=float)
+    lam = np.asarray(lam, dtype=float)
+    e = ref[:N] - x[:N]
+    ed = ref[N:2 * N] - x[N:]
+    return np.concatenate([e, ed, ed + lam * e, ref[N:2 * N] + lam * e, ref[2 * N:] + lam * ed])
+
+
+class SlidingVariable(LeafSystem):
+    """Inputs ``state`` (4), ``reference`` (6); output ``sliding`` (10):
+    [e [rad], e_dot [rad/s], r [rad/s], qr_dot [rad/s], qr_ddot [rad/s^2]] (feedthrough)."""
+
+    def __init__(self, params: SlidingParams = SlidingParams()):
+        super().__init__()
+        self.params = params
+        lam = np.array(params.lam)
+        self.DeclareVectorInputPort("state", 2 * N)
+        self.DeclareVectorInputPort("reference", REFERENCE_SIZE)
+        self.DeclareVectorOutputPort(
+            "sliding", SLIDING_SIZE,
+            lambda ctx, out: out.SetFromVector(sliding_variable(
+                self.get_input_port(0).Eval(ctx), self.get_input_port(1).Eval(ctx), lam)))
+
+
+# ------------------------------------------------------------------ robust sign term
+@dataclass(frozen=True)
+class RobustTermParams:
+    """tau_r = gain * sgn(r) [N m], sampled every period_s [s]."""
+
+    gain: tuple = (0.5, 0.5)
+    period_s: float = 1e-3
+
+    def __post_init__(self):
+        object.__setattr__(self, "gain", _vec("gain", self.gain))
+        for v in self.gain:
+            check_nonnegative("gain", v)
+        check_positive("period_s", self.period_s)
+
+
+def robust_term(r, gain) -> np.ndarray:
+    """gain * sgn(r) (sgn(0) = 0)."""
+    return np.asarray(gain, dtype=float) * np.sign(np.asarray(r, dtype=float))
+
+
+class RobustSignTerm(LeafSystem):
+    """Input ``sliding`` (10, uses r); output ``torque`` (2) = gain sgn(r) [N m],
+    held between samples (discrete state, one sample at each period)."""
+
+    def __init__(self, params: RobustTermParams = RobustTermParams()):
+        super().__init__()
+        self.params = params
+        gain = np.array(params.gain)
+        self.DeclareVectorInputPort("sliding", SLIDING_SIZE)
+        idx = self.DeclareDiscreteState(N)
+
+        def update(ctx, dstate):
+            s = self.get_input_port(0).Eval(ctx)
+            dstate.get_mutable_vector(idx).SetFromVector(robust_term(s[2 * N:3 * N], gain))
+
+        self.DeclarePeriodicDiscreteUpdateEvent(params.period_s, 0.0, update)
+        self.DeclareStateOutputPort("torque", idx)
+
+
+# ------------------------------------------------------------------ disturbance
+@dataclass(frozen=True)
+class DisturbanceParams:
+    """d = d1 + d2 e + d3 e_dot [N m], e = q_d - q (paper 002: 2, 3, 6)."""
+
+    d1: float = 2.0
+    d2: float = 3.0
+    d3: float = 6.0
+
+    def __post_init__(self):
+        for name in ("d1", "d2", "d3"):
+            value = getattr(self, name)
+            if not np.isfinite(value):
+                raise ValueError(f"{name}: must be finite (got {value!r})")
+
+
+def disturbance(x, cmd, p: DisturbanceParams) -> np.ndarray:
+    """d = d1 + d2 (q_d - q) + d3 (q_d' - q') per joint [N m]."""
+    x = np.asarray(x, dtype=float)
+    cmd = np.asarray(cmd, dtype=float)
+    return p.d1 + p.d2 * (cmd[:N] - x[:N]) + p.d3 * (cmd[N:2 * N] - x[N:])
+
+
+class DisturbanceGenerator(LeafSystem):
+    """Inputs ``state`` (4), ``command`` (6, the paper's q_d); output ``disturbance`` (2)
+    [N m] (feedthrough, continuous)."""
+
+    def __init__(self, params: DisturbanceParams = DisturbanceParams()):
+        super().__init__()
+        self.params = params
+        self.DeclareVectorInputPort("state", 2 * N)
+        self.DeclareVectorInputPort("command", REFERENCE_SIZE)
+        self.DeclareVectorOutputPort(
+            "disturbance", N,
+            lambda ctx, out: out.SetFromVector(disturbance(
+                self.get_input_port(0).Eval(ctx), self.get_input_port(1).Eval(ctx), params)))
+
+
+# ------------------------------------------------------------------ controllers
+class _DiscreteController(LeafSystem):
+    """Common ports: inputs ``state`` (4), ``sliding`` (10) [, ``reference`` (6)];
+    outputs ``torque`` (2) [N m], ``learning_state``, ``diagnostics``."""
+
+    def _declare(self, period_s, learning0, n_diag, with_reference=False):
+        self.DeclareVectorInputPort("state", 2 * N)
+        self.DeclareVectorInputPort("sliding", SLIDING_SIZE)
+        if with_reference:
+            self.DeclareVectorInputPort("reference", REFERENCE_SIZE)
+        self._i_tau = self.DeclareDiscreteState(N)
+        self._i_learn = self.DeclareDiscreteState(BasicVector(np.asarray(learning0, float)))
+        self._i_diag = self.DeclareDiscreteState(n_diag)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
+        self.DeclareStateOutputPort("torque", self._i_tau)
+        self.DeclareStateOutputPort("learning_state", self._i_learn)
+        self.DeclareStateOutputPort("diagnostics", self._i_diag)
+
+    def _update(self, ctx, dstate):
+        x = self.get_input_port(0).Eval(ctx)
+        s = self.get_input_port(1).Eval(ctx)
+        ref = self.get_input_port(2).Eval(ctx) if self.num_input_ports() > 2 else None
+        learn = ctx.get_discrete_state(self._i_learn).get_value()
+        tau, learn_next, diag = self.step(x, s, ref, learn)
+        dstate.get_mutable_vector(self._i_tau).SetFromVector(tau)
+        dstate.get_mutable_vector(self._i_learn).SetFromVector(learn_next)
+        dstate.get_mutable_vector(self._i_diag).SetFromVector(diag)
+
+
+@dataclass(frozen=True)
+class NominalParams:
+    """Nominal-model controller (6)-(7) with K_i = 0, robust term separate.
+
+    K : diag gain [N m s/rad]; model_scale : the nominal model is the arm with
+    masses and inertias times model_scale (paper: 0.4, i.e. M0 = M - 0.6 M);
+    period_s : controller period [s].
+    """
+
+    K: tuple = (30.0, 30.0)
+    model_scale: float = 0.4
+    period_s: float = 1e-3
+    arm: ArmParams = field(default_factory=ArmParams)
+
+    def __post_init__(self):
+        object.__setattr__(self, "K", _vec("K", self.K))
+        for v in self.K:
+            check_nonnegative("K", v)
+        check_positive("model_scale", self.model_scale)
+        check_positive("period_s", self.period_s)
+
+
+NOMINAL_DIAG_LABELS = ["f_hat1 [N m]", "f_hat2 [N m]", "norm_M_hat [kg m^2]",
+                       "norm_C_hat [kg m^2/s]", "norm_G_hat [N m]"]
+
+
+class NominalModelController(_DiscreteController):
+    """tau = M0(q) qr_ddot + C0(q, q') qr_dot + G0(q) + K r, M0, C0, G0 evaluated
+    through a MultibodyPlant (``plants.manipulator.ArmModel``).
+
+    ``diagnostics`` (5): f_hat = M0 qr_ddot + C0 qr_dot + G0 (2), ||M0||_F, ||C0||_F, ||G0||.
+    ``learning_state`` (1): unused (zero): this controller does not learn.
+    """
+
+    def __init__(self, params: NominalParams = NominalParams()):
+        super().__init__()
+        self.params = params
+        self.model = ArmModel(params.arm, params.model_scale)
+        self._K = np.array(params.K)
+        self._declare(params.period_s, np.zeros(1), 5)
+
+    def step(self, x, s, ref, learn):
+        q, qd = x[:N], x[N:]
+        r, qr_d, qr_dd = s[2 * N:3 * N], s[3 * N:4 * N], s[4 * N:]
+        m = self.model.mass_matrix(q)
+        c = self.model.coriolis_matrix(q, qd)
+        g = self.model.gravity(q)
+        f = m @ qr_dd + c @ qr_d + g
+        diag = np.concatenate([f, [np.linalg.norm(m), np.linalg.norm(c), np.linalg.norm(g)]])
+        return f + self._K * r, learn, diag
+
+
+@dataclass(frozen=True)
+class RbfParams:
+    """Adaptive RBF controller (28) with law (33), joint space (x = q).
+
+    K : diag gain [N m s/rad].  centres : per-input centre values (paper:
+    -1.5..1.5, 7); width : Gaussian width b (paper 10); layout : "diagonal" or
+    "grid" (see ``systems.networks.fixed_rbf``).  gamma_m, q_c, n_g : Gamma_k, Q_k,
+    N_k of (33) (paper 2.0, 0.1, 5.0).  leakage : "none" (as printed), "sigma"
+    (sigma-modification W' = law - sigma gain W) or "e" (e-modification);
+    sigma : its gain.  weight0 : initial weights (paper 0).  period_s [s].
+    """
+
+    K: tuple = (30.0, 30.0)
+    centres: tuple = (-1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5)
+    width: float = 10.0
+    layout: str = "diagonal"
+    gamma_m: float = 2.0
+    q_c: float = 0.1
+    n_g: float = 5.0
+    leakage: str = "none"
+    sigma: float = 0.0
+    weight0: float = 0.0
+    period_s: float = 1e-3
+
+    def __post_init__(self):
+        object.__setattr__(self, "K", _vec("K", self.K))
+        for v in self.K:
+            check_nonnegative("K", v)
+        c = tuple(float(v) for v in self.centres)
+        check_size("centres", c, len(c))
+        if len(c) < 1:
+            raise ValueError("centres: must be a non-empty vector (got [])")
+        object.__setattr__(self, "centres", c)
+        check_positive("width", self.width)
+        check_choice("layout", self.layout, LAYOUTS)
+        for name in ("gamma_m", "q_c", "n_g", "sigma"):
+            check_nonnegative(name, getattr(self, name))
+        check_choice("leakage", self.leakage, LEAKAGE_MODES)
+        check_range("weight0", self.weight0, -1e6, 1e6)
+        check_positive("period_s", self.period_s)
+
+
+RBF_DIAG_LABELS = NOMINAL_DIAG_LABELS
+
+
+class AdaptiveRbfController(_DiscreteController):
+    """tau = M_hat qr_ddot + C_hat qr_dot + G_hat + K r (eq. 28; k_s sgn(r) is the
+    separate ``RobustSignTerm``), M_hat, G_hat networks on q, C_hat on z = [q, q'].
+
+    Law (33), every element at once, explicit Euler at period_s:
+      theta_kj' = Gamma_k xi(q) qr_ddot_j r_k,  alpha_kj' = Q_k xi(z) qr_dot_j r_k,
+      beta_k' = N_k eta(q) r_k   (+ leakage if configured).
+    ``learning_state``: [vec(Theta) (n_q x 4), vec(A) (n_z x 4), vec(B) (n_q x 2)].
+    ``diagnostics`` (5): f_hat = M_hat qr_ddot + C_hat qr_dot + G_hat (2),
+    ||M_hat||_F, ||C_hat||_F, ||G_hat||.
+    """
+
+    def __init__(self, params: RbfParams = RbfParams()):
+        super().__init__()
+        self.params = params
+        self.centres_q = rbf_centres(params.centres, N, params.layout)
+        self.centres_z = rbf_centres(params.centres, 2 * N, params.layout)
+        self.n_q, self.n_z = len(self.centres_q), len(self.centres_z)
+        self._sizes = (self.n_q * N * N, self.n_z * N * N, self.n_q * N)
+        self._K = np.array(params.K)
+        self._declare(params.period_s, np.full(sum(self._sizes), params.weight0), 5)
+
+    def unpack(self, learn):
+        a, b, _ = self._sizes
+        return (learn[:a].reshape(self.n_q, N * N), learn[a:a + b].reshape(self.n_z, N * N),
+                learn[a + b:].reshape(self.n_q, N))
+
+    def step(self, x, s, ref, learn):
+        p = self.params
+        q = x[:N]
+        r, qr_d, qr_dd = s[2 * N:3 * N], s[3 * N:4 * N], s[4 * N:]
+        theta, alpha, beta = self.unpack(learn)
+        xi_q = gaussian_features(q, self.centres_q, p.width)
+        xi_z = gaussian_features(x, self.centres_z, p.width)
+        m_hat = rbf_output(theta, xi_q).reshape(N, N)
+        c_hat = rbf_output(alpha, xi_z).reshape(N, N)
+        g_hat = rbf_output(beta, xi_q)
+        f = m_hat @ qr_dd + c_hat @ qr_d + g_hat
+        tau = f + self._K * r
+        rn = float(np.linalg.norm(r))
+        dt = p.period_s
+        theta_n = theta + dt * (outer_law(xi_q, p.gamma_m, r, qr_dd)
+                                + leakage(theta, p.gamma_m, p.leakage, p.sigma, rn))
+        alpha_n = alpha + dt * (outer_law(xi_z, p.q_c, r, qr_d)
+                                + leakage(alpha, p.q_c, p.leakage, p.sigma, rn))
+        beta_n = beta + dt * (outer_law(xi_q, p.n_g, r, [1.0])
+                              + leakage(beta, p.n_g, p.leakage, p.sigma, rn))
+        diag = np.concatenate([f, [np.linalg.norm(m_hat), np.linalg.norm(c_hat),
+                                   np.linalg.norm(g_hat)]])
+        return tau, np.concatenate([theta_n.ravel(), alpha_n.ravel(), beta_n.ravel()]), diag
+
+
+@dataclass(frozen=True)
+class ElmanParams:
+    """Elman compensator (14)-(15): tau = f_hat + K_v r (+ robust term, separate).
+
+    K_v : diag gain [N m s/rad] (not printed; chosen, see docs/manipulator.md).
+    centres : Gaussian centre values, one hidden unit each, centre c_j (1, ..., 1)
+    (paper: -2..2); width : b (paper 3); feedback : fixed context weight rho in
+    [0, 1); gamma : Gamma = gamma I (paper 20); e_mod : e-modification gain
+    (0 as printed; the paper's k = 0.001 when used); weight0 : initial weights
+    (paper 0.1); period_s [s].  Network input x = [e, e_dot, q_d, q_d', q_d''] (10).
+    """
+
+    K_v: tuple = (30.0, 30.0)
+    centres: tuple = (-2.0, -1.0, 0.0, 1.0, 2.0)
+    width: float = 3.0
+    feedback: float = 0.5
+    gamma: float = 20.0
+    e_mod: float = 0.0
+    weight0: float = 0.1
+    period_s: float = 1e-3
+
+    def __post_init__(self):
+        object.__setattr__(self, "K_v", _vec("K_v", self.K_v))
+        for v in self.K_v:
+            check_nonnegative("K_v", v)
+        c = tuple(float(v) for v in self.centres)
+        if len(c) < 1:
+            raise ValueError("centres: must be a non-empty vector (got [])")
+        check_size("centres", c, len(c))
+        object.__setattr__(self, "centres", c)
+        check_positive("width", self.width)
+        check_range("feedback", self.feedback, 0.0, 1.0, hi_open=True)
+        check_nonnegative("gamma", self.gamma)
+        check_nonnegative("e_mod", self.e_mod)
+        check_range("weight0", self.weight0, -1e6, 1e6)
+        check_positive("period_s", self.period_s)
+
+
+ELMAN_INPUT_SIZE = 5 * N
+ELMAN_DIAG_LABELS = ["f_hat1 [N m]", "f_hat2 [N m]", "norm_W [-]"]
+
+
+def elman_input(s, ref) -> np.ndarray:
+    """x = [e, e_dot, q_d, q_d', q_d''] from the sliding output and the reference."""
+    return np.concatenate([s[:2 * N], ref])
+
+
+class ElmanController(_DiscreteController):
+    """tau = W^T h(k) + K_v r (eq. 14; the robust term is the separate block), law (15)
+    by explicit Euler at period_s.  Extra input ``reference`` (6).
+
+    ``learning_state``: [vec(W) (m x 2), context h(k-1) (m)].
+    ``diagnostics`` (3): f_hat (2), ||W||_F.
+    """
+
+    def __init__(self, params: ElmanParams = ElmanParams()):
+        super().__init__()
+        self.params = params
+        self.centres = rbf_centres(params.centres, ELMAN_INPUT_SIZE, "diagonal")
+        self.m = len(self.centres)
+        learn0 = np.concatenate([np.full(self.m * N, params.weight0), np.zeros(self.m)])
+        self._K = np.array(params.K_v)
+        self._declare(params.period_s, learn0, 3, with_reference=True)
+
+    def unpack(self, learn):
+        return learn[:self.m * N].reshape(self.m, N), learn[self.m * N:]
+
+    def step(self, x, s, ref, learn):
+        p = self.params
+        w, ctx = self.unpack(learn)
+        r = s[2 * N:3 * N]
+        h = elman_hidden(elman_input(s, ref), ctx, self.centres, p.width, p.feedback)
+        f = elman_output(w, h)
+        tau = f + self._K * r
+        w_n = w + p.period_s * elman_law(w, h, r, p.gamma, p.e_mod)
+        return tau, np.concatenate([w_n.ravel(), h]), np.concatenate(
+            [f, [np.linalg.norm(w)]])

@@ -1,0 +1,87 @@
+"""LeafSystem adapters for the ABNC networks: a thin shell around ``growing_rbf``.
+
+``GrowingRbfNetwork`` keeps the whole learning state (neuron count, sample count,
+bias, weights, centres, widths) in one discrete state group and the published
+output in another, so that the output port is a state output port: a stage that
+reads it at sample k sees the value computed at sample k-1.  That one-sample
+delay is the paper's delta^Delta (Sec. II.B): it is what breaks the algebraic
+loop NN1 -> NN2 (NN2 takes the elevator computed downstream by NN1).
+
+``LinearInverse`` is the same shell around a fixed linear map y = C u: the exact
+linear inversion that the NDI baseline puts in place of a network.
+"""
+from __future__ import annotations
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from systems.networks import growing_rbf as grbf
+from systems.validation import check_positive, check_shape
+
+
+class GrowingRbfNetwork(LeafSystem):
+    """Growing RBF network of paper 000, Sec. II.C, updated every ``period_s``.
+
+    Input ports
+    -----------
+    input (n) : network input x (units of the stage that feeds it).
+    error (p) : tracking error e of that stage, drives the update rule (14).
+
+    Output ports
+    ------------
+    output (p) : network output sigma, held between samples (state output).
+    parameters (see ``growing_rbf`` layout) : the full learning state, for logging.
+    """
+
+    def __init__(self, params: grbf.GrowingRbfParams, initial_bias=None, name: str = "rbf"):
+        super().__init__()
+        self.params = params
+        self.layout = grbf.layout_of(params)
+        n, p = params.n_inputs, params.n_outputs
+        self.set_name(name)
+        self._x = self.DeclareVectorInputPort("input", n)
+        self._e = self.DeclareVectorInputPort("error", p)
+        z0 = grbf.initial_state(params, initial_bias)
+        self._g_state = self.DeclareDiscreteState(BasicVector(z0))
+        self._g_out = self.DeclareDiscreteState(BasicVector(z0[self.layout.output].copy()))
+        self.DeclareStateOutputPort("output", self._g_out)
+        self.DeclareStateOutputPort("parameters", self._g_state)
+        self.DeclarePeriodicDiscreteUpdateEvent(params.period_s, 0.0, self._update)
+
+    def _update(self, context, discrete_state):
+        z = context.get_discrete_state(self._g_state).get_value()
+        new = grbf.step(z, self._x.Eval(context), self._e.Eval(context),
+                        context.get_time(), self.params, self.layout)
+        discrete_state.get_mutable_vector(self._g_state).SetFromVector(new)
+        discrete_state.get_mutable_vector(self._g_out).SetFromVector(new[self.layout.output])
+
+    def neuron_count(self, context) -> int:
+        """Active neurons m in this system's ``context``."""
+        return int(round(context.get_discrete_state(self._g_state).get_value()[0]))
+
+
+class LinearInverse(LeafSystem):
+    """Discrete fixed map y = C u (+ y0) with the networks' ports and timing.
+
+    Parameters
+    ----------
+    C : (p, n) matrix.
+    period_s : sample period [s]; output held between samples (state output).
+    """
+
+    def __init__(self, C, period_s: float, name: str = "linear_inverse"):
+        super().__init__()
+        C = np.atleast_2d(np.asarray(C, dtype=float))
+        check_shape("C", C, C.shape)
+        check_positive("period_s", period_s)
+        self.C = C
+        self.set_name(name)
+        p, n = C.shape
+        self._x = self.DeclareVectorInputPort("input", n)
+        self.DeclareVectorInputPort("error", p)  # unused: same wiring as a network
+        g = self.DeclareDiscreteState(p)
+        self.DeclareStateOutputPort("output", g)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
+
+    def _update(self, context, discrete_state):
+        discrete_state.get_mutable_vector(0).SetFromVector(self.C @ self._x.Eval(context))
