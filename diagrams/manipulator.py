@@ -18,18 +18,19 @@ from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import Adder, LogVectorOutput, Saturation
+from pydrake.systems.primitives import LogVectorOutput, Saturation
 
 from diagrams.closed_loop import ClosedLoop
 from plants.manipulator import STATE_LABELS, ArmParams, ManipulatorPlant
 from systems.manipulator_control import (ELMAN_DIAG_LABELS, NOMINAL_DIAG_LABELS,
                                          RBF_DIAG_LABELS, AdaptiveRbfController,
                                          DisturbanceGenerator, DisturbanceParams,
-                                         ElmanController, ElmanParams, ManipulatorReference,
+                                         ElmanController, ElmanParams, CommandGenerator,
+                                         ReferencePrefilter,
                                          NominalModelController, NominalParams,
                                          RbfParams, ReferenceParams, RobustSignTerm, RobustTermParams,
                                          SlidingParams, SlidingVariable)
-from systems.validation import check_choice, check_nonnegative
+from systems.validation import check_choice, check_nonnegative, check_positive
 
 CONTROLLERS = ("nominal", "rbf", "elman")
 REF_LABELS = ([f"q{i}_ref [rad]" for i in (1, 2)] + [f"qd{i}_ref [rad/s]" for i in (1, 2)]
@@ -59,7 +60,8 @@ class ManipulatorConfig:
     d1: float = 2.0
     d2: float = 3.0
     d3: float = 6.0
-    controller_period_s: float = 1e-3
+    controller_period_s: float = 2e-3
+    log_period_s: float = 0.01          # a multiple of controller_period_s
     # nominal and RBF controllers (paper: K = 30 I, Lambda = 15 I, k_s = 0.5)
     lam: list = field(default_factory=lambda: [15.0, 15.0])
     K: list = field(default_factory=lambda: [30.0, 30.0])
@@ -87,6 +89,11 @@ class ManipulatorConfig:
     def validate(self) -> None:
         check_choice("controller", self.controller, CONTROLLERS)
         check_nonnegative("torque_limit_Nm", self.torque_limit_Nm)
+        check_positive("controller_period_s", self.controller_period_s)
+        ratio = self.log_period_s / self.controller_period_s
+        if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
+            raise ValueError("log_period_s: must be a positive multiple of controller_period_s "
+                             f"(got {self.log_period_s!r})")
 
 
 def build(config: ManipulatorConfig) -> ClosedLoop:
@@ -97,11 +104,19 @@ def build(config: ManipulatorConfig) -> ClosedLoop:
     period = c.controller_period_s
     b = DiagramBuilder()
     plant = b.AddNamedSystem("arm", ManipulatorPlant(arm))
-    ref = b.AddNamedSystem("reference", ManipulatorReference(ReferenceParams(
+    ref_params = ReferenceParams(
         offset_rad=tuple(c.ref_offset_rad), amplitude_rad=tuple(c.ref_amplitude_rad),
         phase_rad=tuple(c.ref_phase_rad), omega_rad_s=c.ref_omega_rad_s,
         prefilter_rate_per_s=c.prefilter_rate_per_s, q0_rad=tuple(c.q0_rad),
-        qd0_rad_s=tuple(c.qd0_rad_s))))
+        qd0_rad_s=tuple(c.qd0_rad_s))
+    cmd = b.AddNamedSystem("command", CommandGenerator(ref_params))
+    cmd_port = cmd.GetOutputPort("command")
+    if c.prefilter_rate_per_s > 0:
+        pre = b.AddNamedSystem("reference_prefilter", ReferencePrefilter(ref_params))
+        b.Connect(cmd_port, pre.GetInputPort("command"))
+        ref_port = pre.GetOutputPort("reference")
+    else:
+        ref_port = cmd_port
     dist = b.AddNamedSystem("disturbance", DisturbanceGenerator(
         DisturbanceParams(c.d1, c.d2, c.d3)))
     if c.controller == "elman":
@@ -123,44 +138,41 @@ def build(config: ManipulatorConfig) -> ClosedLoop:
     ctrl = b.AddNamedSystem(name, ctrl)
     sliding = b.AddNamedSystem("sliding_variable", SlidingVariable(SlidingParams(tuple(lam))))
     robust = b.AddNamedSystem("robust_sign_term", RobustSignTerm(
-        RobustTermParams((robust_gain, robust_gain), period)))
-    total = b.AddNamedSystem("torque_sum", Adder(2, 2))
+        RobustTermParams((robust_gain, robust_gain))))
 
     state = plant.GetOutputPort("state")
-    b.Connect(ref.GetOutputPort("reference"), sliding.GetInputPort("reference"))
+    b.Connect(ref_port, sliding.GetInputPort("reference"))
     b.Connect(state, sliding.GetInputPort("state"))
     b.Connect(state, dist.GetInputPort("state"))
-    b.Connect(ref.GetOutputPort("command"), dist.GetInputPort("command"))
+    b.Connect(cmd_port, dist.GetInputPort("command"))
     b.Connect(dist.GetOutputPort("disturbance"), plant.GetInputPort("disturbance"))
     b.Connect(state, ctrl.GetInputPort("state"))
     b.Connect(sliding.GetOutputPort("sliding"), ctrl.GetInputPort("sliding"))
     if c.controller == "elman":
-        b.Connect(ref.GetOutputPort("reference"), ctrl.GetInputPort("reference"))
+        b.Connect(ref_port, ctrl.GetInputPort("reference"))
     b.Connect(sliding.GetOutputPort("sliding"), robust.GetInputPort("sliding"))
-    b.Connect(ctrl.GetOutputPort("torque"), total.get_input_port(0))
-    b.Connect(robust.GetOutputPort("torque"), total.get_input_port(1))
-    applied = total.get_output_port()
+    b.Connect(robust.GetOutputPort("torque"), ctrl.GetInputPort("robust_torque"))
+    applied = ctrl.GetOutputPort("torque")
     if c.torque_limit_Nm > 0:
         lim = np.full(2, c.torque_limit_Nm)
         sat = b.AddNamedSystem("torque_limit", Saturation(-lim, lim))
-        b.Connect(total.get_output_port(), sat.get_input_port())
+        b.Connect(applied, sat.get_input_port())
         applied = sat.get_output_port()
     b.Connect(applied, plant.GetInputPort("torque"))
 
-    log_period = 0.005
     loggers = {}
     signals = {}
 
-    def log(key, port, labels):
-        lg = LogVectorOutput(port, b, log_period)
+    def log(key, port, labels, period=c.log_period_s):
+        lg = LogVectorOutput(port, b, period)
         lg.set_name(f"log_{key}")
         loggers[key] = lg
         signals[key] = list(labels)
 
     log("state", state, STATE_LABELS)
-    log("command", ref.GetOutputPort("command"), CMD_LABELS)
-    log("reference", ref.GetOutputPort("reference"), REF_LABELS)
-    log("torque", applied, ["tau1 [N m]", "tau2 [N m]"])
+    log("command", cmd_port, CMD_LABELS)
+    log("reference", ref_port, REF_LABELS)
+    log("torque", applied, ["tau1 [N m]", "tau2 [N m]"], period)  # every sample
     log("disturbance", dist.GetOutputPort("disturbance"), ["d1 [N m]", "d2 [N m]"])
     log("network", ctrl.GetOutputPort("diagnostics"), diag_labels)
     diagram = b.Build()
@@ -179,7 +191,7 @@ def build(config: ManipulatorConfig) -> ClosedLoop:
         return None
 
     return ClosedLoop(diagram=diagram, loggers=loggers, signals=signals,
-                      systems={"arm": plant, "controller": ctrl, "reference": ref,
+                      systems={"arm": plant, "controller": ctrl, "command": cmd,
                                "disturbance": dist, "sliding_variable": sliding,
                                "robust_sign_term": robust},
                       set_initial_conditions=set_ic, monitor=monitor)

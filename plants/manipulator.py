@@ -178,6 +178,8 @@ class ArmModel:
         self.scale = float(scale)
         self.plant = build_arm_plant(params, scale)
         self._ctx = self.plant.CreateDefaultContext()
+        self._zeros = np.zeros(N_JOINTS)
+        self._e1, self._e2, self._e12 = np.eye(N_JOINTS)[0], np.eye(N_JOINTS)[1], np.ones(N_JOINTS)
 
     def _set(self, q, v) -> None:
         self.plant.SetPositionsAndVelocities(
@@ -215,6 +217,26 @@ class ArmModel:
         m = self.plant.CalcMassMatrix(self._ctx)
         g = -self.plant.CalcGravityGeneralizedForces(self._ctx)
         return m @ np.asarray(qr_ddot, float) + self.coriolis_times(q, qd, qr_dot) + g
+
+    def terms(self, q, qd):
+        """(M(q), C(q, qd), G(q)) with one position update and three bias calls.
+
+        c(q, v) = sum_ij Gamma_ij v_i v_j; Gamma_11 = c(e1), Gamma_22 = c(e2),
+        Gamma_12 = (c(e1 + e2) - c(e1) - c(e2)) / 2; C(q, qd) e_j = sum_i Gamma_ij qd_i.
+        """
+        plant, ctx = self.plant, self._ctx
+        plant.SetPositions(ctx, np.asarray(q, float))
+        plant.SetVelocities(ctx, self._zeros)
+        m = plant.CalcMassMatrix(ctx)
+        g = -plant.CalcGravityGeneralizedForces(ctx)
+        plant.SetVelocities(ctx, self._e1)
+        g11 = plant.CalcBiasTerm(ctx)
+        plant.SetVelocities(ctx, self._e2)
+        g22 = plant.CalcBiasTerm(ctx)
+        plant.SetVelocities(ctx, self._e12)
+        g12 = 0.5 * (plant.CalcBiasTerm(ctx) - g11 - g22)
+        c = np.column_stack([g11 * qd[0] + g12 * qd[1], g12 * qd[0] + g22 * qd[1]])
+        return m, c, g
 
     def norms(self, q, qd) -> np.ndarray:
         """[||M||_F, ||C||_F, ||G||_2] at (q, qd)."""

@@ -15,14 +15,15 @@ to the exact linear inverse, which is what the NDI baseline uses.
 
 The error and the network input are direct-feedthrough outputs: the network that
 samples them at t_k sees the plant state at t_k.  The integral is a discrete state
-updated at the controller period (forward Euler), declared only when k_I > 0.
+updated at the controller period (forward Euler); with k_I = 0 it has no effect.
 """
 from __future__ import annotations
 
 from dataclasses import dataclass
 
 import numpy as np
-from pydrake.systems.framework import LeafSystem
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import Demultiplexer, LinearSystem, Multiplexer
 
 from systems.validation import check_int, check_nonnegative, check_positive, check_size
 
@@ -62,53 +63,60 @@ class AbncStageParams:
         return self.n_tracked + self.n_feedback
 
 
-class AbncStage(LeafSystem):
+class AbncStage(Diagram):
     """Tracking error, pseudo-control and network input of one ABNC stage.
 
     Input ports: ``measured`` (p), ``desired`` (p), ``feedback`` (n_feedback, if > 0).
     Output ports: ``error`` (p), ``pseudo_control`` (p), ``network_input`` (p + n_feedback).
+
+    The stage law is linear, so its one LeafSystem is a discrete-time Drake
+    ``LinearSystem`` (period ``period_s``) with the integral as its state,
+
+        z[k+1] = z[k] + dt (x - x_d)
+        [e_eff; v; net_in] = C z + D [x; x_d; fb],
+
+    with a multiplexer and demultiplexer around it for the named ports.  It runs
+    in C++: evaluated every sample, a Python stage would cost more than the
+    network update it feeds.
     """
 
     def __init__(self, params: AbncStageParams, name: str = "abnc_stage"):
         super().__init__()
         self.params = params
-        self.set_name(name)
         p, k = params.n_tracked, params.n_feedback
-        self._Gamma = np.asarray(params.Gamma, dtype=float)
-        self._vs = np.asarray(params.v_scale, dtype=float)
-        self._fs = np.asarray(params.feedback_scale, dtype=float)
-        self._x = self.DeclareVectorInputPort("measured", p)
-        self._xd = self.DeclareVectorInputPort("desired", p)
-        self._fb = self.DeclareVectorInputPort("feedback", k) if k else None
-        if params.integral_gain > 0:
-            self._zi = self.DeclareDiscreteState(p)
-            self.DeclarePeriodicDiscreteUpdateEvent(params.period_s, 0.0, self._integrate)
-        else:
-            self._zi = None
-        self.DeclareVectorOutputPort("error", p, self._calc_error)
-        self.DeclareVectorOutputPort("pseudo_control", p, self._calc_v)
-        self.DeclareVectorOutputPort("network_input", p + k, self._calc_input)
+        C, D = stage_matrices(params)
+        I = np.eye(p)
+        B = params.period_s * np.hstack([I, -I, np.zeros((p, k))])
+        b = DiagramBuilder()
+        law = b.AddNamedSystem("stage_law", LinearSystem(I, B, C, D, params.period_s))
+        mux = b.AddNamedSystem("stage_inputs", Multiplexer([p, p, k] if k else [p, p]))
+        demux = b.AddNamedSystem("stage_outputs", Demultiplexer([p, p, p + k]))
+        b.Connect(mux.get_output_port(), law.get_input_port())
+        b.Connect(law.get_output_port(), demux.get_input_port())
+        b.ExportInput(mux.get_input_port(0), "measured")
+        b.ExportInput(mux.get_input_port(1), "desired")
+        if k:
+            b.ExportInput(mux.get_input_port(2), "feedback")
+        b.ExportOutput(demux.get_output_port(0), "error")
+        b.ExportOutput(demux.get_output_port(1), "pseudo_control")
+        b.ExportOutput(demux.get_output_port(2), "network_input")
+        b.BuildInto(self)
+        self.set_name(name)
 
-    def _error(self, context) -> np.ndarray:
-        e = self._x.Eval(context) - self._xd.Eval(context)
-        if self._zi is not None:
-            e = e + self.params.integral_gain * context.get_discrete_state(self._zi).get_value()
-        return e
 
-    def _integrate(self, context, discrete_state):
-        e = self._x.Eval(context) - self._xd.Eval(context)
-        z = context.get_discrete_state(self._zi).get_value()
-        discrete_state.get_mutable_vector(self._zi).SetFromVector(z + self.params.period_s * e)
+def stage_matrices(params: AbncStageParams):
+    """Output matrices (C, D) of the stage law: y = [e_eff; v; net_in] = C z + D u.
 
-    def _calc_error(self, context, out):
-        out.SetFromVector(self._error(context))
-
-    def _calc_v(self, context, out):
-        out.SetFromVector(-self._Gamma * self._error(context))
-
-    def _calc_input(self, context, out):
-        v = -self._Gamma * self._error(context)
-        if self._fb is None:
-            out.SetFromVector(self._vs * v)
-        else:
-            out.SetFromVector(np.concatenate([self._vs * v, self._fs * self._fb.Eval(context)]))
+    u = [x (p), x_d (p), fb (k)], z the integral of (x - x_d); e_eff = e + k_I z,
+    v = -Gamma e_eff, net_in = [v_scale * v, feedback_scale * fb].
+    """
+    p, k = params.n_tracked, params.n_feedback
+    I = np.eye(p)
+    G = np.diag(params.Gamma)
+    E_u = np.hstack([I, -I, np.zeros((p, k))])        # e from u
+    E_z = params.integral_gain * I                      # e_eff from z
+    V_u, V_z = -G @ E_u, -G @ E_z
+    N_u = np.vstack([np.diag(params.v_scale) @ V_u,
+                     np.hstack([np.zeros((k, 2 * p)), np.diag(params.feedback_scale)])])
+    N_z = np.vstack([np.diag(params.v_scale) @ V_z, np.zeros((k, p))])
+    return np.vstack([E_z, V_z, N_z]), np.vstack([E_u, V_u, N_u])

@@ -13,8 +13,9 @@ Python an order of magnitude more (see benchmarks/).
 
 ``SurfaceFailure`` sits between the actuators and the plant: per surface, from
 time t_f it holds the surface where it was (``stuck``), at a given position
-(``hardover``), or scales its effect (``loss``).  Each failure is a discrete event
-at exactly t_f.
+(``hardover``), or scales its effect (``loss``).  Each failure is an event at
+exactly t_f in ``FailureSchedule``; the signal path is C++ (``PortSwitch``), so a
+failure costs nothing per integrator stage.
 """
 from __future__ import annotations
 
@@ -22,8 +23,10 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
-from pydrake.systems.primitives import Adder, Gain, Integrator, Saturation
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import Diagram, DiagramBuilder, InputPortIndex, LeafSystem
+from pydrake.systems.primitives import (Adder, Demultiplexer, Gain, Integrator, Multiplexer,
+                                        PassThrough, PortSwitch, Saturation)
 
 from systems.validation import (check_choice, check_int, check_nonnegative, check_positive,
                                 check_range)
@@ -128,43 +131,103 @@ class FailureSpec:
 _ONE_SHOT_PERIOD_S = 1.0e9
 
 
-class SurfaceFailure(LeafSystem):
-    """Failure injection between actuators and plant.
+class FailureSchedule(LeafSystem):
+    """The timed part of failure injection: which source each failed surface uses.
+
+    Input ``position`` (n) [rad], read only at a failure instant (for ``stuck``).
+    Outputs ``held`` (n) [rad]: the held positions; ``selector_<i>`` (abstract
+    ``InputPortIndex``) for each surface i that has a failure: the input of its
+    ``PortSwitch`` in ``SurfaceFailure`` (1 healthy, 2 held, 3 reduced).  Each
+    failure is an unrestricted-update event at exactly t_f.
+    """
+
+    HEALTHY, HELD, REDUCED = 1, 2, 3
+
+    def __init__(self, size: int, failures: tuple, name: str = "failure_schedule"):
+        super().__init__()
+        self.set_name(name)
+        self.size = size
+        self._u = self.DeclareVectorInputPort("position", size)
+        self._held = self.DeclareDiscreteState(size)
+        self.DeclareStateOutputPort("held", self._held)
+        self._sel = {}
+        for i in sorted({f.surface for f in failures}):
+            idx = self.DeclareAbstractState(AbstractValue.Make(InputPortIndex(self.HEALTHY)))
+            self._sel[i] = idx
+            self.DeclareStateOutputPort(f"selector_{i}", idx)
+        for f in failures:
+            self.DeclarePeriodicUnrestrictedUpdateEvent(
+                _ONE_SHOT_PERIOD_S, f.time_s, lambda c, s, f=f: self._fail(c, s, f))
+
+    def _fail(self, context, state, f: FailureSpec):
+        i = f.surface
+        if f.mode == "loss":
+            sel = self.REDUCED
+        else:
+            sel = self.HELD
+            held = state.get_mutable_discrete_state(self._held)
+            held.SetAtIndex(i, math.radians(f.position_deg) if f.mode == "hardover"
+                            else float(self._u.Eval(context)[i]))
+        state.get_mutable_abstract_state(int(self._sel[i])).set_value(InputPortIndex(sel))
+
+
+class SurfaceFailure(Diagram):
+    """Failure injection between actuators and plant (all C++ on the signal path).
 
     Input ``position`` (n) [rad]: actuator positions.  Output ``effective_position``
-    (n) [rad]: what the plant sees, y = g * position + b per surface, where the
-    discrete state (g, b) is (1, 0) while healthy and switches at exactly t_f to
-    (0, held) for stuck/hardover or (effectiveness, 0) for loss.
+    (n) [rad]: what the plant sees.  Each surface with a failure goes through a
+    ``PortSwitch`` choosing its healthy position, the held position (``stuck``:
+    where it was at t_f; ``hardover``: position_deg) or ``effectiveness`` times its
+    position (``loss``); ``FailureSchedule`` flips the switch at exactly t_f.
+    A surface may have at most one failure.
     """
 
     def __init__(self, size: int, failures: tuple = (), name: str = "surface_failures"):
         super().__init__()
         check_int("size", size, lo=1)
+        seen = set()
         for i, f in enumerate(failures):
             if f.surface >= size:
                 raise ValueError(f"failures[{i}].surface: must be < {size} (got {f.surface})")
+            if f.surface in seen:
+                raise ValueError(f"failures[{i}].surface: surface {f.surface} already has a failure")
+            seen.add(f.surface)
         self.size = size
         self.failures = tuple(failures)
-        self.set_name(name)
-        self._u = self.DeclareVectorInputPort("position", size)
-        self._gb = self.DeclareDiscreteState(np.concatenate([np.ones(size), np.zeros(size)]))
-        self.DeclareVectorOutputPort("effective_position", size, self._calc,
-                                     prerequisites_of_calc={self.all_sources_ticket()})
-        for f in self.failures:
-            self.DeclarePeriodicDiscreteUpdateEvent(
-                _ONE_SHOT_PERIOD_S, f.time_s, lambda c, s, f=f: self._fail(c, s, f))
-
-    def _fail(self, context, discrete_state, f: FailureSpec):
-        gb = context.get_discrete_state(self._gb).get_value().copy()
-        n, i = self.size, f.surface
-        if f.mode == "loss":
-            gb[i], gb[n + i] = f.effectiveness, 0.0
+        b = DiagramBuilder()
+        inp = b.AddNamedSystem("position_in", PassThrough(size))
+        out = b.AddNamedSystem("effective_position_out", Multiplexer([1] * size))
+        if failures:
+            split = b.AddNamedSystem("per_surface", Demultiplexer(size, 1))
+            b.Connect(inp.get_output_port(), split.get_input_port())
+            sched = b.AddSystem(FailureSchedule(size, self.failures))
+            b.Connect(inp.get_output_port(), sched.GetInputPort("position"))
+            held = b.AddNamedSystem("held_per_surface", Demultiplexer(size, 1))
+            b.Connect(sched.GetOutputPort("held"), held.get_input_port())
+            by_surface = {f.surface: f for f in self.failures}
+            for i in range(size):
+                f = by_surface.get(i)
+                if f is None:
+                    b.Connect(split.get_output_port(i), out.get_input_port(i))
+                    continue
+                sw = b.AddNamedSystem(f"surface_{i}_{f.mode}_switch", PortSwitch(1))
+                healthy = sw.DeclareInputPort("healthy")
+                held_in = sw.DeclareInputPort("held")
+                reduced = sw.DeclareInputPort("reduced")
+                gain = b.AddNamedSystem(f"surface_{i}_effectiveness",
+                                        Gain(f.effectiveness if f.mode == "loss" else 1.0, 1))
+                b.Connect(split.get_output_port(i), healthy)
+                b.Connect(held.get_output_port(i), held_in)
+                b.Connect(split.get_output_port(i), gain.get_input_port())
+                b.Connect(gain.get_output_port(), reduced)
+                b.Connect(sched.GetOutputPort(f"selector_{i}"), sw.get_port_selector_input_port())
+                b.Connect(sw.get_output_port(), out.get_input_port(i))
         else:
-            held = (math.radians(f.position_deg) if f.mode == "hardover"
-                    else float(self._u.Eval(context)[i]))
-            gb[i], gb[n + i] = 0.0, held
-        discrete_state.get_mutable_vector(self._gb).SetFromVector(gb)
-
-    def _calc(self, context, out):
-        gb = context.get_discrete_state(self._gb).get_value()
-        out.SetFromVector(gb[:self.size] * self._u.Eval(context) + gb[self.size:])
+            split = b.AddNamedSystem("per_surface", Demultiplexer(size, 1))
+            b.Connect(inp.get_output_port(), split.get_input_port())
+            for i in range(size):
+                b.Connect(split.get_output_port(i), out.get_input_port(i))
+        b.ExportInput(inp.get_input_port(), "position")
+        b.ExportOutput(out.get_output_port(), "effective_position")
+        b.BuildInto(self)
+        self.set_name(name)

@@ -2,11 +2,13 @@
 
 Pure functions (the arithmetic) and thin LeafSystem adapters:
 
-* ``ManipulatorReference`` - the paper's joint command q_d(t) and, optionally, a
-  prefilter that makes the tracked reference start from the initial state;
+* ``CommandGenerator`` - the paper's joint command q_d(t) (Drake primitives);
+* ``ReferencePrefilter`` - optional: a tracked reference that starts from the
+  initial state and joins q_d;
 * ``SlidingVariable`` - e, e_dot, r = e_dot + Lambda e, qr_dot, qr_ddot (eqs. 3-4, 27);
 * ``RobustSignTerm`` - k sgn(r), sampled at the controller rate (eq. 7 / 14 / 28);
-* ``DisturbanceGenerator`` - d = d1 + d2 e + d3 e_dot (section 4);
+* ``DisturbanceGenerator`` - d = d1 + d2 e + d3 e_dot (section 4; Drake primitives,
+  continuous);
 * ``NominalModelController`` - tau = M0 qr_ddot + C0 qr_dot + G0 + K r (eqs. 6-7, K_i = 0);
 * ``AdaptiveRbfController`` - tau = M_hat qr_ddot + C_hat qr_dot + G_hat + K r
   (eq. 28 without its sign term) with the adaptive law (33);
@@ -23,7 +25,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
+from pydrake.systems.primitives import (Adder, AffineSystem, ConstantVectorSource,
+                                        Multiplexer, Sine)
 
 from plants.manipulator import ArmModel, ArmParams
 from systems.networks.elman import elman_hidden, elman_law, elman_output
@@ -76,44 +80,94 @@ class ReferenceParams:
         check_nonnegative("prefilter_rate_per_s", self.prefilter_rate_per_s)
 
 
+class _Signal:
+    """Precomputed arrays of a ReferenceParams (keeps the per-sample cost small)."""
+
+    def __init__(self, p: ReferenceParams):
+        self.off = np.array(p.offset_rad)
+        self.amp = np.array(p.amplitude_rad)
+        self.ph = np.array(p.phase_rad)
+        self.w = float(p.omega_rad_s)
+        self.a = float(p.prefilter_rate_per_s)
+        self.zeros = np.zeros(N)
+        if self.a > 0.0:
+            c0 = self.command(0.0)
+            self.d0 = np.array(p.q0_rad) - c0[:N]
+            self.k1 = self.a * self.d0 + (np.array(p.qd0_rad_s) - c0[N:2 * N])
+
+    def command(self, t: float) -> np.ndarray:
+        arg = self.w * t + self.ph
+        s = self.amp * np.sin(arg)
+        return np.concatenate([self.off + s, (self.amp * self.w) * np.cos(arg),
+                               (-self.w * self.w) * s])
+
+    def reference(self, t: float) -> np.ndarray:
+        qd = self.command(t)
+        if self.a == 0.0:
+            return qd
+        a = self.a
+        lin = self.d0 + self.k1 * t                # delta = (d0 + k1 t) exp(-a t)
+        ex = np.exp(-a * t)
+        qd[:N] += lin * ex
+        qd[N:2 * N] += (self.k1 - a * lin) * ex
+        qd[2 * N:] += (a * a * lin - 2.0 * a * self.k1) * ex
+        return qd
+
+
 def command(p: ReferenceParams, t: float) -> np.ndarray:
-    """[q_d, q_d', q_d''] at t, shape (6,)."""
-    off, amp, ph = np.array(p.offset_rad), np.array(p.amplitude_rad), np.array(p.phase_rad)
-    w = p.omega_rad_s
-    s, c = np.sin(w * t + ph), np.cos(w * t + ph)
-    return np.concatenate([off + amp * s, amp * w * c, -amp * w * w * s])
+    """[q_d, q_d', q_d''] at t, shape (6,) [rad, rad/s, rad/s^2]."""
+    return _Signal(p).command(t)
 
 
 def reference(p: ReferenceParams, t: float) -> np.ndarray:
     """The tracked reference [q_ref, q_ref', q_ref''] at t (prefiltered if a > 0)."""
-    qd = command(p, t)
-    a = p.prefilter_rate_per_s
-    if a == 0.0:
-        return qd
-    c0 = command(p, 0.0)
-    d0 = np.array(p.q0_rad) - c0[:N]
-    v0 = np.array(p.qd0_rad_s) - c0[N:2 * N]
-    k1 = a * d0 + v0                         # delta = (d0 + k1 t) exp(-a t)
-    ex = np.exp(-a * t)
-    delta = (d0 + k1 * t) * ex
-    ddelta = (k1 - a * (d0 + k1 * t)) * ex
-    dddelta = (-2.0 * a * k1 + a * a * (d0 + k1 * t)) * ex
-    return qd + np.concatenate([delta, ddelta, dddelta])
+    return _Signal(p).reference(t)
 
 
-class ManipulatorReference(LeafSystem):
-    """Outputs ``reference`` (6, tracked: [q_ref, q_ref', q_ref''] [rad, rad/s, rad/s^2])
-    and ``command`` (6, the paper's q_d with derivatives).  No inputs; depends on time."""
+class CommandGenerator(Diagram):
+    """The paper's command: output ``command`` (6) = [q_d, q_d', q_d''] [rad, rad/s,
+    rad/s^2].  Built from Drake primitives (Sine, constant, adder) so that the
+    continuous-time disturbance that depends on it adds no Python to the
+    integrator's derivative evaluations."""
 
     def __init__(self, params: ReferenceParams = ReferenceParams()):
         super().__init__()
         self.params = params
-        self.DeclareVectorOutputPort(
-            "reference", REFERENCE_SIZE,
-            lambda ctx, out: out.SetFromVector(reference(params, ctx.get_time())))
-        self.DeclareVectorOutputPort(
-            "command", REFERENCE_SIZE,
-            lambda ctx, out: out.SetFromVector(command(params, ctx.get_time())))
+        b = DiagramBuilder()
+        w = np.full(N, params.omega_rad_s)
+        sine = b.AddNamedSystem("sine", Sine(np.array(params.amplitude_rad), w,
+                                             np.array(params.phase_rad)))
+        mux = b.AddNamedSystem("stack", Multiplexer([N, N, N]))
+        off = b.AddNamedSystem("offset", ConstantVectorSource(
+            np.concatenate([params.offset_rad, np.zeros(2 * N)])))
+        add = b.AddNamedSystem("plus_offset", Adder(2, REFERENCE_SIZE))
+        for i in range(3):
+            b.Connect(sine.get_output_port(i), mux.get_input_port(i))
+        b.Connect(mux.get_output_port(), add.get_input_port(0))
+        b.Connect(off.get_output_port(), add.get_input_port(1))
+        b.ExportOutput(add.get_output_port(), "command")
+        b.BuildInto(self)
+
+
+class ReferencePrefilter(LeafSystem):
+    """Input ``command`` (6); output ``reference`` (6) = command + [delta, delta',
+    delta''] with the prefilter offset delta(t) of ``ReferenceParams`` (a reference
+    that starts at the arm's initial state and joins q_d, time constant 1/a)."""
+
+    def __init__(self, params: ReferenceParams):
+        super().__init__()
+        if params.prefilter_rate_per_s <= 0:
+            raise ValueError("prefilter_rate_per_s: must be > 0 for a prefilter "
+                             f"(got {params.prefilter_rate_per_s!r})")
+        self.params = params
+        sig = _Signal(params)
+        port = self.DeclareVectorInputPort("command", REFERENCE_SIZE)
+
+        def calc(ctx, out):
+            t = ctx.get_time()
+            out.SetFromVector(port.Eval(ctx) + sig.reference(t) - sig.command(t))
+
+        self.DeclareVectorOutputPort("reference", REFERENCE_SIZE, calc)
 
 
 # ------------------------------------------------------------------ sliding variable
@@ -151,27 +205,25 @@ class SlidingVariable(LeafSystem):
         super().__init__()
         self.params = params
         lam = np.array(params.lam)
-        self.DeclareVectorInputPort("state", 2 * N)
-        self.DeclareVectorInputPort("reference", REFERENCE_SIZE)
+        p_x = self.DeclareVectorInputPort("state", 2 * N)
+        p_ref = self.DeclareVectorInputPort("reference", REFERENCE_SIZE)
         self.DeclareVectorOutputPort(
             "sliding", SLIDING_SIZE,
             lambda ctx, out: out.SetFromVector(sliding_variable(
-                self.get_input_port(0).Eval(ctx), self.get_input_port(1).Eval(ctx), lam)))
+                p_x.Eval(ctx), p_ref.Eval(ctx), lam)))
 
 
 # ------------------------------------------------------------------ robust sign term
 @dataclass(frozen=True)
 class RobustTermParams:
-    """tau_r = gain * sgn(r) [N m], sampled every period_s [s]."""
+    """tau_r = gain * sgn(r) [N m] per joint."""
 
     gain: tuple = (0.5, 0.5)
-    period_s: float = 1e-3
 
     def __post_init__(self):
         object.__setattr__(self, "gain", _vec("gain", self.gain))
         for v in self.gain:
             check_nonnegative("gain", v)
-        check_positive("period_s", self.period_s)
 
 
 def robust_term(r, gain) -> np.ndarray:
@@ -180,28 +232,28 @@ def robust_term(r, gain) -> np.ndarray:
 
 
 class RobustSignTerm(LeafSystem):
-    """Input ``sliding`` (10, uses r); output ``torque`` (2) = gain sgn(r) [N m],
-    held between samples (discrete state, one sample at each period)."""
+    """Input ``sliding`` (10, uses r); output ``torque`` (2) = gain sgn(r) [N m].
+
+    Feedthrough without state: in the closed loops only the discrete controller
+    reads it (input ``robust_torque``), so it is sampled and held at the
+    controller rate together with the rest of the control law.
+    """
 
     def __init__(self, params: RobustTermParams = RobustTermParams()):
         super().__init__()
         self.params = params
         gain = np.array(params.gain)
-        self.DeclareVectorInputPort("sliding", SLIDING_SIZE)
-        idx = self.DeclareDiscreteState(N)
-
-        def update(ctx, dstate):
-            s = self.get_input_port(0).Eval(ctx)
-            dstate.get_mutable_vector(idx).SetFromVector(robust_term(s[2 * N:3 * N], gain))
-
-        self.DeclarePeriodicDiscreteUpdateEvent(params.period_s, 0.0, update)
-        self.DeclareStateOutputPort("torque", idx)
+        port = self.DeclareVectorInputPort("sliding", SLIDING_SIZE)
+        self.DeclareVectorOutputPort(
+            "torque", N,
+            lambda ctx, out: out.SetFromVector(robust_term(port.Eval(ctx)[2 * N:3 * N], gain)))
 
 
 # ------------------------------------------------------------------ disturbance
 @dataclass(frozen=True)
 class DisturbanceParams:
-    """d = d1 + d2 e + d3 e_dot [N m], e = q_d - q (paper 002: 2, 3, 6)."""
+    """d = d1 + d2 e + d3 e_dot [N m], e = q_d - q (paper 002: 2, 3, 6).
+    """
 
     d1: float = 2.0
     d2: float = 3.0
@@ -221,31 +273,45 @@ def disturbance(x, cmd, p: DisturbanceParams) -> np.ndarray:
     return p.d1 + p.d2 * (cmd[:N] - x[:N]) + p.d3 * (cmd[N:2 * N] - x[N:])
 
 
-class DisturbanceGenerator(LeafSystem):
-    """Inputs ``state`` (4), ``command`` (6, the paper's q_d); output ``disturbance`` (2)
-    [N m] (feedthrough, continuous)."""
+class DisturbanceGenerator(Diagram):
+    """Inputs ``state`` (4), ``command`` (6, the paper's q_d); output ``disturbance``
+    (2) [N m] = d1 + d2 e + d3 e_dot, continuous in time.
+
+    An affine map of [command, state], built as a Drake AffineSystem (no state)
+    so that it runs in C++ inside every derivative evaluation.
+    """
 
     def __init__(self, params: DisturbanceParams = DisturbanceParams()):
         super().__init__()
         self.params = params
-        self.DeclareVectorInputPort("state", 2 * N)
-        self.DeclareVectorInputPort("command", REFERENCE_SIZE)
-        self.DeclareVectorOutputPort(
-            "disturbance", N,
-            lambda ctx, out: out.SetFromVector(disturbance(
-                self.get_input_port(0).Eval(ctx), self.get_input_port(1).Eval(ctx), params)))
+        eye = np.eye(N)
+        zero = np.zeros((N, N))
+        d = np.hstack([params.d2 * eye, params.d3 * eye, zero,       # command
+                       -params.d2 * eye, -params.d3 * eye])          # state
+        b = DiagramBuilder()
+        mux = b.AddNamedSystem("stack", Multiplexer([REFERENCE_SIZE, 2 * N]))
+        aff = b.AddNamedSystem("d1_d2e_d3edot", AffineSystem(
+            np.zeros((0, 0)), np.zeros((0, REFERENCE_SIZE + 2 * N)), np.zeros(0),
+            np.zeros((N, 0)), d, np.full(N, params.d1)))
+        b.Connect(mux.get_output_port(), aff.get_input_port())
+        b.ExportInput(mux.get_input_port(1), "state")
+        b.ExportInput(mux.get_input_port(0), "command")
+        b.ExportOutput(aff.get_output_port(), "disturbance")
+        b.BuildInto(self)
 
 
 # ------------------------------------------------------------------ controllers
 class _DiscreteController(LeafSystem):
-    """Common ports: inputs ``state`` (4), ``sliding`` (10) [, ``reference`` (6)];
-    outputs ``torque`` (2) [N m], ``learning_state``, ``diagnostics``."""
+    """Common ports: inputs ``state`` (4), ``sliding`` (10), ``robust_torque`` (2)
+    [, ``reference`` (6)]; outputs ``torque`` (2) [N m] = control law + the sampled
+    robust term, ``learning_state``, ``diagnostics``."""
 
     def _declare(self, period_s, learning0, n_diag, with_reference=False):
-        self.DeclareVectorInputPort("state", 2 * N)
-        self.DeclareVectorInputPort("sliding", SLIDING_SIZE)
-        if with_reference:
-            self.DeclareVectorInputPort("reference", REFERENCE_SIZE)
+        self._p_state = self.DeclareVectorInputPort("state", 2 * N)
+        self._p_sliding = self.DeclareVectorInputPort("sliding", SLIDING_SIZE)
+        self._p_robust = self.DeclareVectorInputPort("robust_torque", N)
+        self._p_ref = (self.DeclareVectorInputPort("reference", REFERENCE_SIZE)
+                       if with_reference else None)
         self._i_tau = self.DeclareDiscreteState(N)
         self._i_learn = self.DeclareDiscreteState(BasicVector(np.asarray(learning0, float)))
         self._i_diag = self.DeclareDiscreteState(n_diag)
@@ -255,12 +321,12 @@ class _DiscreteController(LeafSystem):
         self.DeclareStateOutputPort("diagnostics", self._i_diag)
 
     def _update(self, ctx, dstate):
-        x = self.get_input_port(0).Eval(ctx)
-        s = self.get_input_port(1).Eval(ctx)
-        ref = self.get_input_port(2).Eval(ctx) if self.num_input_ports() > 2 else None
+        x = self._p_state.Eval(ctx)
+        s = self._p_sliding.Eval(ctx)
+        ref = self._p_ref.Eval(ctx) if self._p_ref is not None else None
         learn = ctx.get_discrete_state(self._i_learn).get_value()
         tau, learn_next, diag = self.step(x, s, ref, learn)
-        dstate.get_mutable_vector(self._i_tau).SetFromVector(tau)
+        dstate.get_mutable_vector(self._i_tau).SetFromVector(tau + self._p_robust.Eval(ctx))
         dstate.get_mutable_vector(self._i_learn).SetFromVector(learn_next)
         dstate.get_mutable_vector(self._i_diag).SetFromVector(diag)
 
@@ -309,9 +375,7 @@ class NominalModelController(_DiscreteController):
     def step(self, x, s, ref, learn):
         q, qd = x[:N], x[N:]
         r, qr_d, qr_dd = s[2 * N:3 * N], s[3 * N:4 * N], s[4 * N:]
-        m = self.model.mass_matrix(q)
-        c = self.model.coriolis_matrix(q, qd)
-        g = self.model.gravity(q)
+        m, c, g = self.model.terms(q, qd)
         f = m @ qr_dd + c @ qr_d + g
         diag = np.concatenate([f, [np.linalg.norm(m), np.linalg.norm(c), np.linalg.norm(g)]])
         return f + self._K * r, learn, diag
@@ -382,9 +446,11 @@ class AdaptiveRbfController(_DiscreteController):
         self.n_q, self.n_z = len(self.centres_q), len(self.centres_z)
         self._sizes = (self.n_q * N * N, self.n_z * N * N, self.n_q * N)
         self._K = np.array(params.K)
+        self._one = np.ones(1)
         self._declare(params.period_s, np.full(sum(self._sizes), params.weight0), 5)
 
     def unpack(self, learn):
+        """(Theta (n_q, 4), A (n_z, 4), B (n_q, 2)) as views of the learning state."""
         a, b, _ = self._sizes
         return (learn[:a].reshape(self.n_q, N * N), learn[a:a + b].reshape(self.n_z, N * N),
                 learn[a + b:].reshape(self.n_q, N))
@@ -396,21 +462,22 @@ class AdaptiveRbfController(_DiscreteController):
         theta, alpha, beta = self.unpack(learn)
         xi_q = gaussian_features(q, self.centres_q, p.width)
         xi_z = gaussian_features(x, self.centres_z, p.width)
-        m_hat = rbf_output(theta, xi_q).reshape(N, N)
-        c_hat = rbf_output(alpha, xi_z).reshape(N, N)
-        g_hat = rbf_output(beta, xi_q)
+        m_hat = (xi_q @ theta).reshape(N, N)
+        c_hat = (xi_z @ alpha).reshape(N, N)
+        g_hat = xi_q @ beta
         f = m_hat @ qr_dd + c_hat @ qr_d + g_hat
         tau = f + self._K * r
-        rn = float(np.linalg.norm(r))
         dt = p.period_s
-        theta_n = theta + dt * (outer_law(xi_q, p.gamma_m, r, qr_dd)
-                                + leakage(theta, p.gamma_m, p.leakage, p.sigma, rn))
-        alpha_n = alpha + dt * (outer_law(xi_z, p.q_c, r, qr_d)
-                                + leakage(alpha, p.q_c, p.leakage, p.sigma, rn))
-        beta_n = beta + dt * (outer_law(xi_q, p.n_g, r, [1.0])
-                              + leakage(beta, p.n_g, p.leakage, p.sigma, rn))
-        diag = np.concatenate([f, [np.linalg.norm(m_hat), np.linalg.norm(c_hat),
-                                   np.linalg.norm(g_hat)]])
+        theta_n = theta + dt * outer_law(xi_q, p.gamma_m, r, qr_dd)
+        alpha_n = alpha + dt * outer_law(xi_z, p.q_c, r, qr_d)
+        beta_n = beta + dt * outer_law(xi_q, p.n_g, r, self._one)
+        if p.leakage != "none" and p.sigma > 0:
+            rn = float(np.sqrt(r @ r))
+            theta_n += dt * leakage(theta, p.gamma_m, p.leakage, p.sigma, rn)
+            alpha_n += dt * leakage(alpha, p.q_c, p.leakage, p.sigma, rn)
+            beta_n += dt * leakage(beta, p.n_g, p.leakage, p.sigma, rn)
+        diag = np.array([f[0], f[1], np.sqrt(np.sum(m_hat * m_hat)),
+                         np.sqrt(np.sum(c_hat * c_hat)), np.sqrt(g_hat @ g_hat)])
         return tau, np.concatenate([theta_n.ravel(), alpha_n.ravel(), beta_n.ravel()]), diag
 
 

@@ -27,7 +27,7 @@ EL_DEG = np.arange(-24.0, 24.0 + 1e-9, 12.0)            # 5 points, A(.,-2:2)
 BETA_ABS_DEG = np.arange(0.0, 30.0 + 1e-9, 5.0)         # 7 points, A(.,0:6)  (CL, CN)
 BETA_DEG = np.arange(-30.0, 30.0 + 1e-9, 10.0)          # 7 points, A(.,-3:3) (DLDA..DNDR)
 ALT_FT = np.arange(0.0, 50000.0 + 1e-9, 10000.0)        # 6 points (THRUST)
-MACH = np.arange(0.0, 1.0 + 1e-9, 0.2)                  # 6 points (THRUST)
+MACH = np.array([0.0, 0.2, 0.4, 0.6, 0.8, 1.0])          # 6 points (THRUST)
 
 
 def _cols(*cols):
@@ -186,7 +186,9 @@ TGEAR_HIGH_OFFSET = -117.38
 # ---------------------------------------------------------------------------
 # Mass properties and geometry (S&L Table 3.5-1 / F16 subroutine), book units.
 # ---------------------------------------------------------------------------
-WEIGHT_LBF = 20500.0
+WEIGHT_LBF = 20500.0            # Table 3.5-1 (nominal)
+RM_PER_SLUG = 1.57e-3           # RM = 1/mass in the F16 subroutine (W = 20 490 lbf);
+#                                 used: it reproduces the book's Table 3.5-2 to 1e-7
 G_FTPS2 = 32.17                 # GD in the F16 subroutine
 IXX_SLUGFT2 = 9496.0
 IYY_SLUGFT2 = 55814.0
@@ -219,7 +221,7 @@ SLUG_FT3 = SLUG / FT ** 3       # kg/m^3 per slug/ft^3 (515.379...)
 PSF = LBF / FT ** 2             # Pa per lbf/ft^2 (47.8803...)
 
 # SI geometry and mass.
-MASS_KG = WEIGHT_LBF / G_FTPS2 * SLUG
+MASS_KG = SLUG / RM_PER_SLUG
 G_MPS2 = G_FTPS2 * FT
 IXX = IXX_SLUGFT2 * SLUG_FT2
 IYY = IYY_SLUGFT2 * SLUG_FT2

@@ -73,9 +73,9 @@ class F16Params:
     ----------
     xcg : float
         Longitudinal c.g. position, fraction of the mean aerodynamic chord
-        (S&L XCG; reference XCGR = 0.35).  Default 0.40: at the approach condition
+        (S&L XCG; reference XCGR = 0.35).  Default 0.335: at the approach condition
         (83 m/s, 600 m, level) the short-period pair splits into one unstable real
-        root (about +0.2 1/s, like the paper's linear model); see docs/f16.md.
+        root (+0.20 1/s in the (alpha, q) model, as the paper's linear model); see docs/f16.md.
         Allowed [0.05, 0.60].
     ground_effect : bool
         Apply the ground-effect model below one wingspan (default True).
@@ -98,7 +98,7 @@ class F16Params:
         Allowed >= 0.
     """
 
-    xcg: float = 0.40
+    xcg: float = 0.335
     ground_effect: bool = True
     ground_altitude_m: float = 0.0
     ground_effect_lift_gain: float = 0.10
@@ -162,8 +162,10 @@ _TIDL, _TMIL, _TMAX = _tl(d.THRUST_IDLE_LBF), _tl(d.THRUST_MIL_LBF), _tl(d.THRUS
 
 def _ia(alpha_deg: float):
     """Alpha index and fraction on -10:5:45 deg."""
-    s = (alpha_deg + 10.0) * 0.2
-    i = math.floor(s)
+    s = (alpha_deg + 10.0) / 5.0
+    i = math.floor(s + 1e-12)       # a node within rounding error is the node itself
+    if s - i < 1e-12:
+        s = float(i)
     if i < 0:
         i = 0
     elif i > 10:
@@ -173,7 +175,9 @@ def _ia(alpha_deg: float):
 
 def _i1(s: float, n: int):
     """Index and fraction of a normalised coordinate s on 0..n-1."""
-    i = math.floor(s)
+    i = math.floor(s + 1e-12)       # a node within rounding error is the node itself
+    if s - i < 1e-12:
+        s = float(i)
     if i < 0:
         i = 0
     elif i > n - 2:
@@ -182,16 +186,17 @@ def _i1(s: float, n: int):
 
 
 def _lin(t, i, f):
-    a = t[i]
-    return a + f * (t[i + 1] - a)
+    # (1-f) a + f b: exact at both nodes (f = 0 and f = 1)
+    return (1.0 - f) * t[i] + f * t[i + 1]
 
 
 def _bil(t, i, fi, j, fj):
     r0 = t[i]
     r1 = t[i + 1]
-    v0 = r0[j] + fi * (r1[j] - r0[j])
-    v1 = r0[j + 1] + fi * (r1[j + 1] - r0[j + 1])
-    return v0 + fj * (v1 - v0)
+    gi = 1.0 - fi
+    v0 = gi * r0[j] + fi * r1[j]
+    v1 = gi * r0[j + 1] + fi * r1[j + 1]
+    return (1.0 - fj) * v0 + fj * v1
 
 
 def lookup(name: str, *args: float) -> float:
@@ -216,17 +221,17 @@ def lookup(name: str, *args: float) -> float:
     if name in ("CL", "CN"):
         i, f = _ia(args[0])
         b = args[1]
-        j, g = _i1(abs(b) * 0.2, 7)
+        j, g = _i1(abs(b) / 5.0, 7)
         v = _bil(_CL if name == "CL" else _CN, i, f, j, g)
         return v if b >= 0.0 else -v
     if name in ("DLDA", "DLDR", "DNDA", "DNDR"):
         i, f = _ia(args[0])
-        j, g = _i1((args[1] + 30.0) * 0.1, 7)
+        j, g = _i1((args[1] + 30.0) / 10.0, 7)
         return _bil({"DLDA": _DLDA, "DLDR": _DLDR, "DNDA": _DNDA, "DNDR": _DNDR}[name],
                     i, f, j, g)
     if name in ("THRUST_IDLE", "THRUST_MIL", "THRUST_MAX"):
-        i, f = _i1(args[0] * 1e-4, 6)
-        j, g = _i1(args[1] * 5.0, 6)
+        i, f = _i1(args[0] / 10000.0, 6)
+        j, g = _i1(args[1] / 0.2, 6)
         t = {"THRUST_IDLE": _TIDL, "THRUST_MIL": _TMIL, "THRUST_MAX": _TMAX}[name]
         return _bil(t, i, f, j, g)
     raise KeyError(name)
@@ -241,8 +246,8 @@ def tgear(throttle: float) -> float:
 
 def table_thrust_lbf(power: float, alt_ft: float, mach: float) -> float:
     """S&L THRUST(POW, ALT, RMACH) [lbf]: idle/mil/max tables blended by power level."""
-    i, f = _i1(alt_ft * 1e-4, 6)
-    j, g = _i1(mach * 5.0, 6)
+    i, f = _i1(alt_ft / 10000.0, 6)
+    j, g = _i1(mach / 0.2, 6)
     tmil = _bil(_TMIL, i, f, j, g)
     if power < 50.0:
         tidl = _bil(_TIDL, i, f, j, g)
@@ -349,8 +354,8 @@ def evaluate(x, u, wind_ned, params: F16Params):
 
     ia, fa = _ia(a_deg)
     je, ge = _i1((el_deg + 24.0) / 12.0, 5)
-    jb, gb = _i1(abs(b_deg) * 0.2, 7)
-    jd, gd = _i1((b_deg + 30.0) * 0.1, 7)
+    jb, gb = _i1(abs(b_deg) / 5.0, 7)
+    jd, gd = _i1((b_deg + 30.0) / 10.0, 7)
 
     cxt = _bil(_CX, ia, fa, je, ge)
     cyt = -0.02 * b_deg + 0.021 * (ail_deg / 20.0) + 0.086 * (rdr_deg / 30.0)

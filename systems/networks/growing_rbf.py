@@ -22,13 +22,13 @@ Fixed-capacity state
 --------------------
 A network with n inputs, p outputs and capacity N (N_max) is one flat vector
 
-    [m, k, W0 (p), W (N*p, row k = neuron k), mu (N*n), s (N), sigma (p)]
+    [m, k, W0 (p), neuron 1 .. neuron N, sigma (p)],  neuron k = [W_k (p), mu_k (n), s_k]
 
 ``m`` is the active neuron count, ``k`` the sample (iteration) count used by the
-dead zone, ``sigma`` the output published for the current sample.  Rows >= m are
-unused (zeros) and never enter the arithmetic.  The parameter vector w of (17) is
-ordered here as [W0, W, mu, s] (blocks) instead of neuron by neuron; the
-pseudoinverse solution is the same up to that permutation.
+dead zone, ``sigma`` the output published for the current sample.  Neuron rows
+>= m are unused (zeros) and never enter the arithmetic.  The slice from W0 to the
+last active neuron is exactly the parameter vector w of (17), in its order
+[W0, W_1, mu_1, s_1, ..., W_m, mu_m, s_m].
 
 Discrete form (controller period dt): one step of the algorithm box of Sec. II.C:
 
@@ -46,7 +46,7 @@ kappa_p * novelty_distance) and its weight is zero, so the output does not jump
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -108,77 +108,75 @@ class GrowingRbfParams:
 
     @property
     def Lambda_matrix(self) -> np.ndarray:
-        p = self.n_outputs
-        return np.asarray(self.Lambda, dtype=float).reshape(p, p)
+        return self._arrays[0]
+
+    @property
+    def Omega_array(self) -> np.ndarray:
+        return self._arrays[1]
+
+    @property
+    def _arrays(self):
+        try:
+            return self.__dict__["_cached_arrays"]
+        except KeyError:
+            p = self.n_outputs
+            arrs = (np.asarray(self.Lambda, dtype=float).reshape(p, p),
+                    np.asarray(self.Omega, dtype=float))
+            object.__setattr__(self, "_cached_arrays", arrs)
+            return arrs
 
 
 @dataclass(frozen=True)
 class Layout:
-    """Index slices of the flat state vector (see module docstring)."""
+    """Where things are in the flat state vector (see module docstring).
+
+    Attributes (set from n, p, N): ``row`` = p + n + 1 (one neuron's parameters),
+    ``size``, and the slices ``bias``, ``neurons``, ``output``.
+    """
 
     n: int
     p: int
     N: int
-    size: int = field(init=False)
 
     def __post_init__(self):
-        object.__setattr__(self, "size", 2 + self.p + self.N * self.p + self.N * self.n
-                           + self.N + self.p)
-
-    @property
-    def bias(self):
-        return slice(2, 2 + self.p)
-
-    @property
-    def weights(self):
+        row = self.p + self.n + 1
         a = 2 + self.p
-        return slice(a, a + self.N * self.p)
-
-    @property
-    def centres(self):
-        a = 2 + self.p + self.N * self.p
-        return slice(a, a + self.N * self.n)
-
-    @property
-    def widths(self):
-        a = 2 + self.p + self.N * self.p + self.N * self.n
-        return slice(a, a + self.N)
-
-    @property
-    def output(self):
-        return slice(self.size - self.p, self.size)
+        size = a + self.N * row + self.p
+        for name, value in (("row", row), ("size", size), ("bias", slice(2, a)),
+                            ("neurons", slice(a, a + self.N * row)),
+                            ("output", slice(size - self.p, size))):
+            object.__setattr__(self, name, value)
 
 
 def layout_of(params: GrowingRbfParams) -> Layout:
     return Layout(params.n_inputs, params.n_outputs, params.n_max)
 
 
+def neuron_block(state: np.ndarray, lay: Layout, m: int | None = None) -> np.ndarray:
+    """View (m x (p+n+1)) of the active neuron rows [W_k, mu_k, s_k] of ``state``."""
+    m = int(state[0]) if m is None else m
+    a = lay.neurons.start
+    return state[a:a + m * lay.row].reshape(m, lay.row)
+
+
 def unpack(state: np.ndarray, lay: Layout):
-    """Views (m, k, W0, W[m x p], mu[m x n], s[m]) of the active part of ``state``."""
-    m = int(round(state[0]))
-    W = state[lay.weights].reshape(lay.N, lay.p)[:m]
-    mu = state[lay.centres].reshape(lay.N, lay.n)[:m]
-    s = state[lay.widths][:m]
-    return m, int(round(state[1])), state[lay.bias], W, mu, s
-
-
-def basis(x: np.ndarray, mu: np.ndarray, s: np.ndarray):
-    """Gaussian basis phi (m) and the squared distances ||x - mu_k||^2 (m)."""
-    diff = x[None, :] - mu
-    d2 = np.einsum("ij,ij->i", diff, diff)
-    return np.exp(-d2 / (s * s)), diff, d2
+    """Views (m, k, W0 (p), W (m x p), mu (m x n), s (m)) into ``state``."""
+    m = int(state[0])
+    P = neuron_block(state, lay, m)
+    p, n = lay.p, lay.n
+    return m, int(state[1]), state[lay.bias], P[:, :p], P[:, p:p + n], P[:, p + n]
 
 
 def network_output(x, W0, W, mu, s) -> np.ndarray:
-    """Eq. (8): y = W0 + W^T phi(x)."""
+    """Eq. (8): y = W0 + W^T phi(x), phi_k = exp(-||x - mu_k||^2 / s_k^2)."""
     if W.shape[0] == 0:
         return np.array(W0, dtype=float, copy=True)
-    phi, _, _ = basis(x, mu, s)
-    return W0 + phi @ W
+    D = x - mu
+    return W0 + np.exp(-np.einsum("ij,ij->i", D, D) / (s * s)) @ W
 
 
 def output_gradient(x, W0, W, mu, s) -> np.ndarray:
-    """Eq. (17): Jacobian d y / d w, shape (p, P), w ordered [W0, W, mu, s].
+    """Eq. (17): the p x P Jacobian d y / d w in the order of (17).
 
     d y_j / d W0_j = 1;  d y_j / d W_kj = phi_k;
     d y / d mu_k = 2 phi_k / s_k^2 W_k (x - mu_k)^T;
@@ -186,17 +184,19 @@ def output_gradient(x, W0, W, mu, s) -> np.ndarray:
     """
     p = W0.shape[0]
     m, n = mu.shape
-    phi, diff, d2 = basis(x, mu, s) if m else (np.zeros(0), np.zeros((0, n)), np.zeros(0))
-    G = np.zeros((p, p + m * p + m * n + m))
+    G = np.zeros((p, p + m * (p + n + 1)))
     G[:, :p] = np.eye(p)
-    # weights: W is (m, p) row-major -> column p + k*p + j holds phi_k in row j
-    G[:, p:p + m * p] = phi[None, :] if p == 1 else np.kron(phi[None, :], np.eye(p))
-    a = p + m * p
-    coef = 2.0 * phi / (s * s)                                   # (m,)
-    # centres: (p, m, n) = W[k, j] * coef_k * diff[k, :]
-    G[:, a:a + m * n] = (W.T[:, :, None] * (coef[:, None] * diff)[None, :, :]).reshape(p, m * n)
-    a += m * n
-    G[:, a:a + m] = W.T * (coef * d2 / s)[None, :]
+    if m == 0:
+        return G
+    D = x - mu
+    d2 = np.einsum("ij,ij->i", D, D)
+    phi = np.exp(-d2 / (s * s))
+    c = 2.0 * phi / (s * s)
+    blocks = np.empty((p, m, p + n + 1))
+    blocks[:, :, :p] = np.eye(p)[:, None, :] * phi[None, :, None]
+    blocks[:, :, p:p + n] = W.T[:, :, None] * (c[:, None] * D)[None, :, :]
+    blocks[:, :, p + n] = W.T * (c * d2 / s)[None, :]
+    G[:, p:] = blocks.reshape(p, -1)
     return G
 
 
@@ -236,50 +236,80 @@ def step(state: np.ndarray, x: np.ndarray, e: np.ndarray, t: float,
     Returns
     -------
     The new state; its output slot holds g(x, w_new).
+
+    For a single output, pinv(G) sigma_dot = G^T sigma_dot / (G G^T): the
+    neuron rows of G^T are [phi_k, c_k (x - mu_k), c_k ||x - mu_k||^2 / s_k] with
+    c_k = 2 phi_k W_k / s_k^2, formed as one (m x (n+2)) array; the multi-output
+    case goes through ``output_gradient`` and ``pinv_step``.
     """
     lay = lay or layout_of(params)
     new = state.copy()
-    m, k, W0, W, mu, s = unpack(new, lay)
-    learning = t < params.freeze_at_s
-    if learning and np.linalg.norm(e) > dead_zone(k, params):
-        sigma = network_output(x, W0, W, mu, s)
-        sigma_dot = -params.Lambda_matrix @ e - np.asarray(params.Omega) * sigma
-        G = output_gradient(x, W0, W, mu, s)
-        w_dot = pinv_step(G, sigma_dot)
+    m = int(new[0])
+    k = int(new[1])
+    n, p = lay.n, lay.p
+    W0 = new[lay.bias]
+    P = neuron_block(new, lay, m)
+    eps = dead_zone(k, params)
+    if t < params.freeze_at_s and float(e @ e) > eps * eps:
         dt = params.period_s
-        p, n = lay.p, lay.n
-        W0 += dt * w_dot[:p]
-        a = p
-        W += dt * w_dot[a:a + m * p].reshape(m, p)
-        a += m * p
-        mu += dt * w_dot[a:a + m * n].reshape(m, n)
-        a += m * n
-        s += dt * w_dot[a:a + m]
-        np.copysign(np.maximum(np.abs(s), params.min_width), s, out=s)
+        sigma_dot_e = -(params.Lambda_matrix @ e)
+        if m == 0:
+            W0 += dt * (sigma_dot_e - params.Omega_array * W0)
+        elif p == 1:
+            mu, s = P[:, 1:1 + n], P[:, 1 + n]
+            D = x - mu
+            d2 = np.einsum("ij,ij->i", D, D)
+            is2 = 1.0 / (s * s)
+            phi = np.exp(-d2 * is2)
+            sigma_dot = sigma_dot_e[0] - params.Omega_array[0] * (W0[0] + phi @ P[:, 0])
+            J = np.empty_like(P)
+            J[:, 0] = phi
+            c = (2.0 * phi * is2) * P[:, 0]
+            np.multiply(c[:, None], D, out=J[:, 1:1 + n])
+            np.multiply(c * d2, 1.0 / s, out=J[:, 1 + n])
+            lam = dt * sigma_dot / (1.0 + np.einsum("ij,ij->", J, J))
+            W0 += lam
+            P += lam * J
+        else:
+            W, mu, s = P[:, :p], P[:, p:p + n], P[:, p + n]
+            sigma = network_output(x, W0, W, mu, s)
+            w_dot = pinv_step(output_gradient(x, W0, W, mu, s),
+                              sigma_dot_e - params.Omega_array * sigma)
+            W0 += dt * w_dot[:p]
+            P += dt * w_dot[p:].reshape(m, lay.row)
+        if m:
+            s = P[:, p + n]
+            if np.abs(s).min() < params.min_width:
+                np.copysign(np.maximum(np.abs(s), params.min_width), s, out=s)
         if m < lay.N:
-            d = float(np.sqrt(np.min(basis(x, mu, s)[2]))) if m else np.inf
+            if m:
+                D = x - P[:, p:p + n]
+                d = float(np.sqrt(np.einsum("ij,ij->i", D, D).min()))
+            else:
+                d = np.inf
             if d > params.novelty_distance:
-                width = params.kappa_p * (d if m else params.novelty_distance)
-                add_neuron(new, x, width, lay)
+                add_neuron(new, x, params.kappa_p * (d if m else params.novelty_distance), lay)
+                m += 1
+                P = neuron_block(new, lay, m)
     new[1] = k + 1
-    m, _, W0, W, mu, s = unpack(new, lay)
-    new[lay.output] = network_output(x, W0, W, mu, s)
+    new[lay.output] = network_output(x, W0, P[:, :p], P[:, p:p + n], P[:, p + n])
     return new
 
 
 def add_neuron(state: np.ndarray, centre: np.ndarray, width: float, lay: Layout) -> None:
-    """Append a neuron (zero weight) at ``centre`` with ``width`` in place."""
-    m = int(round(state[0]))
+    """Append a neuron (zero weight) at ``centre`` with ``width``, in place."""
+    m = int(state[0])
     if m >= lay.N:
         raise ValueError(f"network full: n_max = {lay.N}")
-    state[lay.centres.start + m * lay.n: lay.centres.start + (m + 1) * lay.n] = centre
-    state[lay.widths.start + m] = width
-    state[lay.weights.start + m * lay.p: lay.weights.start + (m + 1) * lay.p] = 0.0
+    a = lay.neurons.start + m * lay.row
+    state[a:a + lay.p] = 0.0
+    state[a + lay.p:a + lay.p + lay.n] = centre
+    state[a + lay.p + lay.n] = width
     state[0] = m + 1
 
 
 def evaluate_many(state: np.ndarray, X: np.ndarray, lay: Layout) -> np.ndarray:
-    """Network output at many inputs X (k x n) for a frozen state (plots, Fig. 3c)."""
+    """Network output (k x p) at many inputs X (k x n) for a fixed state (Fig. 3c)."""
     m, _, W0, W, mu, s = unpack(state, lay)
     if m == 0:
         return np.tile(W0, (X.shape[0], 1))

@@ -1,0 +1,73 @@
+"""Linear models of the F-16 about a trim: full 13-state and short period.
+
+``derivatives`` is plain-float Python (fast, not AutoDiff-convertible), so the
+Jacobians are central differences of ``model.derivatives`` with per-variable
+steps ``h_i = rel_step * max(|x_i|, floor_i)``.  The short-period model is the
+(alpha, q) block of A and the (alpha, q) x (el_left, el_right) block of B,
+the form of the paper's Sec. II.E linear model.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from plants.f16 import model as m
+from plants.f16.trim import TrimResult
+
+# absolute step floors per state / control (units of each variable)
+_X_FLOOR = np.array([1.0, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1.0, 1.0, 1.0, 100.0])
+_U_FLOOR = np.array([1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2])
+SP_STATES = (1, 7)       # alpha, q
+SP_INPUTS = (1, 2)       # elevator_left, elevator_right
+
+
+@dataclass(frozen=True)
+class LinearModel:
+    """xdot ~= A (x - x0) + B (u - u0) (+ E (w - w0) for the wind)."""
+
+    A: np.ndarray      # (13, 13)
+    B: np.ndarray      # (13, 6)
+    E: np.ndarray      # (13, 3) wind
+    x0: np.ndarray
+    u0: np.ndarray
+
+    def short_period(self) -> tuple[np.ndarray, np.ndarray]:
+        """(A_sp 2x2, B_sp 2x2): states (alpha rad, q rad/s), inputs (el_left, el_right) rad."""
+        i = np.array(SP_STATES)
+        return self.A[np.ix_(i, i)].copy(), self.B[np.ix_(i, np.array(SP_INPUTS))].copy()
+
+
+def jacobians(x0, u0, w0, params: m.F16Params, rel_step: float = 1e-6):
+    """Central-difference Jacobians of ``derivatives`` w.r.t. x, u and wind."""
+    x0 = np.asarray(x0, float)
+    u0 = np.asarray(u0, float)
+    w0 = np.asarray(w0, float)
+
+    def jac(f, z0, floor):
+        cols = []
+        for i in range(z0.size):
+            h = rel_step * max(abs(z0[i]), floor[i])
+            zp = z0.copy()
+            zm = z0.copy()
+            zp[i] += h
+            zm[i] -= h
+            cols.append((f(zp) - f(zm)) / (2.0 * h))
+        return np.column_stack(cols)
+
+    A = jac(lambda z: m.derivatives(z, u0, w0, params), x0, _X_FLOOR)
+    B = jac(lambda z: m.derivatives(x0, z, w0, params), u0, _U_FLOOR)
+    E = jac(lambda z: m.derivatives(x0, u0, z, params), w0, np.ones(3))
+    return A, B, E
+
+
+def linearize(trim: TrimResult, params: m.F16Params, rel_step: float = 1e-6) -> LinearModel:
+    """Linear model about a trim (zero wind)."""
+    A, B, E = jacobians(trim.state, trim.controls, np.zeros(3), params, rel_step)
+    return LinearModel(A=A, B=B, E=E, x0=trim.state.copy(), u0=trim.controls.copy())
+
+
+#: The paper's short-period model (Sec. II.E): states alpha [rad], q [rad/s];
+#: inputs left/right elevator [rad].
+PAPER_A = np.array([[-0.6485, 0.8883], [0.8122, -0.6491]])
+PAPER_B = np.array([[-0.0470, -0.0470], [-1.7134, -1.7134]])

@@ -1,0 +1,102 @@
+"""Drake LeafSystem around the F-16 model (``plants/f16/model.py``).
+
+Ports
+-----
+input ``controls`` (6)
+    [throttle -, elevator_left, elevator_right, aileron_left, aileron_right, rudder rad].
+input ``wind_ned`` (3)
+    Wind velocity in north-east-down axes [m/s].
+output ``state`` (13)
+    The continuous state (``model.STATE_NAMES``); depends on the state only.
+output ``wind_axes`` (6)
+    [mu rad, gamma rad, chi rad, V m/s, alpha rad, beta rad] of the air-relative
+    velocity (aerodynamic wind axes; equal to the flight-path quantities in zero
+    wind).  Direct feedthrough from ``wind_ned``.
+output ``flight_data`` (3)
+    [dynamic pressure Pa, Mach -, normal load factor n_z -] (n_z = -Z_aero/(m g),
+    S&L AN).  Direct feedthrough from both inputs.
+
+The plant is double-only: the inner loop is plain-float Python for speed (about
+20 us per derivative), so it is not scalar-convertible; linearise with
+``plants/f16/linearize.py`` (central differences) instead of Drake's Linearize.
+"""
+from __future__ import annotations
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from plants.f16 import model as m
+from systems.validation import check_size
+
+WIND_AXES_NAMES = ("mu", "gamma", "chi", "V", "alpha", "beta")
+WIND_AXES_UNITS = ("rad", "rad", "rad", "m/s", "rad", "rad")
+FLIGHT_DATA_NAMES = ("qbar", "mach", "nz")
+FLIGHT_DATA_UNITS = ("Pa", "-", "-")
+
+
+class F16Plant(LeafSystem):
+    """F-16 six-degree-of-freedom plant (S&L Appendix A model, split surfaces).
+
+    Parameters
+    ----------
+    params : F16Params
+    x0 : array (13,), optional
+        Default initial state (e.g. a trim state); zeros with V = 100 m/s otherwise.
+    """
+
+    def __init__(self, params: m.F16Params | None = None, x0=None):
+        super().__init__()
+        self.params = params if params is not None else m.F16Params()
+        if x0 is None:
+            x0 = np.zeros(m.N_STATE)
+            x0[0] = 100.0
+        check_size("x0", x0, m.N_STATE)
+        self._x0 = np.asarray(x0, float).copy()
+        self.DeclareContinuousState(BasicVector(self._x0))
+        self._u_port = self.DeclareVectorInputPort("controls", m.N_CONTROL)
+        self._w_port = self.DeclareVectorInputPort("wind_ned", 3)
+        xc = {self.xc_ticket()}
+        self.DeclareVectorOutputPort("state", m.N_STATE, self._calc_state,
+                                     prerequisites_of_calc=xc)
+        self.DeclareVectorOutputPort(
+            "wind_axes", 6, self._calc_wind_axes,
+            prerequisites_of_calc={self.xc_ticket(), self._w_port.ticket()})
+        self.DeclareVectorOutputPort(
+            "flight_data", 3, self._calc_flight_data,
+            prerequisites_of_calc={self.xc_ticket(), self._u_port.ticket(),
+                                   self._w_port.ticket()})
+
+    # -- helpers
+    def _inputs(self, context):
+        x = context.get_continuous_state_vector().CopyToVector().tolist()
+        u = self._u_port.Eval(context).tolist()
+        w = self._w_port.Eval(context).tolist()
+        return x, u, w
+
+    def set_state(self, context, x) -> None:
+        """Write a 13-vector into this system's context."""
+        check_size("x", x, m.N_STATE)
+        context.get_mutable_continuous_state_vector().SetFromVector(np.asarray(x, float))
+
+    # -- dynamics
+    def DoCalcTimeDerivatives(self, context, derivatives):
+        x, u, w = self._inputs(context)
+        xdot = m.evaluate(x, u, w, self.params)[0]
+        derivatives.get_mutable_vector().SetFromVector(np.array(xdot))
+
+    # -- outputs
+    def _calc_state(self, context, output):
+        output.SetFromVector(context.get_continuous_state_vector().CopyToVector())
+
+    def _calc_wind_axes(self, context, output):
+        x = context.get_continuous_state_vector().CopyToVector().tolist()
+        w = self._w_port.Eval(context).tolist()
+        # aerodynamic angles do not depend on the controls: evaluate with zero controls
+        ex = m.evaluate(x, [0.0] * m.N_CONTROL, w, self.params)[1]
+        mu, gamma, chi = m.wind_axes(x, w, ex)
+        output.SetFromVector(np.array([mu, gamma, chi, ex[0], ex[1], ex[2]]))
+
+    def _calc_flight_data(self, context, output):
+        x, u, w = self._inputs(context)
+        ex = m.evaluate(x, u, w, self.params)[1]
+        output.SetFromVector(np.array([ex[3], ex[4], ex[5]]))
