@@ -17,7 +17,6 @@ Cascade (Fig. 2), all controller blocks at 50 Hz:
   delta_e* = (v1 - M_a alpha - M_q q)/M_de  (the sum of NN1's scaled inputs),
   with the same stages, delays and actuators.
 """
-from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field

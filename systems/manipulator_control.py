@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import (Adder, AffineSystem, ConstantVectorSource,
-                                        Multiplexer, Sine)
+                                        MatrixGain, Multiplexer, Sine)
 
 from plants.manipulator import ArmModel, ArmParams
 from systems.networks.elman import elman_hidden, elman_law, elman_output
@@ -101,17 +101,17 @@ class _Signal:
         return np.concatenate([self.off + s, (self.amp * self.w) * np.cos(arg),
                                (-self.w * self.w) * s])
 
-    def reference(self, t: float) -> np.ndarray:
-        qd = self.command(t)
+    def offset(self, t: float) -> np.ndarray:
+        """[delta, delta', delta''] at t (zero without prefilter)."""
         if self.a == 0.0:
-            return qd
+            return np.zeros(3 * N)
         a = self.a
         lin = self.d0 + self.k1 * t                # delta = (d0 + k1 t) exp(-a t)
         ex = np.exp(-a * t)
-        qd[:N] += lin * ex
-        qd[N:2 * N] += (self.k1 - a * lin) * ex
-        qd[2 * N:] += (a * a * lin - 2.0 * a * self.k1) * ex
-        return qd
+        return np.concatenate([lin, self.k1 - a * lin, a * a * lin - 2.0 * a * self.k1]) * ex
+
+    def reference(self, t: float) -> np.ndarray:
+        return self.command(t) + self.offset(t)
 
 
 def command(p: ReferenceParams, t: float) -> np.ndarray:
@@ -164,8 +164,7 @@ class ReferencePrefilter(LeafSystem):
         port = self.DeclareVectorInputPort("command", REFERENCE_SIZE)
 
         def calc(ctx, out):
-            t = ctx.get_time()
-            out.SetFromVector(port.Eval(ctx) + sig.reference(t) - sig.command(t))
+            out.SetFromVector(port.Eval(ctx) + sig.offset(ctx.get_time()))
 
         self.DeclareVectorOutputPort("reference", REFERENCE_SIZE, calc)
 
@@ -197,20 +196,36 @@ def sliding_variable(x, ref, lam) -> np.ndarray:
     return np.concatenate([e, ed, ed + lam * e, ref[N:2 * N] + lam * e, ref[2 * N:] + lam * ed])
 
 
-class SlidingVariable(LeafSystem):
+def sliding_matrix(lam) -> np.ndarray:
+    """D with [e, e_dot, r, qr_dot, qr_ddot] = D [q_d, q_d', q_d'', q, q'], shape (10, 10)."""
+    lam = np.diag(np.asarray(lam, dtype=float))
+    i, z = np.eye(N), np.zeros((N, N))
+    return np.block([
+        [i, z, z, -i, z],                 # e = q_d - q
+        [z, i, z, z, -i],                 # e_dot = q_d' - q'
+        [lam, i, z, -lam, -i],            # r = e_dot + Lambda e
+        [lam, i, z, -lam, z],             # qr_dot = q_d' + Lambda e
+        [z, lam, i, z, -lam],             # qr_ddot = q_d'' + Lambda e_dot
+    ])
+
+
+class SlidingVariable(Diagram):
     """Inputs ``state`` (4), ``reference`` (6); output ``sliding`` (10):
-    [e [rad], e_dot [rad/s], r [rad/s], qr_dot [rad/s], qr_ddot [rad/s^2]] (feedthrough)."""
+    [e [rad], e_dot [rad/s], r [rad/s], qr_dot [rad/s], qr_ddot [rad/s^2]]
+    (feedthrough).  A linear map (``sliding_matrix``), built as a Drake MatrixGain
+    so that sampling it costs no Python."""
 
     def __init__(self, params: SlidingParams = SlidingParams()):
         super().__init__()
         self.params = params
-        lam = np.array(params.lam)
-        p_x = self.DeclareVectorInputPort("state", 2 * N)
-        p_ref = self.DeclareVectorInputPort("reference", REFERENCE_SIZE)
-        self.DeclareVectorOutputPort(
-            "sliding", SLIDING_SIZE,
-            lambda ctx, out: out.SetFromVector(sliding_variable(
-                p_x.Eval(ctx), p_ref.Eval(ctx), lam)))
+        b = DiagramBuilder()
+        mux = b.AddNamedSystem("stack", Multiplexer([REFERENCE_SIZE, 2 * N]))
+        gain = b.AddNamedSystem("e_edot_r_qr", MatrixGain(sliding_matrix(params.lam)))
+        b.Connect(mux.get_output_port(), gain.get_input_port())
+        b.ExportInput(mux.get_input_port(1), "state")
+        b.ExportInput(mux.get_input_port(0), "reference")
+        b.ExportOutput(gain.get_output_port(), "sliding")
+        b.BuildInto(self)
 
 
 # ------------------------------------------------------------------ robust sign term
@@ -433,7 +448,7 @@ class AdaptiveRbfController(_DiscreteController):
     Law (33), every element at once, explicit Euler at period_s:
       theta_kj' = Gamma_k xi(q) qr_ddot_j r_k,  alpha_kj' = Q_k xi(z) qr_dot_j r_k,
       beta_k' = N_k eta(q) r_k   (+ leakage if configured).
-    ``learning_state``: [vec(Theta) (n_q x 4), vec(A) (n_z x 4), vec(B) (n_q x 2)].
+    ``learning_state``: [vec(W_q) (n_q x 6, W_q = [Theta | B]), vec(A) (n_z x 4)].
     ``diagnostics`` (5): f_hat = M_hat qr_ddot + C_hat qr_dot + G_hat (2),
     ||M_hat||_F, ||C_hat||_F, ||G_hat||.
     """
@@ -444,41 +459,53 @@ class AdaptiveRbfController(_DiscreteController):
         self.centres_q = rbf_centres(params.centres, N, params.layout)
         self.centres_z = rbf_centres(params.centres, 2 * N, params.layout)
         self.n_q, self.n_z = len(self.centres_q), len(self.centres_z)
-        self._sizes = (self.n_q * N * N, self.n_z * N * N, self.n_q * N)
         self._K = np.array(params.K)
-        self._one = np.ones(1)
-        self._declare(params.period_s, np.full(sum(self._sizes), params.weight0), 5)
+        self._gain_q = np.array([params.gamma_m] * (N * N) + [params.n_g] * N)
+        n_learn = self.n_q * (N * N + N) + self.n_z * N * N
+        self._declare(params.period_s, np.full(n_learn, params.weight0), 5)
 
     def unpack(self, learn):
-        """(Theta (n_q, 4), A (n_z, 4), B (n_q, 2)) as views of the learning state."""
-        a, b, _ = self._sizes
-        return (learn[:a].reshape(self.n_q, N * N), learn[a:a + b].reshape(self.n_z, N * N),
-                learn[a + b:].reshape(self.n_q, N))
+        """(W_q (n_q, 6) = [Theta | B], A (n_z, 4)) as views of the learning state.
+
+        Column k * 2 + j of Theta holds the weights of m_hat_kj, column k of B
+        those of g_hat_k, column k * 2 + j of A those of c_hat_kj.
+        """
+        nq = self.n_q * (N * N + N)
+        return learn[:nq].reshape(self.n_q, N * N + N), learn[nq:].reshape(self.n_z, N * N)
 
     def step(self, x, s, ref, learn):
         p = self.params
-        q = x[:N]
         r, qr_d, qr_dd = s[2 * N:3 * N], s[3 * N:4 * N], s[4 * N:]
-        theta, alpha, beta = self.unpack(learn)
-        xi_q = gaussian_features(q, self.centres_q, p.width)
+        w_q, w_z = self.unpack(learn)
+        xi_q = gaussian_features(x[:N], self.centres_q, p.width)
         xi_z = gaussian_features(x, self.centres_z, p.width)
-        m_hat = (xi_q @ theta).reshape(N, N)
-        c_hat = (xi_z @ alpha).reshape(N, N)
-        g_hat = xi_q @ beta
-        f = m_hat @ qr_dd + c_hat @ qr_d + g_hat
-        tau = f + self._K * r
+        y_q = xi_q @ w_q                       # [vec(M_hat), G_hat]
+        y_z = xi_z @ w_z                       # vec(C_hat)
+        m_hat = y_q[:N * N].reshape(N, N)
+        c_hat = y_z.reshape(N, N)
+        f = m_hat @ qr_dd + c_hat @ qr_d + y_q[N * N:]
+        # law (33): W' = gain * features (r (x) signal)^T, all elements at once
+        u_q = np.empty(N * N + N)
+        u_q[:N * N] = (r[:, None] * qr_dd).ravel()
+        u_q[N * N:] = r
+        u_q *= self._gain_q
+        u_z = (p.q_c * r[:, None] * qr_d).ravel()
         dt = p.period_s
-        theta_n = theta + dt * outer_law(xi_q, p.gamma_m, r, qr_dd)
-        alpha_n = alpha + dt * outer_law(xi_z, p.q_c, r, qr_d)
-        beta_n = beta + dt * outer_law(xi_q, p.n_g, r, self._one)
+        learn_n = np.empty_like(learn)
+        nq = w_q.size
+        w_q_n = learn_n[:nq].reshape(w_q.shape)
+        w_z_n = learn_n[nq:].reshape(w_z.shape)
+        np.multiply(xi_q[:, None], dt * u_q, out=w_q_n)
+        w_q_n += w_q
+        np.multiply(xi_z[:, None], dt * u_z, out=w_z_n)
+        w_z_n += w_z
         if p.leakage != "none" and p.sigma > 0:
             rn = float(np.sqrt(r @ r))
-            theta_n += dt * leakage(theta, p.gamma_m, p.leakage, p.sigma, rn)
-            alpha_n += dt * leakage(alpha, p.q_c, p.leakage, p.sigma, rn)
-            beta_n += dt * leakage(beta, p.n_g, p.leakage, p.sigma, rn)
-        diag = np.array([f[0], f[1], np.sqrt(np.sum(m_hat * m_hat)),
-                         np.sqrt(np.sum(c_hat * c_hat)), np.sqrt(g_hat @ g_hat)])
-        return tau, np.concatenate([theta_n.ravel(), alpha_n.ravel(), beta_n.ravel()]), diag
+            w_q_n += dt * leakage(w_q, 1.0, p.leakage, p.sigma, rn) * self._gain_q
+            w_z_n += dt * leakage(w_z, p.q_c, p.leakage, p.sigma, rn)
+        diag = np.array([f[0], f[1], np.sqrt(y_q[:N * N] @ y_q[:N * N]),
+                         np.sqrt(y_z @ y_z), np.sqrt(y_q[N * N:] @ y_q[N * N:])])
+        return f + self._K * r, learn_n, diag
 
 
 @dataclass(frozen=True)

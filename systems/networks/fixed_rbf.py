@@ -42,9 +42,8 @@ def gaussian_features(x, centres: np.ndarray, width: float) -> np.ndarray:
     x may be one input (n_inputs,) -> (n_nodes,) or a batch (n, n_inputs) ->
     (n, n_nodes).
     """
-    x = np.asarray(x, dtype=float)
-    d = x[..., None, :] - centres
-    return np.exp(-np.einsum("...i,...i->...", d, d) / (2.0 * width * width))
+    d = np.asarray(x, dtype=float)[..., None, :] - centres
+    return np.exp((d * d).sum(axis=-1) * (-0.5 / (width * width)))
 
 
 def rbf_output(weights: np.ndarray, phi: np.ndarray) -> np.ndarray:
