@@ -482,8 +482,9 @@ def coefficients(x, u, wind_ned, params: F16Params) -> tuple:
 def wind_axes(x, wind_ned, extras) -> tuple:
     """Aerodynamic (air-relative) wind-axes angles (mu, gamma, chi) [rad].
 
-    S&L eq. (2.4-?) / Etkin: for the air-relative velocity with angles (alpha_a,
-    beta_a) and the Euler angles (phi, theta)::
+    Wind-axes angles from the body attitude (S&L Sec. 2.4, wind-axes relations;
+    Etkin & Reid) for the air-relative velocity with angles (alpha_a, beta_a) and
+    the Euler angles (phi, theta)::
 
         sin g = ca cb sth - sb sph cth - sa cb cph cth
         sin m cos g = sth ca sb + sph cth cb - sa sb cph cth

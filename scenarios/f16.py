@@ -1,0 +1,140 @@
+"""Scenario family ``f16_open_loop``: approach trims, short-period model, open-loop doublet.
+
+Metrics: the trim table of the approach conditions (level, coordinated turn, glides),
+the short-period (alpha, q) model at the plant c.g. and at the reference c.g. next to
+the paper's (Sec. II.E), and the open-loop doublet response.  Plots: the response
+(alpha, q, V, h, elevators, n_z) and the trim table (``trim_table.md`` beside them).
+"""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from diagrams import f16_open_loop as dg
+from plants.f16 import linearize as lin
+from scenarios.family import Family, RunData
+from scenarios.plotting import figure, mark_times, save
+
+_COLUMNS = ("alpha_deg", "beta_deg", "phi_deg", "theta_deg", "throttle", "elevator_deg",
+            "aileron_deg", "rudder_deg", "thrust_kN", "turn_rate_deg_s", "max_residual")
+
+
+def _trim_rows(config: dg.Config) -> list[dict]:
+    rows = []
+    for name, r in dg.trim_table(config):
+        s, c = r.state, r.controls
+        rows.append({"condition": name,
+                     "alpha_deg": math.degrees(s[1]), "beta_deg": math.degrees(s[2]),
+                     "phi_deg": math.degrees(s[3]), "theta_deg": math.degrees(s[4]),
+                     "throttle": float(c[0]), "elevator_deg": math.degrees(c[1]),
+                     "aileron_deg": math.degrees(c[4]), "rudder_deg": math.degrees(c[5]),
+                     "thrust_kN": s[12] / 1000.0, "turn_rate_deg_s": math.degrees(r.turn_rate),
+                     "max_residual": r.residual_norm})
+    return rows
+
+
+def _linear(config: dg.Config) -> dict:
+    out = {}
+    for label, (xcg, A, B, ev) in dg.linear_models(config).items():
+        out[label] = {"xcg": xcg, "A": A.tolist(), "B": B.tolist(),
+                      "eigenvalues_real": np.real(ev).tolist(),
+                      "eigenvalues_imag": np.imag(ev).tolist()}
+    out["paper"] = {"A": lin.PAPER_A.tolist(), "B": lin.PAPER_B.tolist(),
+                    "eigenvalues_real": np.real(np.linalg.eigvals(lin.PAPER_A)).tolist(),
+                    "eigenvalues_imag": [0.0, 0.0]}
+    return out
+
+
+def trim_markdown(rows: list[dict], linear: dict) -> str:
+    head = "| condition | " + " | ".join(_COLUMNS) + " |"
+    lines = [head, "|" + "---|" * (len(_COLUMNS) + 1)]
+    for r in rows:
+        lines.append(f"| {r['condition']} | " + " | ".join(
+            f"{r[k]:.2e}" if k == "max_residual" else f"{r[k]:.4f}" for k in _COLUMNS) + " |")
+    lines += ["", "Short-period model (alpha [rad], q [rad/s]; inputs el_left, el_right [rad]):", ""]
+    for label in ("plant", "reference", "paper"):
+        d = linear[label]
+        ev = ", ".join(f"{a:+.4f}" + (f"{b:+.4f}j" if abs(b) > 1e-12 else "")
+                       for a, b in zip(d["eigenvalues_real"], d["eigenvalues_imag"]))
+        xcg = f" (xcg {d['xcg']:g})" if "xcg" in d else ""
+        A = np.round(np.array(d["A"]), 4).tolist()
+        B = np.round(np.array(d["B"]), 4).tolist()
+        lines.append(f"- {label}{xcg}: A = {A}, B = {B}, eigenvalues {ev}")
+    return "\n".join(lines) + "\n"
+
+
+def after_run(closed_loop, context, data: RunData, config: dg.Config) -> None:
+    rows = _trim_rows(config)
+    linear = _linear(config)
+    data.extras["trim_rows"] = rows
+    data.extras["linear"] = linear
+    print(trim_markdown(rows, linear))
+
+
+def metrics(data: RunData, config: dg.Config) -> dict:
+    rows = data.extras.get("trim_rows") or _trim_rows(config)
+    linear = data.extras.get("linear") or _linear(config)
+    out = {"trims": rows, "short_period": linear}
+    t = data.times["state"]
+    if t.size:
+        a = data.column("state", "alpha")
+        q = data.column("state", "q")
+        v = data.column("state", "V")
+        h = data.column("state", "h")
+        nz = data.column("flight_data", "nz")
+        out.update({
+            "alpha_excursion_deg": math.degrees(float(np.max(np.abs(a - a[0])))),
+            "q_max_abs_deg_s": math.degrees(float(np.max(np.abs(q)))),
+            "speed_change_final_mps": float(v[-1] - v[0]),
+            "altitude_change_final_m": float(h[-1] - h[0]),
+            "nz_min": float(np.min(nz)), "nz_max": float(np.max(nz)),
+        })
+    return out
+
+
+def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
+    out_dir = Path(out_dir)
+    rows = data.extras.get("trim_rows") or _trim_rows(config)
+    linear = data.extras.get("linear") or _linear(config)
+    (out_dir / "trim_table.md").write_text(trim_markdown(rows, linear))
+    files = []
+    t = data.times["state"]
+    if t.size == 0:
+        return files
+    d = config.doublet
+    marks = [d.start_s, d.start_s + 2 * d.half_period_s]
+    fig, axes = figure(6, f"{data.scenario}: open loop from level trim, elevator doublet "
+                          f"(xcg {config.plant.xcg:g}, V {config.speed_mps:g} m/s, "
+                          f"h {config.altitude_m:g} m)", row_height=1.8)
+    axes[0].plot(t, np.degrees(data.column("state", "alpha")), lw=1, label="alpha (inertial)")
+    axes[0].plot(data.times["wind_axes"], np.degrees(data.column("wind_axes", "alpha")),
+                 "--", lw=1, label="alpha (air)")
+    axes[0].set_ylabel("angle of attack [deg]")
+    axes[1].plot(t, np.degrees(data.column("state", "q")), lw=1)
+    axes[1].set_ylabel("pitch rate q [deg/s]")
+    axes[2].plot(t, data.column("state", "V"), lw=1)
+    axes[2].set_ylabel("speed V [m/s]")
+    axes[3].plot(t, data.column("state", "h"), lw=1)
+    axes[3].set_ylabel("altitude h [m]")
+    tc = data.times["controls"]
+    axes[4].plot(tc, np.degrees(data.column("controls", "elevator_left")), lw=1,
+                 label="left elevator")
+    axes[4].plot(tc, np.degrees(data.column("controls", "elevator_right")), "--", lw=1,
+                 label="right elevator")
+    axes[4].set_ylabel("elevator [deg]")
+    axes[5].plot(data.times["flight_data"], data.column("flight_data", "nz"), lw=1)
+    axes[5].set_ylabel("load factor n_z [-]")
+    axes[5].set_xlabel("time [s]")
+    for ax in axes:
+        mark_times(ax, marks, "doublet")
+    axes[0].legend(loc="upper right", fontsize=8)
+    axes[4].legend(loc="upper right", fontsize=8)
+    files.append(save(fig, out_dir / "doublet_response.png"))
+    return files
+
+
+FAMILY = Family(config_type=dg.Config, build=dg.build, metrics=metrics, plots=plots,
+                after_run=after_run,
+                description="F-16 (S&L model): approach trims, short-period model, open-loop doublet")
