@@ -22,6 +22,7 @@ graphviz's ``dot`` is installed) and ``report.md``.
 
 import dataclasses
 import difflib
+import gc
 import importlib
 import json
 import math
@@ -290,6 +291,8 @@ def simulate(scenario: Scenario, progress: bool = True) -> tuple:
     wall0 = time.perf_counter()
     last_print = wall0
     T = spec.duration_s
+    gc_was_enabled = gc.isenabled()
+    gc.disable()   # the loop allocates many small arrays and no cycles; collect after
     try:
         sim.Initialize()
         t = 0.0
@@ -312,6 +315,9 @@ def simulate(scenario: Scenario, progress: bool = True) -> tuple:
                 last_print = now
     except RuntimeError as exc:   # integrator gave up, NaN in a block, ...
         status, reason = "diverged", f"simulator stopped: {str(exc).splitlines()[0]}"
+    finally:
+        if gc_was_enabled:
+            gc.enable()
     wall = time.perf_counter() - wall0
     t_end = context.get_time()
     data = _collect(closed_loop, context, scenario.name, t_end, status, reason)

@@ -284,13 +284,17 @@ def step(state: np.ndarray, x: np.ndarray, e: np.ndarray, t: float,
         if m < lay.N:
             if m:
                 D = x - P[:, p:p + n]
-                d = float(np.sqrt(np.einsum("ij,ij->i", D, D).min()))
+                d2 = np.einsum("ij,ij->i", D, D)
+                d = float(np.sqrt(d2.min()))
             else:
                 d = np.inf
             if d > params.novelty_distance:
+                # the new neuron has zero weight: it does not change the output
                 add_neuron(new, x, params.kappa_p * (d if m else params.novelty_distance), lay)
-                m += 1
-                P = neuron_block(new, lay, m)
+            if m:
+                new[1] = k + 1
+                new[lay.output] = W0 + np.exp(-d2 / (P[:, p + n] ** 2)) @ P[:, :p]
+                return new
     new[1] = k + 1
     new[lay.output] = network_output(x, W0, P[:, :p], P[:, p:p + n], P[:, p + n])
     return new

@@ -1,0 +1,66 @@
+"""GrowingRbfNetwork and LinearInverse LeafSystems: ports, one-sample timing, kernel."""
+import numpy as np
+import pytest
+from pydrake.systems.analysis import Simulator
+from pydrake.systems.framework import DiagramBuilder
+from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
+
+from systems.networks import growing_rbf as g
+from systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse
+
+
+def _params():
+    return g.GrowingRbfParams(n_inputs=3, Lambda=(25.0,), Omega=(7.0,), period_s=0.02)
+
+
+def test_ports_and_sizes():
+    net = GrowingRbfNetwork(_params(), name="NN")
+    assert net.get_name() == "NN"
+    assert net.GetInputPort("input").size() == 3
+    assert net.GetInputPort("error").size() == 1
+    assert net.GetOutputPort("output").size() == 1
+    assert net.GetOutputPort("parameters").size() == g.layout_of(_params()).size
+
+
+def test_wrong_size_connection_is_refused():
+    b = DiagramBuilder()
+    net = b.AddSystem(GrowingRbfNetwork(_params()))
+    src = b.AddSystem(ConstantVectorSource(np.zeros(2)))
+    with pytest.raises(RuntimeError, match="size"):
+        b.Connect(src.get_output_port(), net.GetInputPort("input"))
+
+
+def test_updates_follow_the_kernel_and_hold_between_samples():
+    params = _params()
+    b = DiagramBuilder()
+    net = b.AddSystem(GrowingRbfNetwork(params))
+    x = np.array([0.1, -0.2, 0.05])
+    e = np.array([0.01])
+    b.Connect(b.AddSystem(ConstantVectorSource(x)).get_output_port(), net.GetInputPort("input"))
+    b.Connect(b.AddSystem(ConstantVectorSource(e)).get_output_port(), net.GetInputPort("error"))
+    d = b.Build()
+    sim = Simulator(d)
+    sim.AdvanceTo(0.05)          # samples at 0, 0.02, 0.04
+    z = g.initial_state(params)
+    for k in range(3):
+        z = g.step(z, x, e, 0.02 * k, params)
+    ctx = net.GetMyContextFromRoot(sim.get_context())
+    np.testing.assert_allclose(net.GetOutputPort("parameters").Eval(ctx), z)
+    np.testing.assert_allclose(net.GetOutputPort("output").Eval(ctx), z[-1:])
+    assert net.neuron_count(ctx) == int(z[0])
+
+
+def test_linear_inverse_outputs_C_u_one_sample_late():
+    b = DiagramBuilder()
+    C = np.array([[1.0, 2.0, -1.0]])
+    inv = b.AddSystem(LinearInverse(C, 0.02))
+    u = np.array([0.3, 0.1, 0.2])
+    b.Connect(b.AddSystem(ConstantVectorSource(u)).get_output_port(), inv.GetInputPort("input"))
+    b.Connect(b.AddSystem(ConstantVectorSource([0.0])).get_output_port(), inv.GetInputPort("error"))
+    log = LogVectorOutput(inv.GetOutputPort("output"), b)
+    d = b.Build()
+    sim = Simulator(d)
+    ctx = inv.GetMyContextFromRoot(sim.get_context())
+    assert inv.GetOutputPort("output").Eval(ctx)[0] == 0.0       # before the first sample
+    sim.AdvanceTo(0.01)
+    assert inv.GetOutputPort("output").Eval(ctx)[0] == pytest.approx(C @ u)
