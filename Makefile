@@ -31,6 +31,7 @@ test: setup
 
 bench: setup
 	$(PY) benchmarks/run.py
+	$(PY) benchmarks/bench_f16.py
 
 clean:
 	rm -rf $(OUT) .pytest_cache

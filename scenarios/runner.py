@@ -323,8 +323,13 @@ def simulate(scenario: Scenario, progress: bool = True) -> tuple:
     data = _collect(closed_loop, context, scenario.name, t_end, status, reason)
     if status != "ok":
         bad = _first_bad_time(data)
-        when = bad if bad is not None else t_end
-        data.reason = f"{reason} (detected at t = {when:.3f} s)"
+        if bad is not None:
+            data.reason = f"{reason} (first non-finite logged value at t = {bad:.3f} s)"
+        elif reason.startswith("simulator stopped"):
+            data.reason = f"{reason} (at t = {t_end:.3f} s)"
+        else:
+            data.reason = (f"{reason} (detected at t = {t_end:.3f} s; the monitor looks every "
+                           f"{spec.check_interval_s:g} s)")
     if scenario.family.after_run is not None:
         scenario.family.after_run(closed_loop, context, data, spec.config)
     return closed_loop, context, data, wall

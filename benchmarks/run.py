@@ -1,0 +1,67 @@
+"""Wall time and real-time factor of every scenario (``make bench``).
+
+Each scenario is run ``--repeat`` times through the same runner as the CLI (no
+artifacts written, so plotting is not timed); the table shows the best and the
+median wall time of the simulation itself.  Also times the growing-RBF kernel.
+
+    .venv/bin/python benchmarks/run.py [NAME ...] [--repeat 3]
+"""
+import argparse
+import statistics
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+import numpy as np  # noqa: E402
+
+from scenarios import runner  # noqa: E402
+from systems.networks import growing_rbf as grbf  # noqa: E402
+
+
+def bench_scenarios(names, repeat):
+    rows = []
+    for name in names:
+        walls, sim_t, status = [], None, None
+        for _ in range(repeat):
+            res = runner.run(name, progress=False)
+            walls.append(res.metrics["wall_time_s"])
+            sim_t, status = res.metrics["sim_time_s"], res.metrics["status"]
+        best, med = min(walls), statistics.median(walls)
+        rows.append((name, status, sim_t, best, med, sim_t / best))
+        print(f"  {name}: {best:.3f} s", file=sys.stderr, flush=True)
+    print("\n| scenario | status | sim time [s] | wall best [s] | wall median [s] | real-time factor (best) |")
+    print("|---|---|---|---|---|---|")
+    for r in rows:
+        print(f"| {r[0]} | {r[1]} | {r[2]:.1f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.1f} |")
+
+
+def bench_kernel(n_calls=20000):
+    p = grbf.GrowingRbfParams(n_inputs=3, Lambda=(25.0,), Omega=(7.0,), n_max=20,
+                              eps_min=1e-9, eps_max=1e-9)
+    lay = grbf.layout_of(p)
+    rng = np.random.default_rng(0)
+    z = grbf.initial_state(p)
+    for k in range(40):
+        z = grbf.step(z, rng.normal(size=3) * 0.05, np.array([0.01]), 0.0, p, lay)
+    x, e = rng.normal(size=3) * 0.05, np.array([0.01])
+    t0 = time.perf_counter()
+    for _ in range(n_calls):
+        grbf.step(z, x, e, 0.0, p, lay)
+    us = (time.perf_counter() - t0) / n_calls * 1e6
+    print(f"\ngrowing RBF step (n=3, p=1, m={int(z[0])} neurons): {us:.1f} us per update")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("names", nargs="*", help="scenarios (default: all)")
+    ap.add_argument("--repeat", type=int, default=3)
+    a = ap.parse_args()
+    names = a.names or [r[0] for r in runner.list_scenarios()]
+    bench_scenarios(names, a.repeat)
+    bench_kernel()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,98 @@
+"""Runner and CLI: loading, overrides, errors, artifacts, divergence, determinism."""
+import json
+
+import numpy as np
+import pytest
+
+from scenarios import cli, runner
+
+
+def test_list_shows_the_short_period_scenarios(capsys):
+    assert cli.main(["list"]) == 0
+    out = capsys.readouterr().out
+    for name in ("short-period", "short-period-integral", "short-period-ndi"):
+        assert name in out
+
+
+def test_unknown_scenario_suggests_the_closest():
+    with pytest.raises(runner.ScenarioError, match="did you mean 'short-period'"):
+        runner.load_scenario("short-perod")
+
+
+def test_mistyped_yaml_key_is_named(tmp_path):
+    src = (runner.SCENARIO_DIR / "short-period.yaml").read_text()
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(src.replace("eps_max: 0.002", "eps_mx: 0.002", 1))
+    with pytest.raises(runner.ScenarioError, match=r"config\.nn1\.eps_mx: unknown key.*eps_max"):
+        runner.load_scenario(str(bad))
+
+
+@pytest.mark.parametrize("assignment,match", [
+    ("config.nn1.n_mx=3", r"config\.nn1\.n_mx: unknown key \(did you mean 'n_max'\?\)"),
+    ("config.nn1.n_max=abc", r"config\.nn1\.n_max=abc|config\.nn1\.n_max: expected int"),
+    ("duration_s", "expected key=value"),
+    ("config.failures[3].time_s=1", r"config\.failures\[3\]: no element 3"),
+])
+def test_bad_overrides_are_named(assignment, match):
+    with pytest.raises(runner.ScenarioError, match=match):
+        runner.load_scenario("short-period", [assignment])
+
+
+def test_override_changes_the_value():
+    sc = runner.load_scenario("short-period", ["config.nn1.n_max=7", "duration_s=12",
+                                               "config.failures[0].position_deg=-5"])
+    assert sc.config.nn1.n_max == 7 and sc.spec.duration_s == 12.0
+    assert sc.config.failures[0].position_deg == -5.0
+
+
+def test_bad_value_errors_from_the_cli(capsys):
+    rc = cli.main(["run", "short-period", "--set", "config.actuator.tau_s=-0.05",
+                   "--set", "duration_s=1", "--quiet", "--out", "/tmp/neuroadapt-test-bad"])
+    assert rc == 2
+    assert "config.actuator.tau_s: must be > 0" in capsys.readouterr().err
+
+
+def test_run_writes_every_artifact(tmp_path):
+    out = tmp_path / "sp"
+    rc = cli.main(["run", "short-period", "--set", "duration_s=20", "--quiet", "--out", str(out)])
+    assert rc == 0
+    for name in ("metrics.json", "timeseries.npz", "report.md", "diagram.dot",
+                 "fig3a_alpha_elevators.png", "fig3b_network_parameters.png",
+                 "fig3c_nn2_function.png"):
+        assert (out / name).exists(), name
+    m = json.loads((out / "metrics.json").read_text())
+    for key in ("scenario", "status", "reason", "sim_time_s", "wall_time_s", "real_time_factor",
+                "alpha_nrmse_pre_failure", "alpha_nrmse_post_failure", "alpha_max_abs_deg",
+                "elevator_max_abs_deg", "neurons"):
+        assert key in m
+    assert m["status"] == "ok" and m["sim_time_s"] == 20.0
+    assert m["alpha_nrmse_pre_failure"] is None        # the window 100-300 s was not reached
+    ts = np.load(out / "timeseries.npz")
+    assert ts["aircraft/values"].shape[1] == 2
+    assert list(ts["aircraft/labels"]) == ["alpha [rad]", "q [rad/s]"]
+
+
+def test_same_scenario_same_numbers():
+    a = runner.run("short-period", ["duration_s=15"], progress=False)
+    b = runner.run("short-period", ["duration_s=15"], progress=False)
+    np.testing.assert_array_equal(a.data.values["aircraft"], b.data.values["aircraft"])
+
+
+def test_divergence_stops_the_run_keeps_partial_logs(tmp_path):
+    # wrong-signed NN1 gain: the pitch-unstable aircraft departs
+    out = tmp_path / "div"
+    res = runner.run("short-period-ndi", ["config.nn1.Gamma=-5", "duration_s=200",
+                                          "check_interval_s=0.5"], out, progress=False)
+    m = res.metrics
+    assert m["status"] == "diverged"
+    assert "detected at t =" in m["reason"] and "looks every 0.5 s" in m["reason"]
+    assert m["sim_time_s"] < 200.0
+    assert (out / "metrics.json").exists() and (out / "timeseries.npz").exists()
+    assert json.loads((out / "metrics.json").read_text())["status"] == "diverged"
+    assert res.data.values["aircraft"].shape[0] > 10
+
+
+def test_diagram_command_writes_dot(tmp_path, capsys):
+    assert cli.main(["diagram", "short-period", "--out", str(tmp_path)]) == 0
+    dot = (tmp_path / "diagram.dot").read_text()
+    assert "NN1_q_to_elevator" in dot and "elevator_failures" in dot
