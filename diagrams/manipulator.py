@@ -1,24 +1,25 @@
 """Closed loops of paper 002: two-link arm with a nominal-model, adaptive-RBF or
-Elman controller.
+Elman controller.  Signal flow:
 
-    reference ──► sliding_variable ──► controller ──┐
-        │  command        ▲   │                     ├─► torque_sum ─► [torque_limit] ─► arm
-        ▼                 │   └──► robust_sign_term ┘                       ▲ disturbance
-    disturbance ◄── state ┴──────────────────────────────────────── arm.state
+    command -> reference_prefilter (optional) -> sliding_variable <- arm.state
+    sliding_variable -> robust_sign_term -> controller.robust_torque
+    arm.state, sliding_variable (, reference for Elman) -> controller (discrete, 2 ms)
+    controller.torque -> torque_limit (optional) -> arm.torque
+    command, arm.state -> disturbance -> disturbance_hold -> arm.disturbance
 
 ``build(config)`` -> ClosedLoop; ``config`` is a ``ManipulatorConfig`` (the YAML
 ``config:`` mapping).  Remedies (off by default = the laws as printed):
 ``prefilter_rate_per_s`` (reference starting at the initial state),
 ``torque_limit_Nm`` (actuator saturation), ``leakage``/``sigma`` (RBF) and
-``elman_e_mod`` (Elman) (robust adaptive modification).
+``elman_e_mod`` (Elman) (robust adaptive modification); ``elman_gamma`` is the
+Elman adaptation gain (printed 20; ``manipulator-elman`` uses 1000).
 """
-from __future__ import annotations
 
 from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import LogVectorOutput, Saturation
+from pydrake.systems.primitives import LogVectorOutput, Saturation, ZeroOrderHold
 
 from diagrams.closed_loop import ClosedLoop
 from plants.manipulator import STATE_LABELS, ArmParams, ManipulatorPlant
@@ -49,25 +50,26 @@ class ManipulatorConfig:
     """
 
     controller: str = "rbf"
-    q0_rad: list = field(default_factory=lambda: [0.6, 0.3])
-    qd0_rad_s: list = field(default_factory=lambda: [0.0, 0.0])
-    ref_offset_rad: list = field(default_factory=lambda: [1.0, 1.0])
-    ref_amplitude_rad: list = field(default_factory=lambda: [0.2, 0.2])
-    ref_phase_rad: list = field(default_factory=lambda: [0.0, -0.5 * np.pi])
+    q0_rad: list[float] = field(default_factory=lambda: [0.6, 0.3])
+    qd0_rad_s: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    ref_offset_rad: list[float] = field(default_factory=lambda: [1.0, 1.0])
+    ref_amplitude_rad: list[float] = field(default_factory=lambda: [0.2, 0.2])
+    ref_phase_rad: list[float] = field(default_factory=lambda: [0.0, -0.5 * np.pi])
     ref_omega_rad_s: float = 0.5 * np.pi
     prefilter_rate_per_s: float = 0.0
     torque_limit_Nm: float = 0.0
     d1: float = 2.0
     d2: float = 3.0
     d3: float = 6.0
+    disturbance_hold_s: float = 2e-3    # 0 = continuous; > 0 = sampled and held
     controller_period_s: float = 2e-3
     log_period_s: float = 0.01          # a multiple of controller_period_s
     # nominal and RBF controllers (paper: K = 30 I, Lambda = 15 I, k_s = 0.5)
-    lam: list = field(default_factory=lambda: [15.0, 15.0])
-    K: list = field(default_factory=lambda: [30.0, 30.0])
+    lam: list[float] = field(default_factory=lambda: [15.0, 15.0])
+    K: list[float] = field(default_factory=lambda: [30.0, 30.0])
     k_s: float = 0.5
     model_scale: float = 0.4
-    rbf_centres: list = field(default_factory=lambda: [-1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5])
+    rbf_centres: list[float] = field(default_factory=lambda: [-1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5])
     rbf_width: float = 10.0
     rbf_layout: str = "diagonal"
     gamma_m: float = 2.0
@@ -76,10 +78,10 @@ class ManipulatorConfig:
     leakage: str = "none"
     sigma: float = 0.0
     # Elman compensator (paper: alpha = 2, gamma = 20, c = -2..2, b = 3, W0 = 0.1)
-    elman_lam: list = field(default_factory=lambda: [2.0, 2.0])
-    elman_K_v: list = field(default_factory=lambda: [30.0, 30.0])
+    elman_lam: list[float] = field(default_factory=lambda: [2.0, 2.0])
+    elman_K_v: list[float] = field(default_factory=lambda: [30.0, 30.0])
     elman_robust_gain: float = 0.3      # eps_N + b_d
-    elman_centres: list = field(default_factory=lambda: [-2.0, -1.0, 0.0, 1.0, 2.0])
+    elman_centres: list[float] = field(default_factory=lambda: [-2.0, -1.0, 0.0, 1.0, 2.0])
     elman_width: float = 3.0
     elman_feedback: float = 0.5
     elman_gamma: float = 20.0
@@ -111,8 +113,9 @@ def build(config: ManipulatorConfig) -> ClosedLoop:
         qd0_rad_s=tuple(c.qd0_rad_s))
     cmd = b.AddNamedSystem("command", CommandGenerator(ref_params))
     cmd_port = cmd.GetOutputPort("command")
+    prefilter = None
     if c.prefilter_rate_per_s > 0:
-        pre = b.AddNamedSystem("reference_prefilter", ReferencePrefilter(ref_params))
+        pre = prefilter = b.AddNamedSystem("reference_prefilter", ReferencePrefilter(ref_params))
         b.Connect(cmd_port, pre.GetInputPort("command"))
         ref_port = pre.GetOutputPort("reference")
     else:
@@ -145,7 +148,12 @@ def build(config: ManipulatorConfig) -> ClosedLoop:
     b.Connect(state, sliding.GetInputPort("state"))
     b.Connect(state, dist.GetInputPort("state"))
     b.Connect(cmd_port, dist.GetInputPort("command"))
-    b.Connect(dist.GetOutputPort("disturbance"), plant.GetInputPort("disturbance"))
+    d_port = dist.GetOutputPort("disturbance")
+    if c.disturbance_hold_s > 0:
+        hold = b.AddNamedSystem("disturbance_hold", ZeroOrderHold(c.disturbance_hold_s, 2))
+        b.Connect(d_port, hold.get_input_port())
+        d_port = hold.get_output_port()
+    b.Connect(d_port, plant.GetInputPort("disturbance"))
     b.Connect(state, ctrl.GetInputPort("state"))
     b.Connect(sliding.GetOutputPort("sliding"), ctrl.GetInputPort("sliding"))
     if c.controller == "elman":
@@ -173,7 +181,7 @@ def build(config: ManipulatorConfig) -> ClosedLoop:
     log("command", cmd_port, CMD_LABELS)
     log("reference", ref_port, REF_LABELS)
     log("torque", applied, ["tau1 [N m]", "tau2 [N m]"], period)  # every sample
-    log("disturbance", dist.GetOutputPort("disturbance"), ["d1 [N m]", "d2 [N m]"])
+    log("disturbance", d_port, ["d1 [N m]", "d2 [N m]"])
     log("network", ctrl.GetOutputPort("diagnostics"), diag_labels)
     diagram = b.Build()
     diagram.set_name(f"manipulator_{c.controller}")
@@ -181,6 +189,8 @@ def build(config: ManipulatorConfig) -> ClosedLoop:
 
     def set_ic(ctx):
         plant.set_state(ctx, x0)
+        if prefilter is not None:
+            prefilter.set_initial_state(ctx)
 
     def monitor(ctx):
         x = plant.plant().GetPositionsAndVelocities(plant.plant().GetMyContextFromRoot(ctx))

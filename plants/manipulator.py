@@ -226,8 +226,7 @@ class ArmModel:
         """
         plant, ctx = self.plant, self._ctx
         plant.SetPositions(ctx, np.asarray(q, float))
-        plant.SetVelocities(ctx, self._zeros)
-        m = plant.CalcMassMatrix(ctx)
+        m = plant.CalcMassMatrix(ctx)                  # M and G do not depend on v
         g = -plant.CalcGravityGeneralizedForces(ctx)
         plant.SetVelocities(ctx, self._e1)
         g11 = plant.CalcBiasTerm(ctx)
@@ -235,7 +234,10 @@ class ArmModel:
         g22 = plant.CalcBiasTerm(ctx)
         plant.SetVelocities(ctx, self._e12)
         g12 = 0.5 * (plant.CalcBiasTerm(ctx) - g11 - g22)
-        c = np.column_stack([g11 * qd[0] + g12 * qd[1], g12 * qd[0] + g22 * qd[1]])
+        v0, v1 = float(qd[0]), float(qd[1])
+        c = np.empty((N_JOINTS, N_JOINTS))
+        c[:, 0] = g11 * v0 + g12 * v1
+        c[:, 1] = g12 * v0 + g22 * v1
         return m, c, g
 
     def norms(self, q, qd) -> np.ndarray:

@@ -5,4 +5,5 @@ Imported lazily so that ``neuroadapt list`` stays fast.
 FAMILY_MODULES = {
     "short_period_abnc": "scenarios.short_period",
     "f16_open_loop": "scenarios.f16",
+    "manipulator": "scenarios.manipulator",
 }

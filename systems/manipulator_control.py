@@ -6,7 +6,7 @@ Pure functions (the arithmetic) and thin LeafSystem adapters:
 * ``ReferencePrefilter`` - optional: a tracked reference that starts from the
   initial state and joins q_d;
 * ``SlidingVariable`` - e, e_dot, r = e_dot + Lambda e, qr_dot, qr_ddot (eqs. 3-4, 27);
-* ``RobustSignTerm`` - k sgn(r), sampled at the controller rate (eq. 7 / 14 / 28);
+* ``RobustSignTerm`` - k sgn(r) (eq. 7 / 14 / 28), read by the controller at its samples;
 * ``DisturbanceGenerator`` - d = d1 + d2 e + d3 e_dot (section 4; Drake primitives,
   continuous);
 * ``NominalModelController`` - tau = M0 qr_ddot + C0 qr_dot + G0 + K r (eqs. 6-7, K_i = 0);
@@ -17,8 +17,17 @@ Pure functions (the arithmetic) and thin LeafSystem adapters:
 The discrete controllers keep torque, learning state and diagnostics in discrete
 state groups, update them in a periodic event (explicit Euler on the adaptive
 laws at the controller period) and publish them with state output ports: the
-torque computed from the sample at t_k is held on [t_k, t_k+1).  The robust sign
-term is a separate block at the same rate, summed with the controller output.
+torque computed from the sample at t_k (control law + the sampled robust term)
+is held on [t_k, t_k+1).
+
+Blocks that are linear or affine maps (command, prefilter, sliding variable,
+disturbance) are small Diagrams of Drake primitives with named ports, beside a
+pure function with the same numbers (``command``, ``reference``,
+``sliding_variable``, ``disturbance``, used by the tests): they are evaluated in
+C++ inside the integrator's steps, which keeps the 20 s runs above 10x real time.
+The controllers' ``step`` methods are pure functions of (state, sliding, reference,
+learning state); the RBF one is written out (fused law (33) for all elements) for
+speed and tested element by element against the kernel formulas.
 """
 from __future__ import annotations
 
@@ -27,12 +36,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import (Adder, AffineSystem, ConstantVectorSource,
-                                        MatrixGain, Multiplexer, Sine)
+                                        LinearSystem, MatrixGain, Multiplexer, Sine)
 
 from plants.manipulator import ArmModel, ArmParams
 from systems.networks.elman import elman_hidden, elman_law, elman_output
-from systems.networks.fixed_rbf import (LAYOUTS, gaussian_features, leakage, outer_law,
-                                        rbf_centres, rbf_output)
+from systems.networks.fixed_rbf import LAYOUTS, gaussian_features, leakage, rbf_centres
 from systems.validation import (check_choice, check_nonnegative, check_positive,
                                 check_range, check_size)
 
@@ -149,10 +157,24 @@ class CommandGenerator(Diagram):
         b.BuildInto(self)
 
 
-class ReferencePrefilter(LeafSystem):
+def prefilter_matrices(a: float):
+    """(A, B, C, D) of the prefilter offset: state [delta, delta'],
+    delta'' = -a^2 delta - 2 a delta', output [delta, delta', delta'']."""
+    i, z = np.eye(N), np.zeros((N, N))
+    A = np.block([[z, i], [-a * a * i, -2.0 * a * i]])
+    C = np.vstack([np.eye(2 * N), A[N:]])
+    return A, np.zeros((2 * N, 1)), C, np.zeros((3 * N, 1))
+
+
+class ReferencePrefilter(Diagram):
     """Input ``command`` (6); output ``reference`` (6) = command + [delta, delta',
-    delta''] with the prefilter offset delta(t) of ``ReferenceParams`` (a reference
-    that starts at the arm's initial state and joins q_d, time constant 1/a)."""
+    delta''], where delta is the free response of the critically damped filter
+    delta'' + 2 a delta' + a^2 delta = 0 started at delta(0) = q0 - q_d(0),
+    delta'(0) = qd0 - q_d'(0) (call ``set_initial_state``).  The tracked reference
+    thus starts at the arm's initial state and joins q_d with time constant 1/a,
+    without the phase lag a filter on q_d itself would add.  Drake primitives
+    (LinearSystem, Adder): continuous, no Python in the loop.
+    """
 
     def __init__(self, params: ReferenceParams):
         super().__init__()
@@ -161,12 +183,22 @@ class ReferencePrefilter(LeafSystem):
                              f"(got {params.prefilter_rate_per_s!r})")
         self.params = params
         sig = _Signal(params)
-        port = self.DeclareVectorInputPort("command", REFERENCE_SIZE)
+        self.x0 = np.concatenate([sig.d0, sig.k1 - sig.a * sig.d0])
+        b = DiagramBuilder()
+        A, B, C, D = prefilter_matrices(params.prefilter_rate_per_s)
+        self._filter = b.AddNamedSystem("offset_filter", LinearSystem(A, B, C, D))
+        zero = b.AddNamedSystem("no_input", ConstantVectorSource(np.zeros(1)))
+        add = b.AddNamedSystem("plus_offset", Adder(2, REFERENCE_SIZE))
+        b.Connect(zero.get_output_port(), self._filter.get_input_port())
+        b.Connect(self._filter.get_output_port(), add.get_input_port(1))
+        b.ExportInput(add.get_input_port(0), "command")
+        b.ExportOutput(add.get_output_port(), "reference")
+        b.BuildInto(self)
 
-        def calc(ctx, out):
-            out.SetFromVector(port.Eval(ctx) + sig.offset(ctx.get_time()))
-
-        self.DeclareVectorOutputPort("reference", REFERENCE_SIZE, calc)
+    def set_initial_state(self, root_context) -> None:
+        """delta(0), delta'(0) into the filter's state inside ``root_context``."""
+        ctx = self._filter.GetMyMutableContextFromRoot(root_context)
+        ctx.SetContinuousState(self.x0)
 
 
 # ------------------------------------------------------------------ sliding variable
@@ -392,7 +424,8 @@ class NominalModelController(_DiscreteController):
         r, qr_d, qr_dd = s[2 * N:3 * N], s[3 * N:4 * N], s[4 * N:]
         m, c, g = self.model.terms(q, qd)
         f = m @ qr_dd + c @ qr_d + g
-        diag = np.concatenate([f, [np.linalg.norm(m), np.linalg.norm(c), np.linalg.norm(g)]])
+        diag = np.array([f[0], f[1], np.sqrt((m * m).sum()), np.sqrt((c * c).sum()),
+                         np.sqrt(g @ g)])
         return f + self._K * r, learn, diag
 
 
@@ -460,7 +493,11 @@ class AdaptiveRbfController(_DiscreteController):
         self.centres_z = rbf_centres(params.centres, 2 * N, params.layout)
         self.n_q, self.n_z = len(self.centres_q), len(self.centres_z)
         self._K = np.array(params.K)
-        self._gain_q = np.array([params.gamma_m] * (N * N) + [params.n_g] * N)
+        gain_q = np.array([params.gamma_m] * (N * N) + [params.n_g] * N)
+        self._gain_q_dt = gain_q * params.period_s
+        self._nq = self.n_q * (N * N + N)
+        self._gain_all = np.concatenate([np.tile(gain_q, self.n_q),
+                                         np.full(self.n_z * N * N, params.q_c)])
         n_learn = self.n_q * (N * N + N) + self.n_z * N * N
         self._declare(params.period_s, np.full(n_learn, params.weight0), 5)
 
@@ -473,39 +510,39 @@ class AdaptiveRbfController(_DiscreteController):
         nq = self.n_q * (N * N + N)
         return learn[:nq].reshape(self.n_q, N * N + N), learn[nq:].reshape(self.n_z, N * N)
 
-    def step(self, x, s, ref, learn):
+    def features(self, x):
+        """(xi(q), xi(z)) for z = x = [q, q']."""
         p = self.params
-        r, qr_d, qr_dd = s[2 * N:3 * N], s[3 * N:4 * N], s[4 * N:]
-        w_q, w_z = self.unpack(learn)
-        xi_q = gaussian_features(x[:N], self.centres_q, p.width)
-        xi_z = gaussian_features(x, self.centres_z, p.width)
-        y_q = xi_q @ w_q                       # [vec(M_hat), G_hat]
-        y_z = xi_z @ w_z                       # vec(C_hat)
-        m_hat = y_q[:N * N].reshape(N, N)
-        c_hat = y_z.reshape(N, N)
-        f = m_hat @ qr_dd + c_hat @ qr_d + y_q[N * N:]
-        # law (33): W' = gain * features (r (x) signal)^T, all elements at once
-        u_q = np.empty(N * N + N)
-        u_q[:N * N] = (r[:, None] * qr_dd).ravel()
-        u_q[N * N:] = r
-        u_q *= self._gain_q
-        u_z = (p.q_c * r[:, None] * qr_d).ravel()
-        dt = p.period_s
-        learn_n = np.empty_like(learn)
-        nq = w_q.size
-        w_q_n = learn_n[:nq].reshape(w_q.shape)
-        w_z_n = learn_n[nq:].reshape(w_z.shape)
-        np.multiply(xi_q[:, None], dt * u_q, out=w_q_n)
-        w_q_n += w_q
-        np.multiply(xi_z[:, None], dt * u_z, out=w_z_n)
-        w_z_n += w_z
+        return (gaussian_features(x[:N], self.centres_q, p.width),
+                gaussian_features(x, self.centres_z, p.width))
+
+    def step(self, x, s, ref, learn):
+        # Written for speed (runs every sample): 2-vectors as Python floats,
+        # numpy only for the node-sized arrays.
+        p = self.params
+        _, _, _, _, r0, r1, v0, v1, a0, a1 = s.tolist()   # r, qr_dot, qr_ddot
+        xi_q, xi_z = self.features(x)
+        nq = self._nq
+        w_q = learn[:nq].reshape(self.n_q, 6)
+        w_z = learn[nq:].reshape(self.n_z, 4)
+        m00, m01, m10, m11, g0, g1 = (xi_q @ w_q).tolist()    # [vec(M_hat), G_hat]
+        c00, c01, c10, c11 = (xi_z @ w_z).tolist()            # vec(C_hat)
+        f0 = m00 * a0 + m01 * a1 + c00 * v0 + c01 * v1 + g0
+        f1 = m10 * a0 + m11 * a1 + c10 * v0 + c11 * v1 + g1
+        k0, k1 = self._K
+        # law (33): W' = gain * features (r (x) signal)^T, every element at once
+        gm, qc, ng, dt = p.gamma_m, p.q_c, p.n_g, p.period_s
+        u_q = np.array([r0 * a0, r0 * a1, r1 * a0, r1 * a1, r0, r1]) * self._gain_q_dt
+        u_z = np.array([r0 * v0, r0 * v1, r1 * v0, r1 * v1]) * (qc * dt)
+        learn_n = learn + np.concatenate([np.outer(xi_q, u_q).ravel(),
+                                          np.outer(xi_z, u_z).ravel()])
         if p.leakage != "none" and p.sigma > 0:
-            rn = float(np.sqrt(r @ r))
-            w_q_n += dt * leakage(w_q, 1.0, p.leakage, p.sigma, rn) * self._gain_q
-            w_z_n += dt * leakage(w_z, p.q_c, p.leakage, p.sigma, rn)
-        diag = np.array([f[0], f[1], np.sqrt(y_q[:N * N] @ y_q[:N * N]),
-                         np.sqrt(y_z @ y_z), np.sqrt(y_q[N * N:] @ y_q[N * N:])])
-        return f + self._K * r, learn_n, diag
+            rn = float(np.hypot(r0, r1))
+            learn_n += dt * leakage(learn, 1.0, p.leakage, p.sigma, rn) * self._gain_all
+        diag = np.array([f0, f1, np.sqrt(m00 * m00 + m01 * m01 + m10 * m10 + m11 * m11),
+                         np.sqrt(c00 * c00 + c01 * c01 + c10 * c10 + c11 * c11),
+                         np.hypot(g0, g1)])
+        return np.array([f0 + k0 * r0, f1 + k1 * r1]), learn_n, diag
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,77 @@
+"""Wall time and real-time factor of the paper-002 manipulator scenarios.
+
+Run:  .venv/bin/python benchmarks/bench_manipulator.py [--repeat N] [name ...]
+Prints, per scenario, the best-of-N wall time of the simulation (runner.simulate:
+build excluded, no artifacts written) and the real-time factor, then the cost of
+one controller sample of each kernel (microseconds).
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+import timeit
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from scenarios import runner  # noqa: E402
+from systems.manipulator_control import (AdaptiveRbfController, ElmanController,  # noqa: E402
+                                         ElmanParams, NominalModelController, NominalParams,
+                                         RbfParams)
+
+SCENARIOS = ["manipulator-nominal", "manipulator-rbf-paper", "manipulator-rbf",
+             "manipulator-elman-paper", "manipulator-elman"]
+
+
+def bench_scenarios(names, repeat: int) -> None:
+    print(f"{'scenario':28s} {'status':9s} {'sim [s]':>8s} {'wall [s]':>9s} {'RTF':>7s}")
+    for name in names:
+        best, data = None, None
+        for _ in range(repeat):
+            sc = runner.load_scenario(name)
+            _, _, data, wall = runner.simulate(sc, progress=False)
+            best = wall if best is None else min(best, wall)
+        rtf = data.sim_time_s / best if best > 0 else float("nan")
+        print(f"{name:28s} {data.status:9s} {data.sim_time_s:8.3f} {best:9.3f} {rtf:7.1f}")
+
+
+def bench_kernels(n: int = 20000) -> None:
+    x = np.array([0.6, 0.3, 0.1, 0.2])
+    s = np.linspace(-1, 1, 10)
+    ref = np.linspace(0, 1, 6)
+    rows = []
+    nom = NominalModelController(NominalParams())
+    rows.append(("nominal step (MultibodyPlant M0, C0, G0)",
+                 lambda: nom.step(x, s, None, np.zeros(1))))
+    rbf = AdaptiveRbfController(RbfParams())
+    w = np.zeros(rbf.n_q * 6 + rbf.n_z * 4)
+    rows.append((f"adaptive RBF step ({rbf.n_q}+{rbf.n_z} nodes)", lambda: rbf.step(x, s, None, w)))
+    grid = AdaptiveRbfController(RbfParams(layout="grid"))
+    wg = np.zeros(grid.n_q * 6 + grid.n_z * 4)
+    rows.append((f"adaptive RBF step, grid ({grid.n_q}+{grid.n_z} nodes)",
+                 lambda: grid.step(x, s, None, wg)))
+    el = ElmanController(ElmanParams())
+    we = np.zeros(el.m * 3)
+    rows.append((f"Elman step ({el.m} hidden)", lambda: el.step(x, s, ref, we)))
+    for label, fn in rows:
+        us = timeit.timeit(fn, number=n) / n * 1e6
+        print(f"{label:48s} {us:8.1f} us")
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("names", nargs="*", default=SCENARIOS)
+    ap.add_argument("--repeat", type=int, default=2)
+    args = ap.parse_args()
+    t0 = time.perf_counter()
+    bench_scenarios(args.names, args.repeat)
+    print()
+    bench_kernels()
+    print(f"\ntotal {time.perf_counter() - t0:.1f} s")
+
+
+if __name__ == "__main__":
+    main()
