@@ -293,6 +293,9 @@ def simulate(scenario: Scenario, progress: bool = True) -> tuple:
     T = spec.duration_s
     gc_was_enabled = gc.isenabled()
     gc.disable()   # the loop allocates many small arrays and no cycles; collect after
+    # A diverging run overflows on its way to inf/NaN; the divergence report says so,
+    # so numpy's floating-point warnings would only repeat it.
+    err_state = np.seterr(over="ignore", invalid="ignore")
     try:
         sim.Initialize()
         t = 0.0
@@ -316,6 +319,7 @@ def simulate(scenario: Scenario, progress: bool = True) -> tuple:
     except RuntimeError as exc:   # integrator gave up, NaN in a block, ...
         status, reason = "diverged", f"simulator stopped: {str(exc).splitlines()[0]}"
     finally:
+        np.seterr(**err_state)
         if gc_was_enabled:
             gc.enable()
     wall = time.perf_counter() - wall0
