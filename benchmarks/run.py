@@ -23,18 +23,21 @@ from systems.networks import growing_rbf as grbf  # noqa: E402
 def bench_scenarios(names, repeat):
     rows = []
     for name in names:
-        walls, sim_t, status = [], None, None
+        walls, cpus, sim_t, status = [], [], None, None
         for _ in range(repeat):
+            c0 = time.process_time()
             res = runner.run(name, progress=False)
+            cpus.append(time.process_time() - c0)
             walls.append(res.metrics["wall_time_s"])
             sim_t, status = res.metrics["sim_time_s"], res.metrics["status"]
         best, med = min(walls), statistics.median(walls)
-        rows.append((name, status, sim_t, best, med, sim_t / best))
+        rows.append((name, status, sim_t, best, med, sim_t / best, min(cpus)))
         print(f"  {name}: {best:.3f} s", file=sys.stderr, flush=True)
-    print("\n| scenario | status | sim time [s] | wall best [s] | wall median [s] | real-time factor (best) |")
-    print("|---|---|---|---|---|---|")
+    print("\n| scenario | status | sim time [s] | wall best [s] | wall median [s] | real-time factor (best) "
+          "| CPU best, whole run incl. build [s] |")
+    print("|---|---|---|---|---|---|---|")
     for r in rows:
-        print(f"| {r[0]} | {r[1]} | {r[2]:.1f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.1f} |")
+        print(f"| {r[0]} | {r[1]} | {r[2]:.1f} | {r[3]:.3f} | {r[4]:.3f} | {r[5]:.1f} | {r[6]:.3f} |")
 
 
 def bench_kernel(n_calls=20000):
@@ -46,11 +49,18 @@ def bench_kernel(n_calls=20000):
     for k in range(40):
         z = grbf.step(z, rng.normal(size=3) * 0.05, np.array([0.01]), 0.0, p, lay)
     x, e = rng.normal(size=3) * 0.05, np.array([0.01])
-    t0 = time.perf_counter()
+    t0 = time.process_time()
     for _ in range(n_calls):
         grbf.step(z, x, e, 0.0, p, lay)
-    us = (time.perf_counter() - t0) / n_calls * 1e6
-    print(f"\ngrowing RBF step (n=3, p=1, m={int(z[0])} neurons): {us:.1f} us per update")
+    us = (time.process_time() - t0) / n_calls * 1e6
+    w = z.copy()
+    t0 = time.process_time()
+    for _ in range(n_calls):
+        w[:] = z
+        grbf.step_inplace(w, x, e, 0.0, p, lay)
+    us_in = (time.process_time() - t0) / n_calls * 1e6
+    print(f"\ngrowing RBF step (n=3, p=1, m={int(z[0])} neurons, CPU time): {us:.1f} us per update "
+          f"({us_in:.1f} us in place, as the LeafSystem calls it; benchmarks/bench_kernels.py has more)")
 
 
 def main():

@@ -5,6 +5,8 @@ failure injection.
 
     command -> Saturation[pos_min, pos_max] -> (. - x)/tau -> Saturation[-R, R] -> Integrator -> x
 
+(the middle block is one MatrixGain [I/tau, -I/tau] on [limited command; x])
+
 i.e. xdot = clip((clip(u, pos_min, pos_max) - x) / tau, -R, R).  The command is limited
 before the lag, so the position never leaves [pos_min, pos_max] and the lag cannot
 wind up.  It is built from primitives rather than as a Python LeafSystem because it
@@ -25,7 +27,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import Diagram, DiagramBuilder, InputPortIndex, LeafSystem
-from pydrake.systems.primitives import (Adder, Demultiplexer, Gain, Integrator, Multiplexer,
+from pydrake.systems.primitives import (Demultiplexer, Gain, Integrator, MatrixGain, Multiplexer,
                                         PassThrough, PortSwitch, Saturation)
 
 from systems.validation import (check_choice, check_int, check_nonnegative, check_positive,
@@ -75,16 +77,17 @@ class Actuator(Diagram):
         hi = np.full(n, math.radians(params.position_max_deg))
         rate = math.radians(params.rate_limit_deg_s)
         limit = b.AddNamedSystem("position_limit", Saturation(lo, hi))
-        diff = b.AddNamedSystem("command_minus_position", Adder(2, n))
-        neg = b.AddNamedSystem("negate", Gain(-1.0, n))
-        inv_tau = b.AddNamedSystem("one_over_tau", Gain(1.0 / params.tau_s, n))
+        # (limited command - position) / tau as one MatrixGain on [command; position]:
+        # two systems instead of Adder + Gain(-1) + Gain(1/tau) on the continuous path
+        both = b.AddNamedSystem("command_and_position", Multiplexer([n, n]))
+        I = np.eye(n) / params.tau_s
+        lag = b.AddNamedSystem("command_minus_position_over_tau", MatrixGain(np.hstack([I, -I])))
         rl = b.AddNamedSystem("rate_limit", Saturation(np.full(n, -rate), np.full(n, rate)))
         integ = b.AddNamedSystem("surface_position", Integrator(n))
-        b.Connect(limit.get_output_port(), diff.get_input_port(0))
-        b.Connect(integ.get_output_port(), neg.get_input_port())
-        b.Connect(neg.get_output_port(), diff.get_input_port(1))
-        b.Connect(diff.get_output_port(), inv_tau.get_input_port())
-        b.Connect(inv_tau.get_output_port(), rl.get_input_port())
+        b.Connect(limit.get_output_port(), both.get_input_port(0))
+        b.Connect(integ.get_output_port(), both.get_input_port(1))
+        b.Connect(both.get_output_port(), lag.get_input_port())
+        b.Connect(lag.get_output_port(), rl.get_input_port())
         b.Connect(rl.get_output_port(), integ.get_input_port())
         b.ExportInput(limit.get_input_port(), "command")
         b.ExportOutput(integ.get_output_port(), "position")
@@ -195,39 +198,43 @@ class SurfaceFailure(Diagram):
         self.size = size
         self.failures = tuple(failures)
         b = DiagramBuilder()
-        inp = b.AddNamedSystem("position_in", PassThrough(size))
+        # Few systems on this path: it is evaluated at every integrator stage, and
+        # each system costs Drake cache/dependency bookkeeping there.  The exported
+        # ``position`` input feeds the per-surface split (and the schedule) directly.
+        if not failures:
+            through = b.AddNamedSystem("no_failures", PassThrough(size))
+            b.ExportInput(through.get_input_port(), "position")
+            b.ExportOutput(through.get_output_port(), "effective_position")
+            b.BuildInto(self)
+            self.set_name(name)
+            return
+        split = b.AddNamedSystem("per_surface", Demultiplexer(size, 1))
         out = b.AddNamedSystem("effective_position_out", Multiplexer([1] * size))
-        if failures:
-            split = b.AddNamedSystem("per_surface", Demultiplexer(size, 1))
-            b.Connect(inp.get_output_port(), split.get_input_port())
-            sched = b.AddSystem(FailureSchedule(size, self.failures))
-            b.Connect(inp.get_output_port(), sched.GetInputPort("position"))
-            held = b.AddNamedSystem("held_per_surface", Demultiplexer(size, 1))
-            b.Connect(sched.GetOutputPort("held"), held.get_input_port())
-            by_surface = {f.surface: f for f in self.failures}
-            for i in range(size):
-                f = by_surface.get(i)
-                if f is None:
-                    b.Connect(split.get_output_port(i), out.get_input_port(i))
-                    continue
-                sw = b.AddNamedSystem(f"surface_{i}_{f.mode}_switch", PortSwitch(1))
-                healthy = sw.DeclareInputPort("healthy")
-                held_in = sw.DeclareInputPort("held")
-                reduced = sw.DeclareInputPort("reduced")
-                gain = b.AddNamedSystem(f"surface_{i}_effectiveness",
-                                        Gain(f.effectiveness if f.mode == "loss" else 1.0, 1))
-                b.Connect(split.get_output_port(i), healthy)
-                b.Connect(held.get_output_port(i), held_in)
+        b.ExportInput(split.get_input_port(), "position")
+        sched = b.AddSystem(FailureSchedule(size, self.failures))
+        b.ConnectInput("position", sched.GetInputPort("position"))
+        held = b.AddNamedSystem("held_per_surface", Demultiplexer(size, 1))
+        b.Connect(sched.GetOutputPort("held"), held.get_input_port())
+        by_surface = {f.surface: f for f in self.failures}
+        for i in range(size):
+            f = by_surface.get(i)
+            if f is None:
+                b.Connect(split.get_output_port(i), out.get_input_port(i))
+                continue
+            sw = b.AddNamedSystem(f"surface_{i}_{f.mode}_switch", PortSwitch(1))
+            healthy = sw.DeclareInputPort("healthy")
+            held_in = sw.DeclareInputPort("held")
+            reduced = sw.DeclareInputPort("reduced")
+            b.Connect(split.get_output_port(i), healthy)
+            b.Connect(held.get_output_port(i), held_in)
+            if f.mode == "loss":
+                gain = b.AddNamedSystem(f"surface_{i}_effectiveness", Gain(f.effectiveness, 1))
                 b.Connect(split.get_output_port(i), gain.get_input_port())
                 b.Connect(gain.get_output_port(), reduced)
-                b.Connect(sched.GetOutputPort(f"selector_{i}"), sw.get_port_selector_input_port())
-                b.Connect(sw.get_output_port(), out.get_input_port(i))
-        else:
-            split = b.AddNamedSystem("per_surface", Demultiplexer(size, 1))
-            b.Connect(inp.get_output_port(), split.get_input_port())
-            for i in range(size):
-                b.Connect(split.get_output_port(i), out.get_input_port(i))
-        b.ExportInput(inp.get_input_port(), "position")
+            else:   # never selected for stuck / hardover
+                b.Connect(split.get_output_port(i), reduced)
+            b.Connect(sched.GetOutputPort(f"selector_{i}"), sw.get_port_selector_input_port())
+            b.Connect(sw.get_output_port(), out.get_input_port(i))
         b.ExportOutput(out.get_output_port(), "effective_position")
         b.BuildInto(self)
         self.set_name(name)

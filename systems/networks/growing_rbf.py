@@ -46,6 +46,7 @@ kappa_p * novelty_distance) and its weight is zero, so the output does not jump
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -113,6 +114,17 @@ class GrowingRbfParams:
     @property
     def Omega_array(self) -> np.ndarray:
         return self._arrays[1]
+
+    @property
+    def _single_output_gains(self):
+        """(-Lambda, Omega, dt) as floats for the single-output path of ``step``."""
+        try:
+            return self.__dict__["_cached_p1"]
+        except KeyError:
+            g = (-float(np.ravel(self.Lambda)[0]), float(np.ravel(self.Omega)[0]),
+                 float(self.period_s))
+            object.__setattr__(self, "_cached_p1", g)
+            return g
 
     @property
     def _arrays(self):
@@ -235,69 +247,158 @@ def step(state: np.ndarray, x: np.ndarray, e: np.ndarray, t: float,
 
     Returns
     -------
-    The new state; its output slot holds g(x, w_new).
+    The new state; its output slot holds g(x, w_new).  Same arithmetic as
+    ``step_inplace`` on a copy.
+    """
+    new = state.copy()
+    step_inplace(new, x, e, t, params, lay)
+    return new
 
-    For a single output, pinv(G) sigma_dot = G^T sigma_dot / (G G^T): the
-    neuron rows of G^T are [phi_k, c_k (x - mu_k), c_k ||x - mu_k||^2 / s_k] with
-    c_k = 2 phi_k W_k / s_k^2, formed as one (m x (n+2)) array; the multi-output
-    case goes through ``output_gradient`` and ``pinv_step``.
+
+def step_inplace(z: np.ndarray, x: np.ndarray, e: np.ndarray, t: float,
+                 params: GrowingRbfParams, lay: Layout | None = None,
+                 work: "Workspace | None" = None) -> None:
+    """``step`` done in place on the state vector ``z`` (e.g. a Drake discrete state).
+
+    For a single output, pinv(G) sigma_dot = G^T sigma_dot / (G G^T) (18).  With
+    phi_k, d_k = x - mu_k, d2_k = ||d_k||^2 and c_k = 2 phi_k W_k / s_k^2, the neuron
+    rows of G^T are [phi_k, c_k d_k, c_k d2_k / s_k] (17), so
+
+        G G^T = 1 + sum_k phi_k^2 + c_k^2 d2_k (1 + d2_k / s_k^2),
+
+    and, with lam = dt sigma_dot / (G G^T) and g_k = lam c_k, the update is
+    W0 += lam, W_k += lam phi_k, mu_k += g_k d_k, s_k += g_k d2_k / s_k.  The
+    new centre gives x - mu_k' = (1 - g_k) d_k, so the new output (and the
+    novelty distance) needs d2_k' = (1 - g_k)^2 d2_k and no second pass over
+    the inputs.  The multi-output case goes through ``output_gradient`` and
+    ``pinv_step``.  Vectorised over neurons throughout: about 40 numpy calls when
+    learning and 14 inside the dead zone, most writing into the scratch arrays of
+    ``work`` (a ``Workspace``; a module-level one by default).  Each call costs
+    ~1 us (3-12 thousand instructions) whatever its size, which is the whole cost
+    of the kernel; see benchmarks/bench_kernels.py.
     """
     lay = lay or layout_of(params)
-    new = state.copy()
-    m = int(new[0])
-    k = int(new[1])
+    m, k, b0 = z[:3].tolist()       # one numpy call for the three leading scalars
+    m, k = int(m), int(k)
     n, p = lay.n, lay.p
-    W0 = new[lay.bias]
-    P = neuron_block(new, lay, m)
-    eps = dead_zone(k, params)
-    if t < params.freeze_at_s and float(e @ e) > eps * eps:
-        dt = params.period_s
-        sigma_dot_e = -(params.Lambda_matrix @ e)
-        if m == 0:
-            W0 += dt * (sigma_dot_e - params.Omega_array * W0)
-        elif p == 1:
-            mu, s = P[:, 1:1 + n], P[:, 1 + n]
-            D = x - mu
-            d2 = np.einsum("ij,ij->i", D, D)
-            is2 = 1.0 / (s * s)
-            phi = np.exp(-d2 * is2)
-            sigma_dot = sigma_dot_e[0] - params.Omega_array[0] * (W0[0] + phi @ P[:, 0])
-            J = np.empty_like(P)
-            J[:, 0] = phi
-            c = (2.0 * phi * is2) * P[:, 0]
-            np.multiply(c[:, None], D, out=J[:, 1:1 + n])
-            np.multiply(c * d2, 1.0 / s, out=J[:, 1 + n])
-            lam = dt * sigma_dot / (1.0 + np.einsum("ij,ij->", J, J))
-            W0 += lam
-            P += lam * J
-        else:
-            W, mu, s = P[:, :p], P[:, p:p + n], P[:, p + n]
-            sigma = network_output(x, W0, W, mu, s)
-            w_dot = pinv_step(output_gradient(x, W0, W, mu, s),
-                              sigma_dot_e - params.Omega_array * sigma)
-            W0 += dt * w_dot[:p]
-            P += dt * w_dot[p:].reshape(m, lay.row)
-        if m:
-            s = P[:, p + n]
-            if np.abs(s).min() < params.min_width:
-                np.copysign(np.maximum(np.abs(s), params.min_width), s, out=s)
+    z[1] = k + 1
+    eps = max(params.eps_max * params.r ** k, params.eps_min)      # dead_zone(k, params)
+    if p == 1:
+        e0 = e.item(0)
+        learn = t < params.freeze_at_s and e0 * e0 > eps * eps
+    else:
+        learn = t < params.freeze_at_s and float(e @ e) > eps * eps
+    if m == 0:
+        W0 = z[lay.bias]
+        if learn:
+            W0 += params.period_s * (-(params.Lambda_matrix @ e) - params.Omega_array * W0)
+            if lay.N:
+                add_neuron(z, x, params.kappa_p * params.novelty_distance, lay)
+        z[lay.output] = W0
+        return
+    a = lay.neurons.start
+    P = z[a:a + m * lay.row].reshape(m, lay.row)
+    if p != 1:
+        _step_general(z, P, x, e, learn, params, lay)
+        return
+    w = (work or _WORK).arrays(m, n)
+    ones, d2, ss, q, v, h, g, g_col, R, phi, D, d2_s, U, U_w = w
+    W, mu, s = P[:, 0], P[:, 1:1 + n], P[:, 1 + n]
+    np.subtract(x, mu, out=D)
+    np.vecdot(D, D, out=d2)
+    np.multiply(s, s, out=ss)
+    np.divide(d2, ss, out=q)                        # d2 / s^2
+    if not learn:
+        np.negative(q, out=q)
+        z[-1] = b0 + float(np.exp(q, out=q).dot(W))
+        return
+    np.negative(q, out=phi)
+    np.exp(phi, out=phi)
+    lam_e, omega, dt = params._single_output_gains
+    sigma_dot = lam_e * e0 - omega * (b0 + float(phi.dot(W)))
+    np.multiply(phi, W, out=g)
+    g /= ss                                         # c / 2
+    np.multiply(g, d2, out=v)
+    v *= g                                          # c^2 d2 / 4
+    q += ones                                       # 1 + d2 / s^2
+    lam = dt * sigma_dot / (1.0 + float(phi.dot(phi)) + 4.0 * float(v.dot(q)))
+    b0 += lam
+    z[2] = b0
+    g *= 2.0 * lam                                  # g = lam c
+    # lam * (neuron rows of G^T) = g * [phi, d, d2/s] with lam * phi in the weight
+    # column: one broadcast product and one contiguous add update every parameter
+    np.divide(d2, s, out=d2_s)
+    np.multiply(R, g_col, out=U)
+    np.multiply(phi, lam, out=U_w)
+    P += U
+    np.subtract(ones, g, out=h)
+    h *= h
+    h *= d2                                         # new squared distances ||x - mu'||^2
+    np.multiply(s, s, out=ss)
+    if min(ss.tolist()) <= params.min_width * params.min_width:
+        np.copysign(np.maximum(np.abs(s), params.min_width), s, out=s)
+        np.multiply(s, s, out=ss)
+    if m < lay.N:
+        d = math.sqrt(min(h.tolist()))
+        if d > params.novelty_distance:
+            # the new neuron has zero weight: it does not change the output
+            add_neuron(z, x, params.kappa_p * d, lay)
+    h /= ss
+    np.negative(h, out=h)
+    z[-1] = b0 + float(np.exp(h, out=h).dot(W))
+
+
+class Workspace:
+    """Scratch arrays of the single-output ``step_inplace``, one set per neuron count.
+
+    Pure scratch: nothing in it survives from one call to the next, so one
+    workspace may serve any number of networks called one after the other (not
+    concurrently from several threads).  A LeafSystem keeps its own.
+    """
+
+    def __init__(self):
+        self._sets = {}
+
+    def arrays(self, m: int, n: int):
+        try:
+            return self._sets[m, n]
+        except KeyError:
+            pass
+        d2, ss, q, v, h = (np.empty(m) for _ in range(5))
+        g_col = np.empty((m, 1))
+        R = np.empty((m, n + 2))                        # [phi, d (n), d2 / s]
+        U = np.empty((m, n + 2))                        # lam * (rows of G^T)
+        ones = np.ones(m)
+        ones.flags.writeable = False
+        w = (ones, d2, ss, q, v, h, g_col[:, 0], g_col, R, R[:, 0], R[:, 1:1 + n],
+             R[:, 1 + n], U, U[:, 0])
+        self._sets[m, n] = w
+        return w
+
+
+_WORK = Workspace()
+
+
+def _step_general(z, P, x, e, learn, params, lay):
+    """Multi-output update through ``output_gradient`` and ``pinv_step`` (in place)."""
+    m, n, p = P.shape[0], lay.n, lay.p
+    W0 = z[lay.bias]
+    if learn:
+        W, mu, s = P[:, :p], P[:, p:p + n], P[:, p + n]
+        sigma = network_output(x, W0, W, mu, s)
+        w_dot = pinv_step(output_gradient(x, W0, W, mu, s),
+                          -(params.Lambda_matrix @ e) - params.Omega_array * sigma)
+        W0 += params.period_s * w_dot[:p]
+        P += params.period_s * w_dot[p:].reshape(m, lay.row)
+        s = P[:, p + n]
+        if np.abs(s).min() < params.min_width:
+            np.copysign(np.maximum(np.abs(s), params.min_width), s, out=s)
         if m < lay.N:
-            if m:
-                D = x - P[:, p:p + n]
-                d2 = np.einsum("ij,ij->i", D, D)
-                d = float(np.sqrt(d2.min()))
-            else:
-                d = np.inf
+            D = x - P[:, p:p + n]
+            d = float(np.sqrt(np.einsum("ij,ij->i", D, D).min()))
             if d > params.novelty_distance:
-                # the new neuron has zero weight: it does not change the output
-                add_neuron(new, x, params.kappa_p * (d if m else params.novelty_distance), lay)
-            if m:
-                new[1] = k + 1
-                new[lay.output] = W0 + np.exp(-d2 / (P[:, p + n] ** 2)) @ P[:, :p]
-                return new
-    new[1] = k + 1
-    new[lay.output] = network_output(x, W0, P[:, :p], P[:, p:p + n], P[:, p + n])
-    return new
+                add_neuron(z, x, params.kappa_p * d, lay)
+    z[lay.output] = network_output(x, W0, P[:, :p], P[:, p:p + n], P[:, p + n])
 
 
 def add_neuron(state: np.ndarray, centre: np.ndarray, width: float, lay: Layout) -> None:

@@ -44,16 +44,24 @@ class GrowingRbfNetwork(LeafSystem):
         z0 = grbf.initial_state(params, initial_bias)
         self._g_state = self.DeclareDiscreteState(BasicVector(z0))
         self._g_out = self.DeclareDiscreteState(BasicVector(z0[self.layout.output].copy()))
+        self._out_slice = self.layout.output
+        self._work = grbf.Workspace()      # the kernel's scratch arrays, reused every update
+        self._freezes = params.freeze_at_s != float("inf")   # else the time is not needed
         self.DeclareStateOutputPort("output", self._g_out)
         self.DeclareStateOutputPort("parameters", self._g_state)
         self.DeclarePeriodicDiscreteUpdateEvent(params.period_s, 0.0, self._update)
 
     def _update(self, context, discrete_state):
-        z = context.get_discrete_state(self._g_state).get_value()
-        new = grbf.step(z, self._x.Eval(context), self._e.Eval(context),
-                        context.get_time(), self.params, self.layout)
-        discrete_state.get_mutable_vector(self._g_state).SetFromVector(new)
-        discrete_state.get_mutable_vector(self._g_out).SetFromVector(new[self.layout.output])
+        # Drake hands the update the current discrete state in ``discrete_state``;
+        # the kernel steps it in place, so no copy and no SetFromVector.
+        z = discrete_state.get_mutable_value(self._g_state)
+        grbf.step_inplace(z, self._x.Eval(context), self._e.Eval(context),
+                          context.get_time() if self._freezes else 0.0,
+                          self.params, self.layout, self._work)
+        if self.layout.p == 1:
+            discrete_state.get_mutable_value(self._g_out)[0] = z[-1]
+        else:
+            discrete_state.get_mutable_value(self._g_out)[:] = z[self._out_slice]
 
     def neuron_count(self, context) -> int:
         """Active neurons m in this system's ``context``."""
