@@ -178,7 +178,9 @@ def apply_override(raw: dict, schema: type, assignment: str) -> None:
         sub = ".".join(parts[:i + 1])
         idx = None
         if part.endswith("]") and "[" in part:
-            part, idx = part[:-1].split("[")
+            part, idx = part[:-1].split("[", 1)
+            if not idx.isdigit():
+                raise ScenarioError(f"{sub}: the index must be a whole number")
             idx = int(idx)
         hints = _dataclass_hints(tp) if dataclasses.is_dataclass(tp) else {}
         if part not in hints:
@@ -188,6 +190,8 @@ def apply_override(raw: dict, schema: type, assignment: str) -> None:
         tp = hints[part]
         last = i == len(parts) - 1
         if idx is not None:
+            if typing.get_origin(tp) is not list:
+                raise ScenarioError(f"{sub}: {part} is not a list")
             (tp,) = typing.get_args(tp)
             lst = node.setdefault(part, [])
             if not isinstance(lst, list) or idx >= len(lst):
@@ -200,9 +204,11 @@ def apply_override(raw: dict, schema: type, assignment: str) -> None:
         if last:
             node[part] = _parse_value(text, tp, key)
         else:
-            node = node.setdefault(part, {})
-            if node is None:
-                node = {}
+            child = node.get(part)
+            if not isinstance(child, dict):
+                child = {}
+                node[part] = child
+            node = child
 
 
 def load_scenario(name_or_path: str, overrides: typing.Sequence[str] = ()) -> Scenario:

@@ -32,6 +32,8 @@ def test_mistyped_yaml_key_is_named(tmp_path):
     ("config.nn1.n_max=abc", r"config\.nn1\.n_max=abc|config\.nn1\.n_max: expected int"),
     ("duration_s", "expected key=value"),
     ("config.failures[3].time_s=1", r"config\.failures\[3\]: no element 3"),
+    ("config.nn1[0].n_max=1", r"config\.nn1\[0\]: nn1 is not a list"),
+    ("config.failures[x].time_s=1", r"whole number"),
 ])
 def test_bad_overrides_are_named(assignment, match):
     with pytest.raises(runner.ScenarioError, match=match):
