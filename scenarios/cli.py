@@ -23,6 +23,8 @@ def _cmd_run(args) -> int:
     out = Path(args.out) if args.out else Path("out") / args.name
     result = runner.run(args.name, args.set or [], out, progress=not args.quiet)
     m = result.metrics
+    if result.data.extras.get("console"):
+        print(result.data.extras["console"])
     if not args.quiet:
         print(json.dumps(m, indent=2))
     print(f"{args.name}: {m['status']}" + (f" ({m['reason']})" if m.get("reason") else "")

@@ -70,7 +70,7 @@ def after_run(closed_loop, context, data: RunData, config: dg.Config) -> None:
     linear = _linear(config)
     data.extras["trim_rows"] = rows
     data.extras["linear"] = linear
-    print(trim_markdown(rows, linear))
+    data.extras["console"] = trim_markdown(rows, linear)   # printed by `neuroadapt run`
 
 
 def metrics(data: RunData, config: dg.Config) -> dict:

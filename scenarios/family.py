@@ -32,7 +32,8 @@ class RunData:
     sim_time_s: float
     status: str = "ok"          # "ok" or "diverged"
     reason: Optional[str] = None
-    extras: dict[str, Any] = field(default_factory=dict)  # family-specific snapshots
+    # family-specific snapshots; extras["console"] (text) is printed by `neuroadapt run`
+    extras: dict[str, Any] = field(default_factory=dict)
 
     def column(self, logger: str, label_prefix: str) -> np.ndarray:
         """One column by the start of its label (``"alpha"`` matches ``"alpha [rad]"``)."""

@@ -53,3 +53,11 @@ def test_unstable_default_cg_leaves_the_trim():
     assert m["alpha_excursion_deg"] > 3.0
     assert abs(m["altitude_change_final_m"]) > 50.0
     assert math.isfinite(m["sim_time_s"])
+
+
+def test_cli_prints_the_trim_table(capsys, tmp_path):
+    from scenarios import cli
+    assert cli.main(["run", "f16-trim", "--quiet", "--set", "duration_s=1",
+                     "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert "| level |" in out and "Short-period model" in out
