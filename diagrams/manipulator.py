@@ -39,6 +39,11 @@ REF_LABELS = ([f"q{i}_ref [rad]" for i in (1, 2)] + [f"qd{i}_ref [rad/s]" for i 
 CMD_LABELS = [lab.replace("_ref", "_d") for lab in REF_LABELS]
 
 
+# the controllers' parameter defaults are written once, in their frozen dataclasses
+_RBF = RbfParams()
+_ELMAN = ElmanParams()
+
+
 @dataclass
 class ManipulatorConfig:
     """YAML ``config:`` of the manipulator family (defaults = paper 002 + readings).
@@ -66,27 +71,27 @@ class ManipulatorConfig:
     log_period_s: float = 0.01          # a multiple of controller_period_s
     # nominal and RBF controllers (paper: K = 30 I, Lambda = 15 I, k_s = 0.5)
     lam: list[float] = field(default_factory=lambda: [15.0, 15.0])
-    K: list[float] = field(default_factory=lambda: [30.0, 30.0])
+    K: list[float] = field(default_factory=lambda: list(_RBF.K))
     k_s: float = 0.5
     model_scale: float = 0.4
-    rbf_centres: list[float] = field(default_factory=lambda: [-1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5])
-    rbf_width: float = 10.0
-    rbf_layout: str = "diagonal"
-    gamma_m: float = 2.0
-    q_c: float = 0.1
-    n_g: float = 5.0
-    leakage: str = "none"
-    sigma: float = 0.0
+    rbf_centres: list[float] = field(default_factory=lambda: list(_RBF.centres))
+    rbf_width: float = _RBF.width
+    rbf_layout: str = _RBF.layout
+    gamma_m: float = _RBF.gamma_m
+    q_c: float = _RBF.q_c
+    n_g: float = _RBF.n_g
+    leakage: str = _RBF.leakage
+    sigma: float = _RBF.sigma
     # Elman compensator (paper: alpha = 2, gamma = 20, c = -2..2, b = 3, W0 = 0.1)
     elman_lam: list[float] = field(default_factory=lambda: [2.0, 2.0])
-    elman_K_v: list[float] = field(default_factory=lambda: [30.0, 30.0])
+    elman_K_v: list[float] = field(default_factory=lambda: list(_ELMAN.K_v))
     elman_robust_gain: float = 0.3      # eps_N + b_d
-    elman_centres: list[float] = field(default_factory=lambda: [-2.0, -1.0, 0.0, 1.0, 2.0])
-    elman_width: float = 3.0
-    elman_feedback: float = 0.5
-    elman_gamma: float = 20.0
-    elman_e_mod: float = 0.0
-    elman_weight0: float = 0.1
+    elman_centres: list[float] = field(default_factory=lambda: list(_ELMAN.centres))
+    elman_width: float = _ELMAN.width
+    elman_feedback: float = _ELMAN.feedback
+    elman_gamma: float = _ELMAN.gamma
+    elman_e_mod: float = _ELMAN.e_mod
+    elman_weight0: float = _ELMAN.weight0
 
     def validate(self) -> None:
         check_choice("controller", self.controller, CONTROLLERS)
