@@ -16,15 +16,14 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from pydrake.systems.analysis import Simulator  # noqa: E402
 from pydrake.systems.framework import DiagramBuilder  # noqa: E402
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput  # noqa: E402
 
-from plants.f16 import model as m  # noqa: E402
-from plants.f16 import trim as tr  # noqa: E402
-from plants.f16.plant import F16Plant  # noqa: E402
+from neuroadapt.plants.f16 import model as m  # noqa: E402
+from neuroadapt.plants.f16 import trim as tr  # noqa: E402
+from neuroadapt.plants.f16.plant import F16Plant  # noqa: E402
 
 
 def bench_derivatives(n: int = 20000) -> dict:

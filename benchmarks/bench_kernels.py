@@ -18,15 +18,14 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np  # noqa: E402
 from pydrake.systems.analysis import Simulator  # noqa: E402
 from pydrake.systems.framework import DiagramBuilder  # noqa: E402
 from pydrake.systems.primitives import ConstantVectorSource  # noqa: E402
 
-from systems.networks import growing_rbf as grbf  # noqa: E402
-from systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse  # noqa: E402
+from neuroadapt.systems.networks import growing_rbf as grbf  # noqa: E402
+from neuroadapt.systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse  # noqa: E402
 
 
 def _full_network(params):

@@ -15,10 +15,9 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
-from scenarios import runner  # noqa: E402
-from systems.manipulator_control import (AdaptiveRbfController, ElmanController,  # noqa: E402
+from neuroadapt.scenarios import runner  # noqa: E402
+from neuroadapt.systems.manipulator_control import (AdaptiveRbfController, ElmanController,  # noqa: E402
                                          ElmanParams, NominalModelController, NominalParams,
                                          RbfParams)
 

@@ -12,12 +12,11 @@ import sys
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 import numpy as np  # noqa: E402
 
-from scenarios import runner  # noqa: E402
-from systems.networks import growing_rbf as grbf  # noqa: E402
+from neuroadapt.scenarios import runner  # noqa: E402
+from neuroadapt.systems.networks import growing_rbf as grbf  # noqa: E402
 
 
 def bench_scenarios(names, repeat):

@@ -18,14 +18,14 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-from diagrams.closed_loop import ClosedLoop
-from plants.f16 import linearize as lin
-from plants.f16 import model as m
-from plants.f16 import trim as tr
-from plants.f16.plant import (FLIGHT_DATA_NAMES, FLIGHT_DATA_UNITS, WIND_AXES_NAMES,
+from neuroadapt.diagrams.closed_loop import ClosedLoop
+from neuroadapt.plants.f16 import linearize as lin
+from neuroadapt.plants.f16 import model as m
+from neuroadapt.plants.f16 import trim as tr
+from neuroadapt.plants.f16.plant import (FLIGHT_DATA_NAMES, FLIGHT_DATA_UNITS, WIND_AXES_NAMES,
                               WIND_AXES_UNITS, F16Plant)
-from scenarios.config import freeze, yaml_schema
-from systems.validation import check_positive, check_range, check_size
+from neuroadapt.scenarios.config import freeze, yaml_schema
+from neuroadapt.systems.validation import check_positive, check_range, check_size
 
 
 def _stable_plant():

@@ -21,9 +21,9 @@ import numpy as np
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput, Saturation, ZeroOrderHold
 
-from diagrams.closed_loop import ClosedLoop
-from plants.manipulator import STATE_LABELS, ArmParams, ManipulatorPlant
-from systems.manipulator_control import (ELMAN_DIAG_LABELS, NOMINAL_DIAG_LABELS,
+from neuroadapt.diagrams.closed_loop import ClosedLoop
+from neuroadapt.plants.manipulator import STATE_LABELS, ArmParams, ManipulatorPlant
+from neuroadapt.systems.manipulator_control import (ELMAN_DIAG_LABELS, NOMINAL_DIAG_LABELS,
                                          RBF_DIAG_LABELS, AdaptiveRbfController,
                                          DisturbanceGenerator, DisturbanceParams,
                                          ElmanController, ElmanParams, CommandGenerator,
@@ -31,7 +31,7 @@ from systems.manipulator_control import (ELMAN_DIAG_LABELS, NOMINAL_DIAG_LABELS,
                                          NominalModelController, NominalParams,
                                          RbfParams, ReferenceParams, RobustSignTerm, RobustTermParams,
                                          SlidingParams, SlidingVariable)
-from systems.validation import check_choice, check_nonnegative, check_positive
+from neuroadapt.systems.validation import check_choice, check_nonnegative, check_positive
 
 CONTROLLERS = ("nominal", "rbf", "elman")
 REF_LABELS = ([f"q{i}_ref [rad]" for i in (1, 2)] + [f"qd{i}_ref [rad/s]" for i in (1, 2)]

@@ -25,15 +25,15 @@ import numpy as np
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import Demultiplexer, LogVectorOutput, MatrixGain, Multiplexer
 
-from diagrams.closed_loop import ClosedLoop
-from plants.short_period import ShortPeriodParams, ShortPeriodPlant, STATE_LABELS
-from scenarios.config import freeze, yaml_schema
-from systems.abnc import AbncStage, AbncStageParams
-from systems.actuators import Actuator, ActuatorParams, FailureSpec, SurfaceFailure
-from systems.commands import FilteredPulseCommand, PulseTrainParams
-from systems.networks import growing_rbf as grbf
-from systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse
-from systems.validation import check_choice
+from neuroadapt.diagrams.closed_loop import ClosedLoop
+from neuroadapt.plants.short_period import ShortPeriodParams, ShortPeriodPlant, STATE_LABELS
+from neuroadapt.scenarios.config import freeze, yaml_schema
+from neuroadapt.systems.abnc import AbncStage, AbncStageParams
+from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, SurfaceFailure
+from neuroadapt.systems.commands import FilteredPulseCommand, PulseTrainParams
+from neuroadapt.systems.networks import growing_rbf as grbf
+from neuroadapt.systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse
+from neuroadapt.systems.validation import check_choice
 
 
 @dataclass

@@ -45,7 +45,7 @@ from pydrake.multibody.tree import (FixedOffsetFrame, RevoluteJoint, RotationalI
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder, Gain
 
-from systems.validation import check_nonnegative, check_positive
+from neuroadapt.systems.validation import check_nonnegative, check_positive
 
 N_JOINTS = 2
 STATE_LABELS = ["q1 [rad]", "q2 [rad]", "qd1 [rad/s]", "qd2 [rad/s]"]

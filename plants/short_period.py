@@ -16,7 +16,7 @@ import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import LinearSystem
 
-from systems.validation import check_shape
+from neuroadapt.systems.validation import check_shape
 
 PAPER_A = ((-0.6485, 0.8883), (0.8122, -0.6491))
 PAPER_B = ((-0.0470, -0.0470), (-1.7134, -1.7134))

@@ -6,7 +6,7 @@ import json
 import sys
 from pathlib import Path
 
-from scenarios import runner
+from neuroadapt.scenarios import runner
 
 
 def _cmd_list(args) -> int:

@@ -12,10 +12,10 @@ from pathlib import Path
 
 import numpy as np
 
-from diagrams import f16_open_loop as dg
-from plants.f16 import linearize as lin
-from scenarios.family import Family, RunData
-from scenarios.plotting import figure, mark_times, save
+from neuroadapt.diagrams import f16_open_loop as dg
+from neuroadapt.plants.f16 import linearize as lin
+from neuroadapt.scenarios.family import Family, RunData
+from neuroadapt.scenarios.plotting import figure, mark_times, save
 
 _COLUMNS = ("alpha_deg", "beta_deg", "phi_deg", "theta_deg", "throttle", "elevator_deg",
             "aileron_deg", "rudder_deg", "thrust_kN", "turn_rate_deg_s", "max_residual")

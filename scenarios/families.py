@@ -3,7 +3,7 @@
 Imported lazily so that ``neuroadapt list`` stays fast.
 """
 FAMILY_MODULES = {
-    "short_period_abnc": "scenarios.short_period",
-    "f16_open_loop": "scenarios.f16",
-    "manipulator": "scenarios.manipulator",
+    "short_period_abnc": "neuroadapt.scenarios.short_period",
+    "f16_open_loop": "neuroadapt.scenarios.f16",
+    "manipulator": "neuroadapt.scenarios.manipulator",
 }

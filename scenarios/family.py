@@ -13,7 +13,7 @@ from typing import Any, Callable, Optional
 
 import numpy as np
 
-from diagrams.closed_loop import ClosedLoop
+from neuroadapt.diagrams.closed_loop import ClosedLoop
 
 
 @dataclass

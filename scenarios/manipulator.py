@@ -17,12 +17,12 @@ from pathlib import Path
 
 import numpy as np
 
-from diagrams import manipulator as dg
-from plants.manipulator import ArmModel, ArmParams
-from scenarios.family import Family, RunData
-from scenarios.metrics import settle_time, total_variation_rate, window_mask
-from scenarios.plotting import figure, save
-from systems.manipulator_control import sliding_variable
+from neuroadapt.diagrams import manipulator as dg
+from neuroadapt.plants.manipulator import ArmModel, ArmParams
+from neuroadapt.scenarios.family import Family, RunData
+from neuroadapt.scenarios.metrics import settle_time, total_variation_rate, window_mask
+from neuroadapt.scenarios.plotting import figure, save
+from neuroadapt.systems.manipulator_control import sliding_variable
 
 SETTLE_TOL_RAD = 0.01
 FINAL_WINDOW_S = 5.0

@@ -39,8 +39,8 @@ import numpy as np
 from pydrake.common.yaml import yaml_dump, yaml_load, yaml_load_typed
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator, SimulatorConfig
 
-from scenarios.families import FAMILY_MODULES
-from scenarios.family import Family, RunData
+from neuroadapt.scenarios.families import FAMILY_MODULES
+from neuroadapt.scenarios.family import Family, RunData
 
 SCENARIO_DIR = Path(__file__).resolve().parent
 INTEGRATION_SCHEMES = ("runge_kutta2", "runge_kutta3", "runge_kutta5", "radau3",

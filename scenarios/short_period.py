@@ -6,11 +6,11 @@ from pathlib import Path
 
 import numpy as np
 
-from diagrams import short_period_abnc as dg
-from scenarios.family import Family, RunData
-from scenarios.metrics import window_nrmse
-from scenarios.plotting import figure, mark_times, save
-from systems.networks import growing_rbf as grbf
+from neuroadapt.diagrams import short_period_abnc as dg
+from neuroadapt.scenarios.family import Family, RunData
+from neuroadapt.scenarios.metrics import window_nrmse
+from neuroadapt.scenarios.plotting import figure, mark_times, save
+from neuroadapt.systems.networks import growing_rbf as grbf
 
 PRE_FAILURE_WINDOW_S = (100.0, 300.0)
 POST_FAILURE_WINDOW_S = (320.0, 500.0)

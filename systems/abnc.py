@@ -25,7 +25,7 @@ import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Demultiplexer, LinearSystem, Multiplexer
 
-from systems.validation import check_int, check_nonnegative, check_positive, check_size
+from neuroadapt.systems.validation import check_int, check_nonnegative, check_positive, check_size
 
 
 @dataclass(frozen=True)

@@ -16,7 +16,7 @@ import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import FirstOrderLowPassFilter
 
-from systems.validation import check_positive
+from neuroadapt.systems.validation import check_positive
 
 
 @dataclass(frozen=True)

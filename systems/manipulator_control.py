@@ -38,10 +38,10 @@ from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, Leaf
 from pydrake.systems.primitives import (Adder, AffineSystem, ConstantVectorSource,
                                         LinearSystem, MatrixGain, Multiplexer, Sine)
 
-from plants.manipulator import ArmModel, ArmParams
-from systems.networks.elman import elman_hidden, elman_law, elman_output
-from systems.networks.fixed_rbf import LAYOUTS, gaussian_features, leakage, rbf_centres
-from systems.validation import (check_choice, check_nonnegative, check_positive,
+from neuroadapt.plants.manipulator import ArmModel, ArmParams
+from neuroadapt.systems.networks.elman import elman_hidden, elman_law, elman_output
+from neuroadapt.systems.networks.fixed_rbf import LAYOUTS, gaussian_features, leakage, rbf_centres
+from neuroadapt.systems.validation import (check_choice, check_nonnegative, check_positive,
                                 check_range, check_size)
 
 N = 2  # joints

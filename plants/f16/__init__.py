@@ -4,5 +4,5 @@ Modules: ``data`` (tables, mass, geometry), ``atmosphere`` (S&L ADC), ``model``
 (pure ``derivatives(x, u, wind_ned, params)``), ``plant`` (Drake LeafSystem
 ``F16Plant``), ``trim``, ``linearize``.  See docs/f16.md.
 """
-from plants.f16.model import (CONTROL_NAMES, N_CONTROL, N_STATE, STATE_NAMES,  # noqa: F401
+from neuroadapt.plants.f16.model import (CONTROL_NAMES, N_CONTROL, N_STATE, STATE_NAMES,  # noqa: F401
                               F16Params, derivatives)

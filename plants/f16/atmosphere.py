@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import math
 
-from plants.f16 import data as d
+from neuroadapt.plants.f16 import data as d
 
 _FT = d.FT
 _RHO_SI = d.ADC_RHO0_SLUGFT3 * d.SLUG_FT3

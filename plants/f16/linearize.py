@@ -12,8 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from plants.f16 import model as m
-from plants.f16.trim import TrimResult
+from neuroadapt.plants.f16 import model as m
+from neuroadapt.plants.f16.trim import TrimResult
 
 # absolute step floors per state / control (units of each variable)
 _X_FLOOR = np.array([1.0, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1e-2, 1.0, 1.0, 1.0, 100.0])

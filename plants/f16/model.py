@@ -45,8 +45,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from plants.f16 import data as d
-from systems.validation import check_nonnegative, check_positive, check_range
+from neuroadapt.plants.f16 import data as d
+from neuroadapt.systems.validation import check_nonnegative, check_positive, check_range
 
 # ---------------------------------------------------------------------------
 # Indices
@@ -268,7 +268,7 @@ def thrust_command(throttle: float, altitude_m: float, mach: float) -> float:
 # ---------------------------------------------------------------------------
 # The model
 # ---------------------------------------------------------------------------
-from plants.f16.atmosphere import adc as _adc  # noqa: E402
+from neuroadapt.plants.f16.atmosphere import adc as _adc  # noqa: E402
 
 _MASS = d.MASS_KG
 _G = d.G_MPS2

@@ -25,8 +25,8 @@ from __future__ import annotations
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from plants.f16 import model as m
-from systems.validation import check_size
+from neuroadapt.plants.f16 import model as m
+from neuroadapt.systems.validation import check_size
 
 WIND_AXES_NAMES = ("mu", "gamma", "chi", "V", "alpha", "beta")
 WIND_AXES_UNITS = ("rad", "rad", "rad", "m/s", "rad", "rad")

@@ -33,7 +33,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
-from plants.f16 import model as m
+from neuroadapt.plants.f16 import model as m
 
 _D2R = math.pi / 180.0
 

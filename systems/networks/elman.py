@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from systems.networks.fixed_rbf import gaussian_features
+from neuroadapt.systems.networks.fixed_rbf import gaussian_features
 
 
 def elman_hidden(x, context: np.ndarray, centres: np.ndarray, width: float,

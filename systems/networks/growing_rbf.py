@@ -51,7 +51,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from systems.validation import (check_int, check_nonnegative, check_positive,
+from neuroadapt.systems.validation import (check_int, check_nonnegative, check_positive,
                                 check_range, check_shape, check_size)
 
 

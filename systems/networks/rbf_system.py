@@ -15,8 +15,8 @@ from __future__ import annotations
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from systems.networks import growing_rbf as grbf
-from systems.validation import check_positive, check_shape
+from neuroadapt.systems.networks import growing_rbf as grbf
+from neuroadapt.systems.validation import check_positive, check_shape
 
 
 class GrowingRbfNetwork(LeafSystem):

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
-from diagrams.manipulator import ManipulatorConfig, build
+from neuroadapt.diagrams.manipulator import ManipulatorConfig, build
 
 
 def _names(diagram):

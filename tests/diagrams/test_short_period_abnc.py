@@ -3,8 +3,8 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
-from diagrams import short_period_abnc as dg
-from plants.short_period import ShortPeriodParams
+from neuroadapt.diagrams import short_period_abnc as dg
+from neuroadapt.plants.short_period import ShortPeriodParams
 
 
 def _run(config, T):

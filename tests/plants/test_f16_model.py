@@ -4,8 +4,8 @@ import math
 import numpy as np
 import pytest
 
-from plants.f16 import data as d
-from plants.f16 import model as m
+from neuroadapt.plants.f16 import data as d
+from neuroadapt.plants.f16 import model as m
 
 D = math.radians
 FT = d.FT

@@ -5,9 +5,9 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from plants.f16 import model as m
-from plants.f16 import trim as tr
-from plants.f16.plant import F16Plant
+from neuroadapt.plants.f16 import model as m
+from neuroadapt.plants.f16 import trim as tr
+from neuroadapt.plants.f16.plant import F16Plant
 
 
 def _loop(params, x0, u, wind=(0.0, 0.0, 0.0)):

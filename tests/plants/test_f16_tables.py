@@ -10,8 +10,8 @@ import math
 import numpy as np
 import pytest
 
-from plants.f16 import data as d
-from plants.f16 import model as m
+from neuroadapt.plants.f16 import data as d
+from neuroadapt.plants.f16 import model as m
 
 ALPHA = d.ALPHA_DEG
 TWO_D = {  # name -> (table, second breakpoints)
@@ -106,7 +106,7 @@ def test_thrust_tables_and_tgear():
 
 
 def test_atmosphere_sea_level():
-    from plants.f16.atmosphere import adc
+    from neuroadapt.plants.f16.atmosphere import adc
     rho, mach, qbar, ps = adc(0.0, 100.0)
     assert rho == pytest.approx(2.377e-3 * d.SLUG_FT3)
     assert mach == pytest.approx(100.0 / (math.sqrt(1.4 * 1716.3 * 519.0) * d.FT))

@@ -4,10 +4,10 @@ import math
 import numpy as np
 import pytest
 
-from plants.f16 import data as d
-from plants.f16 import linearize as lin
-from plants.f16 import model as m
-from plants.f16 import trim as tr
+from neuroadapt.plants.f16 import data as d
+from neuroadapt.plants.f16 import linearize as lin
+from neuroadapt.plants.f16 import model as m
+from neuroadapt.plants.f16 import trim as tr
 
 FT = d.FT
 V502 = 502 * FT

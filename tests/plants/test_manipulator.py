@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from plants.manipulator import (ArmModel, ArmParams, ManipulatorPlant, analytic_terms,
+from neuroadapt.plants.manipulator import (ArmModel, ArmParams, ManipulatorPlant, analytic_terms,
                                 build_arm_plant)
 
 RNG = np.random.default_rng(0)

@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 from pydrake.systems.primitives import Linearize
 
-from plants.short_period import ShortPeriodParams, ShortPeriodPlant, derivatives
+from neuroadapt.plants.short_period import ShortPeriodParams, ShortPeriodPlant, derivatives
 
 
 def test_ports_and_sizes():

@@ -3,9 +3,9 @@ import numpy as np
 import pytest
 from pydrake.common.yaml import yaml_load_typed
 
-from scenarios.config import freeze, yaml_schema
-from scenarios.metrics import settle_time, total_variation_rate, window_nrmse
-from systems.actuators import ActuatorParams, FailureSpec
+from neuroadapt.scenarios.config import freeze, yaml_schema
+from neuroadapt.scenarios.metrics import settle_time, total_variation_rate, window_nrmse
+from neuroadapt.systems.actuators import ActuatorParams, FailureSpec
 
 
 def test_twin_loads_strictly_and_freezes_with_validation():

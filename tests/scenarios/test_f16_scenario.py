@@ -4,13 +4,13 @@ import math
 
 import pytest
 
-from diagrams import f16_open_loop as dg
-from scenarios import runner
-from scenarios.families import FAMILY_MODULES
+from neuroadapt.diagrams import f16_open_loop as dg
+from neuroadapt.scenarios import runner
+from neuroadapt.scenarios.families import FAMILY_MODULES
 
 
 def test_family_registered_and_systems_named():
-    assert FAMILY_MODULES["f16_open_loop"] == "scenarios.f16"
+    assert FAMILY_MODULES["f16_open_loop"] == "neuroadapt.scenarios.f16"
     sc = runner.load_scenario("f16-trim")
     cl = sc.family.build(sc.config)
     names = {s.get_name() for s in cl.diagram.GetSystems()}
@@ -56,7 +56,7 @@ def test_unstable_default_cg_leaves_the_trim():
 
 
 def test_cli_prints_the_trim_table(capsys, tmp_path):
-    from scenarios import cli
+    from neuroadapt.scenarios import cli
     assert cli.main(["run", "f16-trim", "--quiet", "--set", "duration_s=1",
                      "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out

@@ -4,10 +4,10 @@ import json
 import numpy as np
 import pytest
 
-from scenarios import runner
-from scenarios.family import RunData
-from scenarios.manipulator import metrics
-from diagrams.manipulator import ManipulatorConfig
+from neuroadapt.scenarios import runner
+from neuroadapt.scenarios.family import RunData
+from neuroadapt.scenarios.manipulator import metrics
+from neuroadapt.diagrams.manipulator import ManipulatorConfig
 
 NAMES = ["manipulator-nominal", "manipulator-rbf-paper", "manipulator-rbf",
          "manipulator-elman-paper", "manipulator-elman"]

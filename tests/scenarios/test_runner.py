@@ -4,7 +4,7 @@ import json
 import numpy as np
 import pytest
 
-from scenarios import cli, runner
+from neuroadapt.scenarios import cli, runner
 
 
 def test_list_shows_the_short_period_scenarios(capsys):

@@ -8,7 +8,7 @@ import math
 
 import pytest
 
-from scenarios import runner
+from neuroadapt.scenarios import runner
 
 pytestmark = pytest.mark.reproduction
 

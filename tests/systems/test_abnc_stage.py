@@ -5,7 +5,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from systems.abnc import AbncStage, AbncStageParams
+from neuroadapt.systems.abnc import AbncStage, AbncStageParams
 
 
 def _stage(**kw):

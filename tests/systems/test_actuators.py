@@ -7,7 +7,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput, Sine
 
-from systems.actuators import Actuator, ActuatorParams, FailureSpec, SurfaceFailure
+from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, SurfaceFailure
 
 
 def _run(params, command, T, failures=(), x0=None, source=None):

@@ -7,7 +7,7 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
 
-from systems.commands import FilteredPulseCommand, PulseTrain, PulseTrainParams
+from neuroadapt.systems.commands import FilteredPulseCommand, PulseTrain, PulseTrainParams
 
 
 def test_pulse_levels_switch_at_segment_boundaries():

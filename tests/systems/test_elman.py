@@ -1,8 +1,8 @@
 """Elman network kernel."""
 import numpy as np
 
-from systems.networks.elman import elman_hidden, elman_law, elman_output
-from systems.networks.fixed_rbf import gaussian_features, rbf_centres
+from neuroadapt.systems.networks.elman import elman_hidden, elman_law, elman_output
+from neuroadapt.systems.networks.fixed_rbf import gaussian_features, rbf_centres
 
 
 def test_hidden_blends_current_gaussian_with_context():

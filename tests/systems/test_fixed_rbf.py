@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from systems.networks.fixed_rbf import (gaussian_features, leakage, outer_law, rbf_centres,
+from neuroadapt.systems.networks.fixed_rbf import (gaussian_features, leakage, outer_law, rbf_centres,
                                         rbf_output)
 
 

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from systems.networks import growing_rbf as g
+from neuroadapt.systems.networks import growing_rbf as g
 
 
 def _params(**kw):

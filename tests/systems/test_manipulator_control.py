@@ -2,15 +2,15 @@
 import numpy as np
 import pytest
 
-from plants.manipulator import ArmModel, ArmParams
-from systems.manipulator_control import (AdaptiveRbfController, CommandGenerator,
+from neuroadapt.plants.manipulator import ArmModel, ArmParams
+from neuroadapt.systems.manipulator_control import (AdaptiveRbfController, CommandGenerator,
                                          DisturbanceGenerator, DisturbanceParams,
                                          ElmanController, ElmanParams, NominalModelController,
                                          NominalParams, RbfParams, ReferenceParams,
                                          ReferencePrefilter, RobustSignTerm, RobustTermParams,
                                          SlidingParams, SlidingVariable, command, disturbance,
                                          reference, sliding_variable)
-from systems.networks.fixed_rbf import gaussian_features, rbf_centres
+from neuroadapt.systems.networks.fixed_rbf import gaussian_features, rbf_centres
 
 X = np.array([0.6, 0.3, 0.1, -0.2])
 REF = np.array([1.0, 0.8, 0.3, 0.0, -0.1, 0.5])

@@ -5,8 +5,8 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
 
-from systems.networks import growing_rbf as g
-from systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse
+from neuroadapt.systems.networks import growing_rbf as g
+from neuroadapt.systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse
 
 
 def _params():
