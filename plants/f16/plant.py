@@ -11,10 +11,16 @@ output ``state`` (13)
 output ``wind_axes`` (6)
     [mu rad, gamma rad, chi rad, V m/s, alpha rad, beta rad] of the air-relative
     velocity (aerodynamic wind axes; equal to the flight-path quantities in zero
-    wind).  Direct feedthrough from ``wind_ned``.
+    wind).  Direct feedthrough from ``wind_ned`` (and, formally, from ``controls``:
+    it is read from the one model evaluation, although the controls do not change it).
 output ``flight_data`` (3)
     [dynamic pressure Pa, Mach -, normal load factor n_z -] (n_z = -Z_aero/(m g),
     S&L AN).  Direct feedthrough from both inputs.
+
+The model is evaluated once per context (state, controls, wind) into a cache
+entry that the derivatives and every output port read: a controller sampling
+``wind_axes`` and ``flight_data`` and the integrator's first stage at that time
+share one evaluation.
 
 The plant is double-only: the inner loop is plain-float Python for speed (about
 20 us per derivative), so it is not scalar-convertible; linearise with
@@ -23,7 +29,8 @@ The plant is double-only: the inner loop is plain-float Python for speed (about
 from __future__ import annotations
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.common.value import AbstractValue
+from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
 from neuroadapt.plants.f16 import model as m
 from neuroadapt.systems.validation import check_size
@@ -56,15 +63,18 @@ class F16Plant(LeafSystem):
         self._u_port = self.DeclareVectorInputPort("controls", m.N_CONTROL)
         self._w_port = self.DeclareVectorInputPort("wind_ned", 3)
         xc = {self.xc_ticket()}
-        self.DeclareVectorOutputPort("state", m.N_STATE, self._calc_state,
-                                     prerequisites_of_calc=xc)
-        self.DeclareVectorOutputPort(
-            "wind_axes", 6, self._calc_wind_axes,
-            prerequisites_of_calc={self.xc_ticket(), self._w_port.ticket()})
-        self.DeclareVectorOutputPort(
-            "flight_data", 3, self._calc_flight_data,
+        self._eval_cache = self.DeclareCacheEntry(
+            "model_evaluation",
+            ValueProducer(allocate=AbstractValue.Make((None,)).Clone, calc=self._calc_model),
             prerequisites_of_calc={self.xc_ticket(), self._u_port.ticket(),
                                    self._w_port.ticket()})
+        ev = {self._eval_cache.ticket()}
+        self.DeclareVectorOutputPort("state", m.N_STATE, self._calc_state,
+                                     prerequisites_of_calc=xc)
+        self.DeclareVectorOutputPort("wind_axes", 6, self._calc_wind_axes,
+                                     prerequisites_of_calc=ev)
+        self.DeclareVectorOutputPort("flight_data", 3, self._calc_flight_data,
+                                     prerequisites_of_calc=ev)
 
     # -- helpers
     def _inputs(self, context):
@@ -78,25 +88,30 @@ class F16Plant(LeafSystem):
         check_size("x", x, m.N_STATE)
         context.get_mutable_continuous_state_vector().SetFromVector(np.asarray(x, float))
 
+    # -- the one model evaluation per context
+    def _calc_model(self, context, value):
+        x, u, w = self._inputs(context)
+        xdot, ex = m.evaluate(x, u, w, self.params)
+        value.set_value((xdot, ex, x, w))
+
+    def evaluation(self, context):
+        """(xdot, extras, x, wind) of ``model.evaluate`` at this context (cached)."""
+        return self._eval_cache.Eval(context)
+
     # -- dynamics
     def DoCalcTimeDerivatives(self, context, derivatives):
-        x, u, w = self._inputs(context)
-        xdot = m.evaluate(x, u, w, self.params)[0]
-        derivatives.get_mutable_vector().SetFromVector(np.array(xdot))
+        derivatives.get_mutable_vector().SetFromVector(self._eval_cache.Eval(context)[0])
 
     # -- outputs
     def _calc_state(self, context, output):
         output.SetFromVector(context.get_continuous_state_vector().CopyToVector())
 
     def _calc_wind_axes(self, context, output):
-        x = context.get_continuous_state_vector().CopyToVector().tolist()
-        w = self._w_port.Eval(context).tolist()
-        # aerodynamic angles do not depend on the controls: evaluate with zero controls
-        ex = m.evaluate(x, [0.0] * m.N_CONTROL, w, self.params)[1]
+        # the aerodynamic angles do not depend on the controls
+        _xdot, ex, x, w = self._eval_cache.Eval(context)
         mu, gamma, chi = m.wind_axes(x, w, ex)
-        output.SetFromVector(np.array([mu, gamma, chi, ex[0], ex[1], ex[2]]))
+        output.SetFromVector([mu, gamma, chi, ex[0], ex[1], ex[2]])
 
     def _calc_flight_data(self, context, output):
-        x, u, w = self._inputs(context)
-        ex = m.evaluate(x, u, w, self.params)[1]
-        output.SetFromVector(np.array([ex[3], ex[4], ex[5]]))
+        ex = self._eval_cache.Eval(context)[1]
+        output.SetFromVector([ex[3], ex[4], ex[5]])
