@@ -8,29 +8,27 @@ about +0.20 and -1.50 rad/s.  ``ShortPeriodPlant`` wraps Drake's C++
 ``LinearSystem`` (scalar-convertible, so ``Linearize`` and autodiff work) with
 named ports; ``derivatives`` is the same model as a pure function.
 """
-from __future__ import annotations
-
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import LinearSystem
 
-from neuroadapt.systems.validation import check_shape
+from neuroadapt.systems.validation import check_shape, validated
 
-PAPER_A = ((-0.6485, 0.8883), (0.8122, -0.6491))
-PAPER_B = ((-0.0470, -0.0470), (-1.7134, -1.7134))
+PAPER_A = [[-0.6485, 0.8883], [0.8122, -0.6491]]
+PAPER_B = [[-0.0470, -0.0470], [-1.7134, -1.7134]]
 STATE_LABELS = ["alpha [rad]", "q [rad/s]"]
 
 
-@dataclass(frozen=True)
+@dataclass
 class ShortPeriodParams:
     """A (2x2) and B (2x2: columns left, right elevator), SI units."""
 
-    A: tuple[tuple[float, ...], ...] = PAPER_A
-    B: tuple[tuple[float, ...], ...] = PAPER_B
+    A: list[list[float]] = field(default_factory=lambda: [list(r) for r in PAPER_A])
+    B: list[list[float]] = field(default_factory=lambda: [list(r) for r in PAPER_B])
 
-    def __post_init__(self):
+    def check(self) -> None:
         check_shape("A", self.A, (2, 2))
         check_shape("B", self.B, (2, 2))
 
@@ -43,17 +41,22 @@ class ShortPeriodParams:
         return np.asarray(self.B, dtype=float)
 
 
-def derivatives(x, u, params: ShortPeriodParams = ShortPeriodParams()) -> np.ndarray:
+def derivatives(x, u, params: ShortPeriodParams | None = None) -> np.ndarray:
     """xdot = A x + B u with x = [alpha, q], u = [d_el, d_er]."""
+    params = params or ShortPeriodParams()
     return params.A_matrix @ np.asarray(x, float) + params.B_matrix @ np.asarray(u, float)
 
 
 class ShortPeriodPlant(Diagram):
-    """Input ``elevators`` (2: left, right) [rad]; output ``state`` (2: alpha, q)."""
+    """The linear short-period model as a continuous-time system.
 
-    def __init__(self, params: ShortPeriodParams = ShortPeriodParams(), name: str = "aircraft"):
+    Input ports: ``elevators`` (2: left, right) [rad].
+    Output ports: ``state`` (2: alpha [rad], q [rad/s]).
+    """
+
+    def __init__(self, params: ShortPeriodParams | None = None, name: str = "aircraft"):
         super().__init__()
-        self.params = params
+        self.params = params = validated(params or ShortPeriodParams())
         b = DiagramBuilder()
         lin = b.AddNamedSystem("short_period_dynamics", LinearSystem(
             params.A_matrix, params.B_matrix, np.eye(2), np.zeros((2, 2))))

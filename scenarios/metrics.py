@@ -1,6 +1,7 @@
 """Metric helpers shared by the scenario families (pure numpy)."""
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Optional
 
 import numpy as np
@@ -46,3 +47,89 @@ def total_variation_rate(t: np.ndarray, u: np.ndarray) -> list:
         return []
     u = u.reshape(len(t), -1)
     return (np.abs(np.diff(u, axis=0)).sum(axis=0) / (t[-1] - t[0])).tolist()
+
+
+# ---------------------------------------------------------------- windows from the scenario
+@dataclass(frozen=True)
+class Window:
+    """A named time window [t0, t1] of a run."""
+
+    name: str
+    t0: float
+    t1: float
+
+
+def failure_windows(event_times, duration_s: float, settle_s: float, recovery_s: float) -> list[Window]:
+    """Windows before and after each failure.
+
+    No event: one window ``all`` = [settle_s, duration].  Events t_1 < t_2 < ...:
+    ``pre_failure`` = [settle_s, t_1], then ``post_failure`` = [t_1 + recovery_s, t_2]
+    (``post_failure_2`` = [t_2 + recovery_s, t_3], ...), the last one ending at the
+    run's duration.  Events after the end of the run are ignored.
+    """
+    times = sorted(t for t in event_times if t < duration_s)
+    if not times:
+        return [Window("all", settle_s, duration_s)]
+    wins = [Window("pre_failure", settle_s, times[0])]
+    for i, t in enumerate(times):
+        end = times[i + 1] if i + 1 < len(times) else duration_s
+        wins.append(Window("post_failure" if i == 0 else f"post_failure_{i + 1}", t + recovery_s, end))
+    return wins
+
+
+def windowed(prefix: str, windows: list[Window], t, fn, sim_time_s: float):
+    """{prefix_window: fn(mask)} with a null and a reason where a window cannot be judged.
+
+    Returns (values, reasons): a window that is empty (its start after its end) or
+    that the run did not reach (it stopped early) gives None, and ``reasons`` says why.
+    """
+    values, reasons = {}, {}
+    for w in windows:
+        key = f"{prefix}_{w.name}"
+        if w.t1 <= w.t0:
+            values[key] = None
+            reasons[key] = f"window {w.t0:g}-{w.t1:g} s is empty"
+            continue
+        m = window_mask(t, w.t0, w.t1)
+        if m is None or sim_time_s < w.t1 - 1e-9:
+            values[key] = None
+            reasons[key] = f"the run ended at {sim_time_s:g} s, before the end of the window {w.t0:g}-{w.t1:g} s"
+            continue
+        values[key] = fn(m)
+    return values, reasons
+
+
+def overshoot(y: np.ndarray, y0: float, y_final: float) -> Optional[float]:
+    """Peak overshoot past ``y_final`` as a fraction of the step y_final - y0 (>= 0)."""
+    step = y_final - y0
+    if y.size == 0 or step == 0:
+        return None
+    peak = np.max((y - y_final) * np.sign(step))
+    return float(max(peak, 0.0) / abs(step))
+
+
+def fraction_at_limit(u: np.ndarray, lo, hi, tol: float = 1e-9) -> list:
+    """Fraction of samples each column of u sits at (or beyond) its limit lo / hi."""
+    u = u.reshape(u.shape[0], -1)
+    if u.shape[0] == 0:
+        return []
+    at = (u <= np.asarray(lo) + tol) | (u >= np.asarray(hi) - tol)
+    return at.mean(axis=0).tolist()
+
+
+def total_variation(t: np.ndarray, u: np.ndarray) -> list:
+    """Total variation sum |u[k+1] - u[k]| of each column of u."""
+    u = u.reshape(len(t), -1)
+    return np.abs(np.diff(u, axis=0)).sum(axis=0).tolist() if len(t) > 1 else []
+
+
+def percentiles(values, qs=(5, 50, 95)) -> dict:
+    """{"p5": ..., "p50": ..., "p95": ...} of the finite values (None if there are none)."""
+    v = np.asarray([x for x in values if x is not None and np.isfinite(x)], dtype=float)
+    return {f"p{q:g}": (float(np.percentile(v, q)) if v.size else None) for q in qs}
+
+
+def success_rate(flags) -> Optional[float]:
+    """Fraction of true flags (None for an empty ensemble)."""
+    flags = list(flags)
+    return float(np.mean([bool(f) for f in flags])) if flags else None

@@ -1,19 +1,7 @@
-# short-period with the integral error term the paper mentions (Sec. II.E end) but gives no
-# formula for: e + k_I * integral(e) drives the alpha stage (papers/README reading).
-# k_I = 0.5 1/s: see docs/abnc.md.
+# The short-period ABNC with the integral error term the paper mentions (Sec. II.E end)
+# but does not write out: e_eff = e + k_I * integral(e) on the alpha stage.
 diagram: short_period_abnc
 description: "ABNC with integral error term (k_I = 0.5 1/s) on the alpha stage, same failure"
-duration_s: 500.0
-seed: 0
-integrator: {scheme: runge_kutta3, max_step_s: 0.02, accuracy: 1.0e-4, fixed_step: false}
-check_interval_s: 5.0
+base: short-period
 config:
-  controller: abnc
-  period_s: 0.02
   integral_gain: 0.5
-  command: {levels_deg: [2.0, 0.0, -2.0, 0.0], segment_s: 10.0, filter_bandwidth_rad_s: 2.5}
-  actuator: {size: 2, tau_s: 0.05, rate_limit_deg_s: 60.0, position_min_deg: -25.0, position_max_deg: 25.0}
-  failures:
-    - {surface: 0, time_s: 300.0, mode: hardover, position_deg: -10.0}
-  nn1: {Lambda: -70.0, Omega: 37.8, Gamma: 5.0, eps_max: 0.002, eps_min: 0.001, r: 0.877, kappa_p: 2.5, novelty_distance: 0.01, n_max: 20}
-  nn2: {Lambda: 25.0, Omega: 7.0, Gamma: 4.0, eps_max: 0.002, eps_min: 0.001, r: 0.877, kappa_p: 2.5, novelty_distance: 0.01, n_max: 20}

@@ -17,18 +17,17 @@ The error and the network input are direct-feedthrough outputs: the network that
 samples them at t_k sees the plant state at t_k.  The integral is a discrete state
 updated at the controller period (forward Euler); with k_I = 0 it has no effect.
 """
-from __future__ import annotations
-
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Demultiplexer, LinearSystem, Multiplexer
 
-from neuroadapt.systems.validation import check_int, check_nonnegative, check_positive, check_size
+from neuroadapt.systems.validation import (check_int, check_nonnegative, check_positive, check_size,
+                                           validated)
 
 
-@dataclass(frozen=True)
+@dataclass
 class AbncStageParams:
     """Parameters of one stage.
 
@@ -43,13 +42,13 @@ class AbncStageParams:
 
     n_tracked: int = 1
     n_feedback: int = 0
-    Gamma: tuple = (1.0,)
-    v_scale: tuple = (1.0,)
-    feedback_scale: tuple = ()
+    Gamma: list[float] = field(default_factory=lambda: [1.0])
+    v_scale: list[float] = field(default_factory=lambda: [1.0])
+    feedback_scale: list[float] = field(default_factory=list)
     integral_gain: float = 0.0
     period_s: float = 0.02
 
-    def __post_init__(self):
+    def check(self) -> None:
         check_int("n_tracked", self.n_tracked, lo=1)
         check_int("n_feedback", self.n_feedback, lo=0)
         check_size("Gamma", self.Gamma, self.n_tracked)
@@ -82,7 +81,7 @@ class AbncStage(Diagram):
 
     def __init__(self, params: AbncStageParams, name: str = "abnc_stage"):
         super().__init__()
-        self.params = params
+        self.params = params = validated(params)
         p, k = params.n_tracked, params.n_feedback
         C, D = stage_matrices(params)
         I = np.eye(p)

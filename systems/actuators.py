@@ -19,8 +19,6 @@ time t_f it holds the surface where it was (``stuck``), at a given position
 exactly t_f in ``FailureSchedule``; the signal path is C++ (``PortSwitch``), so a
 failure costs nothing per integrator stage.
 """
-from __future__ import annotations
-
 import math
 from dataclasses import dataclass, field
 
@@ -31,10 +29,10 @@ from pydrake.systems.primitives import (Demultiplexer, Gain, Integrator, MatrixG
                                         PassThrough, PortSwitch, Saturation)
 
 from neuroadapt.systems.validation import (check_choice, check_int, check_nonnegative, check_positive,
-                                check_range)
+                                           check_range, fmt, validated)
 
 
-@dataclass(frozen=True)
+@dataclass
 class ActuatorParams:
     """n identical surface actuators.
 
@@ -50,11 +48,11 @@ class ActuatorParams:
     position_min_deg: float = -25.0
     position_max_deg: float = 25.0
 
-    def __post_init__(self):
+    def check(self) -> None:
         check_int("size", self.size, lo=1)
         check_positive("tau_s", self.tau_s)
         if not self.rate_limit_deg_s > 0:
-            raise ValueError(f"rate_limit_deg_s: must be > 0 (got {self.rate_limit_deg_s!r})")
+            raise ValueError(f"rate_limit_deg_s: must be > 0 (got {fmt(self.rate_limit_deg_s)})")
         if not self.position_max_deg > self.position_min_deg:
             raise ValueError(
                 f"position_max_deg: must be > position_min_deg ({self.position_min_deg}) "
@@ -70,7 +68,7 @@ class Actuator(Diagram):
 
     def __init__(self, params: ActuatorParams, name: str = "actuators"):
         super().__init__()
-        self.params = params
+        self.params = params = validated(params)
         n = params.size
         b = DiagramBuilder()
         lo = np.full(n, math.radians(params.position_min_deg))
@@ -104,7 +102,7 @@ class Actuator(Diagram):
 FAILURE_MODES = ("stuck", "hardover", "loss")
 
 
-@dataclass(frozen=True)
+@dataclass
 class FailureSpec:
     """One surface failure.
 
@@ -122,7 +120,7 @@ class FailureSpec:
     position_deg: float = 0.0
     effectiveness: float = 1.0
 
-    def __post_init__(self):
+    def check(self) -> None:
         check_int("surface", self.surface, lo=0)
         check_nonnegative("time_s", self.time_s)
         check_choice("mode", self.mode, FAILURE_MODES)
@@ -137,7 +135,8 @@ _ONE_SHOT_PERIOD_S = 1.0e9
 class FailureSchedule(LeafSystem):
     """The timed part of failure injection: which source each failed surface uses.
 
-    Input ``position`` (n) [rad], read only at a failure instant (for ``stuck``).
+    Input ports: ``position`` (n) [rad], read only at a failure instant (for ``stuck``).
+    Output ports: ``held`` (n) [rad], ``selector_<i>`` (abstract InputPortIndex).
     Outputs ``held`` (n) [rad]: the held positions; ``selector_<i>`` (abstract
     ``InputPortIndex``) for each surface i that has a failure: the input of its
     ``PortSwitch`` in ``SurfaceFailure`` (1 healthy, 2 held, 3 reduced).  Each
@@ -177,19 +176,27 @@ class FailureSchedule(LeafSystem):
 class SurfaceFailure(Diagram):
     """Failure injection between actuators and plant (all C++ on the signal path).
 
-    Input ``position`` (n) [rad]: actuator positions.  Output ``effective_position``
-    (n) [rad]: what the plant sees.  Each surface with a failure goes through a
+    Input ports: ``position`` (n) [rad], the actuator positions.
+    Output ports: ``effective_position`` (n) [rad], what the plant sees.  Each surface with a failure goes through a
     ``PortSwitch`` choosing its healthy position, the held position (``stuck``:
     where it was at t_f; ``hardover``: position_deg) or ``effectiveness`` times its
     position (``loss``); ``FailureSchedule`` flips the switch at exactly t_f.
-    A surface may have at most one failure.
+    A surface may have at most one failure.  With ``position_limits_deg`` a hardover
+    position outside the actuator's travel is refused.
     """
 
-    def __init__(self, size: int, failures: tuple = (), name: str = "surface_failures"):
+    def __init__(self, size: int, failures=(), name: str = "surface_failures",
+                 position_limits_deg: tuple | None = None):
         super().__init__()
         check_int("size", size, lo=1)
+        failures = [validated(f, f"failures[{i}]") for i, f in enumerate(failures)]
         seen = set()
         for i, f in enumerate(failures):
+            if position_limits_deg is not None and f.mode == "hardover":
+                lo, hi = position_limits_deg
+                if not lo <= f.position_deg <= hi:
+                    raise ValueError(f"failures[{i}].position_deg: must be within the actuator's "
+                                     f"limits [{fmt(lo)}, {fmt(hi)}] deg (got {fmt(f.position_deg)})")
             if f.surface >= size:
                 raise ValueError(f"failures[{i}].surface: must be < {size} (got {f.surface})")
             if f.surface in seen:

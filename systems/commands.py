@@ -7,40 +7,42 @@ passes it through the paper's first-order filter (cutoff 2.5 rad/s):
 
     c_dot = omega_c (level - c)
 """
-from __future__ import annotations
-
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import FirstOrderLowPassFilter
 
-from neuroadapt.systems.validation import check_positive
+from neuroadapt.systems.validation import check_finite, check_positive, validated
 
 
-@dataclass(frozen=True)
+@dataclass
 class PulseTrainParams:
     """levels_deg : the repeating sequence [deg]; segment_s : length of each level [s];
     filter_bandwidth_rad_s : cutoff of the first-order filter [rad/s]."""
 
-    levels_deg: tuple = (2.0, 0.0, -2.0, 0.0)
+    levels_deg: list[float] = field(default_factory=lambda: [2.0, 0.0, -2.0, 0.0])
     segment_s: float = 10.0
     filter_bandwidth_rad_s: float = 2.5
 
-    def __post_init__(self):
+    def check(self) -> None:
         if len(self.levels_deg) == 0:
             raise ValueError("levels_deg: must have at least one level (got [])")
+        check_finite("levels_deg", self.levels_deg)
         check_positive("segment_s", self.segment_s)
         check_positive("filter_bandwidth_rad_s", self.filter_bandwidth_rad_s)
 
 
 class PulseTrain(LeafSystem):
-    """Output ``level`` (1) [rad]: levels_deg[k mod len] on [k T, (k+1) T)."""
+    """Piecewise-constant pulse levels.
+
+    Output ports: ``level`` (1) [rad]: levels_deg[k mod len] on [k T, (k+1) T).
+    """
 
     def __init__(self, params: PulseTrainParams, name: str = "pulse_train"):
         super().__init__()
-        self.params = params
+        self.params = params = validated(params)
         self.set_name(name)
         self._levels = np.radians(np.asarray(params.levels_deg, dtype=float))
         s = self.DeclareDiscreteState(self._levels[:1].copy())
@@ -56,10 +58,14 @@ class PulseTrain(LeafSystem):
 
 
 class FilteredPulseCommand(Diagram):
-    """PulseTrain through a first-order filter; output ``command`` (1) [rad]."""
+    """PulseTrain through a first-order filter.
+
+    Output ports: ``command`` (1) [rad].
+    """
 
     def __init__(self, params: PulseTrainParams, name: str = "command_generator"):
         super().__init__()
+        params = validated(params)
         b = DiagramBuilder()
         pulse = b.AddSystem(PulseTrain(params))
         filt = b.AddNamedSystem("first_order_filter",

@@ -1,19 +1,97 @@
-"""Parameter checks shared by every block's frozen parameter dataclass.
+"""Parameter checks shared by every block's parameter dataclass.
 
-Each check raises ``ValueError`` whose message starts with the field name and
-states the allowed range, e.g. ``"tau_s: must be > 0 (got -0.05)"``.  Call them
-from ``__post_init__`` of a frozen parameter dataclass.
+The convention (docs/architecture.md): a block's parameters are a plain, mutable
+``@dataclass``; the same class is what a scenario YAML fills.  The class defines
+
+    def check(self) -> None
+
+which checks its own fields with the helpers below.  Each helper raises
+``ValueError`` whose message starts with the field name and states the allowed
+range, e.g. ``"tau_s: must be > 0 (got -0.05)"``.  ``validate(obj, path)`` walks a
+tree of such dataclasses (nested dataclasses, lists of them), calls every
+``check`` and prefixes the message with the path (``config.actuator.tau_s: ...``).
+A block calls ``validated(params)`` in its constructor: a checked deep copy, so a
+later edit of the caller's object cannot change a built block.
+
+This module imports nothing of the project (the lowest layer).
 """
 from __future__ import annotations
 
+import copy
+import dataclasses
 import math
-from typing import Sequence
+from typing import Any, Sequence
 
 import numpy as np
 
 
+def fmt(value) -> str:
+    """A value as a person writes it: plain numbers, lists, no numpy reprs."""
+    if isinstance(value, (bool, np.bool_)):
+        return str(bool(value)).lower()
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        v = float(value)
+        if math.isnan(v):
+            return "nan"
+        if math.isinf(v):
+            return "inf" if v > 0 else "-inf"
+        return f"{v:g}" if abs(v) >= 1e-4 or v == 0 else f"{v:.6g}"
+    if isinstance(value, np.ndarray):
+        return fmt(value.tolist())
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(fmt(v) for v in value) + "]"
+    if isinstance(value, str):
+        return repr(value)
+    return str(value)
+
+
 def _fail(field: str, rule: str, value) -> None:
-    raise ValueError(f"{field}: must be {rule} (got {value!r})")
+    raise ValueError(f"{field}: must be {rule} (got {fmt(value)})")
+
+
+def _join(path: str, name: str) -> str:
+    if not path:
+        return name
+    return f"{path}{name}" if name.startswith("[") else f"{path}.{name}"
+
+
+def validate(obj: Any, path: str = "") -> None:
+    """Run ``check()`` on ``obj`` and on every dataclass nested in it.
+
+    Raises ``ValueError`` with the full path of the offending field
+    (``config.nn1.Lambda: must be ...``).  Nested objects are checked first, so the
+    message names the deepest field that is wrong.
+    """
+    if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
+        for f in dataclasses.fields(obj):
+            value = getattr(obj, f.name)
+            if dataclasses.is_dataclass(value) or isinstance(value, (list, tuple)):
+                validate(value, _join(path, f.name))
+        check = getattr(obj, "check", None)
+        if check is not None:
+            try:
+                check()
+            except ValueError as exc:
+                msg = str(exc)
+                raise ValueError(_join(path, msg) if path else msg) from None
+    elif isinstance(obj, (list, tuple)):
+        for i, value in enumerate(obj):
+            if dataclasses.is_dataclass(value):
+                validate(value, _join(path, f"[{i}]"))
+
+
+def validated(params: Any, path: str | None = None):
+    """A checked deep copy of the parameter dataclass ``params``.
+
+    Errors name the field, prefixed with ``path`` (default: the class name, so a
+    block built in Python says ``ActuatorParams.tau_s: must be > 0 (got -0.05)``).
+    """
+    if not dataclasses.is_dataclass(params) or isinstance(params, type):
+        raise TypeError(f"expected a parameter dataclass, got {type(params).__name__}")
+    validate(params, type(params).__name__ if path is None else path)
+    return copy.deepcopy(params)
 
 
 def check_finite(field: str, value) -> None:

@@ -44,24 +44,25 @@ exceeds ``novelty_distance``; its width is kappa_p * d (for the first neuron
 kappa_p * novelty_distance) and its weight is zero, so the output does not jump
 (MRAN, ref. [12] of the paper).
 """
-from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from neuroadapt.systems.validation import (check_int, check_nonnegative, check_positive,
-                                check_range, check_shape, check_size)
+                                check_range, check_shape, check_size, fmt)
 
 
-@dataclass(frozen=True)
+@dataclass
 class GrowingRbfParams:
     """Parameters of one growing RBF network.
 
     Parameters
     ----------
-    n_inputs, n_outputs : network input size n and output size p.
+    n_inputs, n_outputs : network input size n and output size p.  In a scenario
+        these are left out (n_inputs = 0): the diagram that places the network sets
+        them, with ``period_s``, before it builds the block.
     n_max : capacity N_max (neurons).
     Lambda : p x p gain on the tracking error in (14) (flattened row-major, p*p).
     Omega : p leak gains in (14) [1/s].
@@ -73,11 +74,11 @@ class GrowingRbfParams:
     freeze_at_s : learning switch: parameters stop changing from this time on.
     """
 
-    n_inputs: int
+    n_inputs: int = 0
     n_outputs: int = 1
     n_max: int = 20
-    Lambda: tuple = (1.0,)
-    Omega: tuple = (1.0,)
+    Lambda: list[float] = field(default_factory=lambda: [1.0])
+    Omega: list[float] = field(default_factory=lambda: [1.0])
     eps_max: float = 0.002
     eps_min: float = 0.001
     r: float = 0.877
@@ -87,8 +88,8 @@ class GrowingRbfParams:
     min_width: float = 1e-6
     freeze_at_s: float = float("inf")
 
-    def __post_init__(self):
-        check_int("n_inputs", self.n_inputs, lo=1)
+    def check(self) -> None:
+        check_int("n_inputs", self.n_inputs, lo=0)
         check_int("n_outputs", self.n_outputs, lo=1)
         check_int("n_max", self.n_max, lo=0)
         p = self.n_outputs
@@ -105,7 +106,7 @@ class GrowingRbfParams:
         check_positive("period_s", self.period_s)
         check_positive("min_width", self.min_width)
         if not self.freeze_at_s >= 0:
-            raise ValueError(f"freeze_at_s: must be >= 0 (got {self.freeze_at_s})")
+            raise ValueError(f"freeze_at_s: must be >= 0 (got {fmt(self.freeze_at_s)})")
 
     @property
     def Lambda_matrix(self) -> np.ndarray:

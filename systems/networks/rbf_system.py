@@ -10,32 +10,29 @@ loop NN1 -> NN2 (NN2 takes the elevator computed downstream by NN1).
 ``LinearInverse`` is the same shell around a fixed linear map y = C u: the exact
 linear inversion that the NDI baseline puts in place of a network.
 """
-from __future__ import annotations
-
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from neuroadapt.systems.networks import growing_rbf as grbf
-from neuroadapt.systems.validation import check_positive, check_shape
+from neuroadapt.systems.validation import check_int, check_positive, check_shape, validated
 
 
 class GrowingRbfNetwork(LeafSystem):
     """Growing RBF network of paper 000, Sec. II.C, updated every ``period_s``.
 
-    Input ports
-    -----------
-    input (n) : network input x (units of the stage that feeds it).
-    error (p) : tracking error e of that stage, drives the update rule (14).
+    Input ports: ``input`` (n) [units of the stage that feeds it], the network
+    input x; ``error`` (p) [units of the tracked state], the tracking error e of
+    that stage, which drives the update rule (14).
 
-    Output ports
-    ------------
-    output (p) : network output sigma, held between samples (state output).
-    parameters (see ``growing_rbf`` layout) : the full learning state, for logging.
+    Output ports: ``output`` (p) [units of the commanded quantity], the network
+    output sigma, held between samples (state output); ``parameters`` (layout
+    size, see ``growing_rbf``) [-], the full learning state, for logging.
     """
 
     def __init__(self, params: grbf.GrowingRbfParams, initial_bias=None, name: str = "rbf"):
         super().__init__()
-        self.params = params
+        self.params = params = validated(params)
+        check_int(f"{type(params).__name__}.n_inputs", params.n_inputs, lo=1)
         self.layout = grbf.layout_of(params)
         n, p = params.n_inputs, params.n_outputs
         self.set_name(name)
@@ -75,6 +72,9 @@ class LinearInverse(LeafSystem):
     ----------
     C : (p, n) matrix.
     period_s : sample period [s]; output held between samples (state output).
+
+    Input ports: ``input`` (n) [as the network it replaces], ``error`` (p) (unused:
+    the same wiring as a network).  Output ports: ``output`` (p) [as the network].
     """
 
     def __init__(self, C, period_s: float, name: str = "linear_inverse"):

@@ -26,7 +26,7 @@ def test_every_system_has_a_readable_name():
 
 def test_smoke_run_tracks_and_grows_within_capacity():
     c = dg.Config()
-    c.nn1.n_max = c.nn2.n_max = 8
+    c.controller.nn1.n_max = c.controller.nn2.n_max = 8
     cl, sim = _run(c, 30.0)
     log = cl.loggers["aircraft"].FindLog(sim.get_context())
     assert np.all(np.isfinite(log.data()))
@@ -70,10 +70,10 @@ def test_bad_config_values_name_the_field():
     with pytest.raises(ValueError, match="config.actuator.tau_s"):
         dg.build(c)
     c = dg.Config()
-    c.controller = "pid"
-    with pytest.raises(ValueError, match="config.controller"):
+    c.controller.nn2.r = 2.0
+    with pytest.raises(ValueError, match="config.controller.nn2.r"):
         dg.build(c)
     c = dg.Config()
-    c.nn2.r = 2.0
-    with pytest.raises(ValueError, match="config.nn2.r"):
+    c.failures[0].position_deg = -30.0
+    with pytest.raises(ValueError, match=r"config.failures\[0\].position_deg: must be within"):
         dg.build(c)

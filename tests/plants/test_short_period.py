@@ -1,6 +1,8 @@
 """Linear short-period plant of paper 000, Sec. II.E."""
 import numpy as np
 import pytest
+
+from neuroadapt.systems.validation import validated
 from pydrake.systems.primitives import Linearize
 
 from neuroadapt.plants.short_period import ShortPeriodParams, ShortPeriodPlant, derivatives
@@ -43,4 +45,4 @@ def test_linearize_recovers_A_and_B():
 
 def test_bad_matrix_names_the_field():
     with pytest.raises(ValueError, match="A"):
-        ShortPeriodParams(A=((1.0, 2.0),))
+        validated(ShortPeriodParams(A=((1.0, 2.0),)))

@@ -1,6 +1,8 @@
 """AbncStage: eqs. (5)-(6), linear-inversion scaling, integral term."""
 import numpy as np
 import pytest
+
+from neuroadapt.systems.validation import validated
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
@@ -57,4 +59,4 @@ def test_bad_parameters_name_the_field(field, value):
     kw = dict(n_tracked=1, n_feedback=2, Gamma=(1.0,), v_scale=(1.0,), feedback_scale=(1.0, 1.0))
     kw[field] = value
     with pytest.raises(ValueError, match=field):
-        AbncStageParams(**kw)
+        validated(AbncStageParams(**kw))

@@ -3,6 +3,8 @@ import math
 
 import numpy as np
 import pytest
+
+from neuroadapt.systems.validation import validated
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput, Sine
@@ -106,7 +108,7 @@ def test_failure_starts_exactly_at_tf(mode):
                                       (dict(size=0), "size")])
 def test_bad_actuator_parameters_name_the_field(kw, field):
     with pytest.raises(ValueError, match=field):
-        ActuatorParams(**kw)
+        validated(ActuatorParams(**kw))
 
 
 @pytest.mark.parametrize("kw,field", [(dict(mode="broken"), "mode"),
@@ -114,7 +116,7 @@ def test_bad_actuator_parameters_name_the_field(kw, field):
                                       (dict(time_s=-1.0), "time_s")])
 def test_bad_failure_spec_names_the_field(kw, field):
     with pytest.raises(ValueError, match=field):
-        FailureSpec(**kw)
+        validated(FailureSpec(**kw))
 
 
 def test_failure_on_a_missing_surface_is_an_error():

@@ -3,6 +3,8 @@ import math
 
 import numpy as np
 import pytest
+
+from neuroadapt.systems.validation import validated
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import LogVectorOutput
@@ -43,4 +45,4 @@ def test_filtered_command_is_the_analytic_first_order_response():
                                       (dict(levels_deg=()), "levels_deg")])
 def test_bad_parameters_name_the_field(kw, field):
     with pytest.raises(ValueError, match=field):
-        PulseTrainParams(**kw)
+        validated(PulseTrainParams(**kw))

@@ -2,6 +2,8 @@
 import numpy as np
 import pytest
 
+from neuroadapt.systems.validation import validated
+
 from neuroadapt.systems.networks import growing_rbf as g
 
 
@@ -148,7 +150,7 @@ def test_freeze_switch_stops_learning():
                                          ("Lambda", (1.0, 2.0))])
 def test_bad_parameters_name_the_field(field, value):
     with pytest.raises(ValueError, match=field):
-        _params(**{field: value})
+        validated(_params(**{field: value}))
 
 
 def test_evaluate_many_matches_network_output():

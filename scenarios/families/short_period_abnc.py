@@ -8,34 +8,44 @@ import numpy as np
 
 from neuroadapt.diagrams import short_period_abnc as dg
 from neuroadapt.scenarios.family import Family, RunData
-from neuroadapt.scenarios.metrics import window_nrmse
-from neuroadapt.scenarios.plotting import figure, mark_times, save
+from neuroadapt.scenarios.metrics import failure_windows, rms, windowed
+from neuroadapt.scenarios.plotting import figure, finish, save
 from neuroadapt.systems.networks import growing_rbf as grbf
 
-PRE_FAILURE_WINDOW_S = (100.0, 300.0)
-POST_FAILURE_WINDOW_S = (320.0, 500.0)
 FIG3C_TIMES_S = (0.0, 150.0, 250.0, 500.0)
 
 
 def _network_layout(config: dg.Config, key: str) -> grbf.Layout:
-    net = getattr(config, key)
+    net = getattr(config.controller, key)
     return grbf.Layout(3, 1, net.n_max)
 
 
 def metrics(data: RunData, config: dg.Config) -> dict:
+    """alpha tracking (nrmse = rms(alpha - alpha_d) / rms(alpha_d)) in the windows before
+    and after each failure (``config.windows``), extremes and neuron counts."""
     t = data.times["aircraft"]
     alpha = data.column("aircraft", "alpha")
     alpha_d = np.interp(t, data.times["alpha_command"], data.column("alpha_command", "alpha_d"))
     elev = data.values["elevators"]
-    out = {
-        "alpha_nrmse_pre_failure": window_nrmse(t, alpha, alpha_d, *PRE_FAILURE_WINDOW_S),
-        "alpha_nrmse_post_failure": window_nrmse(t, alpha, alpha_d, *POST_FAILURE_WINDOW_S),
+    wins = failure_windows(data.event_times, data.duration_s, config.windows.settle_s,
+                           config.windows.recovery_s)
+
+    def nrmse(m):
+        den = rms(alpha_d[m])
+        return rms(alpha[m] - alpha_d[m]) / den if m.any() and den > 0 else None
+
+    values, reasons = windowed("alpha_nrmse", wins, t, nrmse, data.sim_time_s)
+    out = dict(values)
+    out["windows_s"] = {w.name: [w.t0, w.t1] for w in wins}
+    if reasons:
+        out["null_reasons"] = reasons
+    out.update({
         "alpha_max_abs_deg": math.degrees(float(np.max(np.abs(alpha)))) if alpha.size else None,
         "elevator_max_abs_deg": math.degrees(float(np.max(np.abs(elev)))) if elev.size else None,
         "elevator_command_max_abs_deg": math.degrees(float(np.max(np.abs(
             data.values["elevator_command"])))) if elev.size else None,
-    }
-    if config.controller == "abnc":
+    })
+    if isinstance(config.controller, dg.Abnc):
         out["neurons"] = {name: int(data.values[f"{key}_parameters"][-1, 0])
                           for name, key in (("NN1", "nn1"), ("NN2", "nn2"))
                           if data.values[f"{key}_parameters"].size}
@@ -47,7 +57,6 @@ def metrics(data: RunData, config: dg.Config) -> dict:
 def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
     out_dir = Path(out_dir)
     files = []
-    fail_times = [f.time_s for f in config.failures if f.time_s <= data.sim_time_s]
     t = data.times["aircraft"]
     # Fig. 3a: alpha, alpha_d and the elevators
     fig, (ax1, ax2) = figure(2, f"{data.scenario}: angle of attack and elevators (cf. paper Fig. 3a)")
@@ -60,11 +69,9 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
     ax2.plot(te, np.degrees(data.column("elevators", "elevator_right")), lw=1, label="right elevator")
     ax2.set_ylabel("elevator [deg]")
     ax2.set_xlabel("time [s]")
-    for ax in (ax1, ax2):
-        mark_times(ax, fail_times, "failure")
-        ax.legend(loc="upper right", fontsize=8)
+    finish(fig, (ax1, ax2), data)
     files.append(save(fig, out_dir / "fig3a_alpha_elevators.png"))
-    if config.controller != "abnc":
+    if not isinstance(config.controller, dg.Abnc):
         return files
     # Fig. 3b: network parameter histories
     fig, axes = figure(3, f"{data.scenario}: network parameters (cf. paper Fig. 3b)")
@@ -82,9 +89,7 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
     axes[1].set_ylabel("weight norm ||W||")
     axes[2].set_ylabel("neurons [-]")
     axes[2].set_xlabel("time [s]")
-    for ax in axes:
-        mark_times(ax, fail_times, "failure")
-        ax.legend(loc="best", fontsize=8)
+    finish(fig, axes, data)
     files.append(save(fig, out_dir / "fig3b_network_parameters.png"))
     # Fig. 3c: NN2 function against v2 at four instants, over the inputs seen in the run
     X = data.values["nn2_input"]
@@ -102,7 +107,8 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
             ax.plot(X[:, 0], y, ".", ms=1.5, label=f"t = {ts:g} s")
         ax.set_xlabel("v2 [rad/s]")
         ax.set_ylabel("NN2 output q_d [rad/s]")
-        ax.legend(loc="best", fontsize=8, markerscale=6)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, markerscale=6,
+                  frameon=False)
         files.append(save(fig, out_dir / "fig3c_nn2_function.png"))
     return files
 

@@ -1,0 +1,125 @@
+"""``simulate(scenario) -> RunData``: build the closed loop, run it, collect the logs.
+
+A pure function: it changes no process-wide state (numpy's floating-point error
+state is set inside a context manager; nothing else is touched), writes no file
+and prints nothing unless given a ``progress`` callback, so a campaign can call it
+in worker processes or on a Dask cluster.
+
+The run advances in chunks of ``check_interval_s``.  After each chunk it checks
+that the continuous state is finite, the loop's envelope monitors (a violation
+stops the run as ``diverged``) and its stop conditions (a touchdown stops it with
+status ``ok``).  A simulator that gives up (integrator failure, NaN in a block) is
+a divergence too, with its time.  Ctrl-C stops the run as ``interrupted``.  In
+every case the logs up to that point are collected.
+"""
+import time
+from typing import Callable, Optional
+
+import numpy as np
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
+
+from neuroadapt.diagrams.loop import ClosedLoop
+from neuroadapt.scenarios.family import RunData
+from neuroadapt.systems.validation import fmt
+
+Progress = Callable[[float, float, float], None]   # (t, duration, wall seconds so far)
+
+
+def build(scenario) -> ClosedLoop:
+    """The scenario's closed loop (its family's ``build(config, seed)``)."""
+    try:
+        return scenario.family.build(scenario.config, seed=scenario.spec.seed)
+    except ValueError as exc:
+        from neuroadapt.scenarios.loading import ScenarioError
+        msg = str(exc)
+        raise ScenarioError(msg if msg.startswith("config") else f"config: {msg}") from None
+
+
+def collect(closed_loop: ClosedLoop, context, name: str) -> RunData:
+    """The loggers' contents as a RunData (status ok; the caller sets the rest)."""
+    times, values = {}, {}
+    for key, logger in closed_loop.loggers.items():
+        log = logger.FindLog(context)
+        times[key] = np.array(log.sample_times())
+        values[key] = np.array(log.data()).T
+    return RunData(scenario=name, times=times, values=values,
+                   signals={k: list(v) for k, v in closed_loop.signals.items()},
+                   sim_time_s=float(context.get_time()), events=list(closed_loop.events))
+
+
+def _first_bad_time(data: RunData) -> Optional[float]:
+    first = None
+    for key, vals in data.values.items():
+        if vals.size == 0:
+            continue
+        bad = ~np.all(np.isfinite(vals), axis=1)
+        if bad.any():
+            t = float(data.times[key][np.argmax(bad)])
+            first = t if first is None else min(first, t)
+    return first
+
+
+def run_loop(scenario, closed_loop: ClosedLoop, progress: Optional[Progress] = None) -> RunData:
+    """Simulate an already built ``closed_loop`` of ``scenario``; see the module docstring."""
+    spec = scenario.spec
+    sim = Simulator(closed_loop.diagram)
+    ApplySimulatorConfig(spec.integrator, sim)
+    context = sim.get_mutable_context()
+    if closed_loop.set_initial_conditions is not None:
+        closed_loop.set_initial_conditions(context)
+    status, reason, how = "ok", None, None
+    T = spec.duration_s
+    wall0 = time.perf_counter()
+    # A diverging run overflows on its way to inf/NaN; the divergence report says so.
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        try:
+            sim.Initialize()
+            t = 0.0
+            while t < T - 1e-12:
+                t = min(T, t + spec.check_interval_s)
+                sim.AdvanceTo(t)
+                x = context.get_continuous_state_vector().CopyToVector()
+                if not np.all(np.isfinite(x)):
+                    status, reason, how = "diverged", "non-finite continuous state", "monitor"
+                else:
+                    msg = closed_loop.monitor(context)
+                    if msg:
+                        status, reason, how = "diverged", msg, "monitor"
+                    else:
+                        msg = closed_loop.stop_reason(context)
+                        if msg:
+                            reason = msg
+                            break
+                if status != "ok":
+                    break
+                if progress is not None:
+                    progress(t, T, time.perf_counter() - wall0)
+        except KeyboardInterrupt:
+            status, reason, how = "interrupted", "interrupted by the user", "time"
+        except RuntimeError as exc:     # integrator gave up, NaN in a block, ...
+            status, how = "diverged", "simulator"
+            reason = f"simulator stopped: {str(exc).splitlines()[0]}"
+        wall = time.perf_counter() - wall0
+        data = collect(closed_loop, context, scenario.name)
+    data.duration_s = T
+    data.status, data.reason, data.wall_time_s = status, reason, wall
+    t_end = data.sim_time_s
+    if status == "diverged":
+        bad = _first_bad_time(data)
+        if bad is not None:
+            data.reason = f"{reason} (first non-finite logged value at t = {bad:.3f} s)"
+        elif how == "simulator":
+            data.reason = f"{reason} (at t = {t_end:.3f} s)"
+        else:
+            data.reason = (f"{reason} (detected at t = {t_end:.3f} s; the monitors look every "
+                           f"{fmt(spec.check_interval_s)} s)")
+    elif status == "interrupted":
+        data.reason = f"{reason} at t = {t_end:.3f} s of {fmt(T)} s"
+    if scenario.family.after_run is not None:
+        scenario.family.after_run(closed_loop, context, data, scenario.config)
+    return data
+
+
+def simulate(scenario, progress: Optional[Progress] = None) -> RunData:
+    """Build and simulate ``scenario``; returns its RunData whatever its status."""
+    return run_loop(scenario, build(scenario), progress)
