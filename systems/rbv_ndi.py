@@ -82,12 +82,14 @@ def rate_command(x, Omega_d, Omega_d_dot, K_Omega, model):
 
 def moment_command(x, omega_d, omega_d_dot, v_ad, v_rb, K_omega, model):
     """M_c of (64), second line: J (omega_d_dot + K_omega e_omega - f_f + v_rb - v_ad)."""
-    J = np.asarray(model.inertia_kg_m2, float)
-    w = np.asarray(x[9:12], float)
-    M = np.array(model.forces_and_moments(x)[4:7])
-    f_f = (M - np.cross(w, J * w)) / J
-    e = np.asarray(omega_d) - w
-    return J * (np.asarray(omega_d_dot) + K_omega * e - f_f + np.asarray(v_rb) - np.asarray(v_ad))
+    Jx, Jy, Jz = model.inertia_kg_m2
+    p, q, r = x[9], x[10], x[11]
+    Mx, My, Mz = model.forces_and_moments(x)[4:7]
+    # J f_f = M_aero,nom - omega x J omega
+    Jf = np.array([Mx - (Jz - Jy) * q * r, My - (Jx - Jz) * p * r, Mz - (Jy - Jx) * p * q])
+    J = np.array([Jx, Jy, Jz])
+    e = np.asarray(omega_d) - np.array([p, q, r])
+    return J * (np.asarray(omega_d_dot) + K_omega * e + np.asarray(v_rb) - np.asarray(v_ad)) - Jf
 
 
 # ---------------------------------------------------------------- command prefilter

@@ -41,8 +41,9 @@ def sigma_prime(dsigma):
 
 def s_w(W, xbar, z, dsigma):
     """s_w of (34): ||xbar ones(1,n3) W^T||_F + ||sigma' V^T xbar|| + 1."""
-    return (math.sqrt(float(xbar @ xbar)) * float(np.linalg.norm(W.sum(axis=1)))
-            + float(np.linalg.norm(dsigma * z)) + 1.0)
+    w1 = W.sum(axis=1)
+    dz = dsigma * z
+    return math.sqrt(float(xbar @ xbar) * float(w1 @ w1)) + math.sqrt(float(dz @ dz)) + 1.0
 
 
 def law_rates(V, W, V0, W0, xbar, xi, z, sigma_bar, dsigma, gamma_V, gamma_W, lambda_V,
@@ -160,5 +161,7 @@ class ShlNetwork(LeafSystem):
             V = V + p.period_s * Vd
             W = W + p.period_s * Wd
             discrete_state.set_value(self._gw, np.concatenate([V.ravel(), W.ravel()]))
-        discrete_state.set_value(self._gn, [float(np.linalg.norm(W)), float(np.linalg.norm(V)),
-                                            float(np.linalg.norm(V - self.V0))])
+        dV = V - self.V0
+        discrete_state.set_value(self._gn, [math.sqrt(float(np.vdot(W, W))),
+                                            math.sqrt(float(np.vdot(V, V))),
+                                            math.sqrt(float(np.vdot(dV, dV)))])

@@ -1,0 +1,7 @@
+# S1 with the paper's 30 % aerodynamic moment perturbation (spec 3.6, reading A9):
+# the plant's Cl, Cm, Cn are multiplied by 1.3 from t = 0; the controller's model is nominal.
+diagram: rbv
+description: "RBV S1, moment coefficients x 1.3 (+30 %) from t = 0: NDI + SHL network + robust term"
+base: rbv
+config:
+  plant: {moment_scale: [1.3, 1.3, 1.3]}
