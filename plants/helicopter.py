@@ -34,6 +34,7 @@ Readings (``../shared/papers/README.md`` section 003):
   lists an uncertainty Delta_Omega without giving it: zero here.
 * h and d enter at the torque level, like A v_c (they are written inside (59b)).
 """
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -179,6 +180,13 @@ class HelicopterPlant(LeafSystem):
         self.params = validated(params if params is not None else HelicopterParams())
         self._A, self._B = rotor_matrices(self.params)
         self._I = self.params.inertia
+        self._Ixyz = tuple(float(v) for v in self._I)
+        self._Arows = tuple(tuple(float(v) for v in row) for row in self._A)
+        self._Bv = tuple(float(v) for v in self._B)
+        self._kh = float(self.params.delay_term_gain)
+        self._damp = float(self.params.disturbance_amplitude_N_m)
+        self._dw = float(self.params.disturbance_frequency_rad_s)
+        self._dphase = float(self.params.disturbance_phase_rad)
         self.set_name(name)
         self._u = self.DeclareVectorInputPort("v_c", 3)
         self._dr = self.DeclareVectorInputPort("delayed_rates", 6)
@@ -202,31 +210,35 @@ class HelicopterPlant(LeafSystem):
         out.SetFromVector(self._x(context)[3:])
 
     def _calc_lumped(self, context, out: BasicVector):
-        out.SetFromVector(lumped_disturbance(context.get_time(), self._dr.Eval(context),
-                                             self.params))
+        dr = self._dr.Eval(context)
+        k = self._kh
+        d = self._damp * math.sin(self._dw * context.get_time() + self._dphase)
+        out.SetFromVector([k * (dr[i] ** 2 + math.sin(0.1 * dr[i + 3])) + d for i in range(3)])
 
     def DoCalcTimeDerivatives(self, context, derivs):
-        x = self._x(context)
+        # scalar inline of derivatives() with the cached A, B (hot path: numpy's cross and
+        # small-array calls cost more than the arithmetic)
+        phi, th, _, p, q, r = context.get_continuous_state_vector().CopyToVector()
         t = context.get_time()
+        u0, u1, u2 = self._u.Eval(context)
         dr = self._dr.Eval(context)
-        u = self._u.Eval(context)
-        # inline of derivatives() with the cached A, B (hot path)
-        om = x[3:]
-        I = self._I
-        phi, th = x[0], x[1]
-        sp, cp, ct = np.sin(phi), np.cos(phi), np.cos(th)
-        tt = np.tan(th)
-        q, r = om[1], om[2]
-        d = self.params.disturbance_amplitude_N_m * np.sin(
-            self.params.disturbance_frequency_rad_s * t + self.params.disturbance_phase_rad)
-        h = self.params.delay_term_gain * (dr[:3] ** 2 + np.sin(0.1 * dr[3:]))
-        torque = -np.cross(om, I * om) + self._A @ u + self._B + h + d
-        xdot = np.empty(6)
-        xdot[0] = om[0] + (sp * q + cp * r) * tt
-        xdot[1] = cp * q - sp * r
-        xdot[2] = (sp * q + cp * r) / ct
-        xdot[3:] = torque / I
-        derivs.get_mutable_vector().SetFromVector(xdot)
+        Ix, Iy, Iz = self._Ixyz
+        (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = self._Arows
+        b0, b1, b2 = self._Bv
+        k = self._kh
+        d = self._damp * math.sin(self._dw * t + self._dphase)
+        sp, cp, ct = math.sin(phi), math.cos(phi), math.cos(th)
+        tt = math.tan(th)
+        # -Omega x (I Omega)
+        g0 = -(q * Iz * r - r * Iy * q)
+        g1 = -(r * Ix * p - p * Iz * r)
+        g2 = -(p * Iy * q - q * Ix * p)
+        L = g0 + a00 * u0 + a01 * u1 + a02 * u2 + b0 + k * (dr[0] ** 2 + math.sin(0.1 * dr[3])) + d
+        M = g1 + a10 * u0 + a11 * u1 + a12 * u2 + b1 + k * (dr[1] ** 2 + math.sin(0.1 * dr[4])) + d
+        N = g2 + a20 * u0 + a21 * u1 + a22 * u2 + b2 + k * (dr[2] ** 2 + math.sin(0.1 * dr[5])) + d
+        w = sp * q + cp * r
+        derivs.get_mutable_vector().SetFromVector(
+            [p + w * tt, cp * q - sp * r, w / ct, L / Ix, M / Iy, N / Iz])
 
     def set_state(self, context, x) -> None:
         """Set [phi, theta, psi, p, q, r] in this system's ``context``."""

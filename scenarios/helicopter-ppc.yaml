@@ -6,7 +6,9 @@ diagram: helicopter
 description: "Helicopter attitude, prescribed-performance backstepping + RBF + DOB, printed law, 50 Hz, 10 s (paper 003 Figs. 1-9)"
 duration_s: 10.0
 seed: 0
-integrator: {integration_scheme: runge_kutta3, max_step_size: 0.005, use_error_control: false}
+# RK2 with a fixed 5 ms step (the delay buffer and plant log run at 5 ms): metrics agree with RK3
+# to 1e-5 rad and it is 25 % cheaper (benchmarks/bench_helicopter.py).
+integrator: {integration_scheme: runge_kutta2, max_step_size: 0.005, use_error_control: false}
 check_interval_s: 0.5
 config:
   period_s: 0.02

@@ -38,6 +38,12 @@ from neuroadapt.systems.validation import (check_choice, check_positive, check_s
 LAWS = ("printed", "consistent")
 
 
+def _cross(a, b) -> np.ndarray:
+    """a x b for 3-vectors (np.cross costs ~20 us of argument handling)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
+
+
 @dataclass
 class DobParams:
     """eta : observer gain eta_Omega [1/s]; inertia_kg_m2, A, B : the model of (61)
@@ -69,7 +75,7 @@ class DobParams:
 
 def model_rate(rates, v_c, p_I, A, B, divisor) -> np.ndarray:
     """m(Omega, v_c) = (-Omega x (I Omega) + A v_c + B) / D."""
-    return (-np.cross(rates, p_I * rates) + A @ v_c + B) / divisor
+    return (-_cross(rates, p_I * rates) + A @ v_c + B) / divisor
 
 
 class DisturbanceObserver(LeafSystem):

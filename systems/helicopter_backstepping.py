@@ -44,6 +44,12 @@ from neuroadapt.systems.validation import (check_choice, check_positive, check_s
 LAWS = ("printed", "consistent")
 
 
+def _cross(a, b) -> np.ndarray:
+    """a x b for 3-vectors (np.cross costs ~20 us of argument handling)."""
+    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+                     a[0] * b[1] - a[1] * b[0]])
+
+
 def euler_rate_matrix(att) -> np.ndarray:
     """R(Theta) of (60) for Theta = [phi, theta, psi]."""
     sp, cp = np.sin(att[0]), np.cos(att[0])
@@ -68,7 +74,7 @@ def control_law(rates, omega_star, omega_star_dot, z_theta, att, nn_out, chi_hat
     """v_c of (68) (``law`` printed or consistent, see module docstring)."""
     z_om = rates - omega_star
     a = -K_omega * z_om - euler_rate_matrix(att).T @ z_theta + omega_star_dot - nn_out - chi_hat
-    gyro = np.cross(rates, inertia * rates)
+    gyro = _cross(rates, inertia * rates)
     if law == "consistent":
         a = inertia * a
     return A_inv @ (a + gyro - B)
