@@ -16,10 +16,11 @@ from pathlib import Path
 import numpy as np
 
 
-from neuroadapt.scenarios import runner  # noqa: E402
-from neuroadapt.systems.manipulator_control import (AdaptiveRbfController, ElmanController,  # noqa: E402
-                                         ElmanParams, NominalModelController, NominalParams,
-                                         RbfParams)
+from neuroadapt.plants.manipulator import ArmModel
+from neuroadapt.scenarios import loading, simulation
+from neuroadapt.systems.joint_controller import NominalModelController, NominalParams
+from neuroadapt.systems.manipulator_elman import ElmanController, ElmanParams
+from neuroadapt.systems.manipulator_rbf import AdaptiveRbfController, RbfParams
 
 SCENARIOS = ["manipulator-nominal", "manipulator-rbf-paper", "manipulator-rbf",
              "manipulator-elman-paper", "manipulator-elman"]
@@ -30,9 +31,8 @@ def bench_scenarios(names, repeat: int) -> None:
     for name in names:
         best, data = None, None
         for _ in range(repeat):
-            sc = runner.load_scenario(name)
-            _, _, data, wall = runner.simulate(sc, progress=False)
-            best = wall if best is None else min(best, wall)
+            data = simulation.simulate(loading.load_scenario(name))
+            best = data.wall_time_s if best is None else min(best, data.wall_time_s)
         rtf = data.sim_time_s / best if best > 0 else float("nan")
         print(f"{name:28s} {data.status:9s} {data.sim_time_s:8.3f} {best:9.3f} {rtf:7.1f}")
 
@@ -42,7 +42,7 @@ def bench_kernels(n: int = 20000) -> None:
     s = np.linspace(-1, 1, 10)
     ref = np.linspace(0, 1, 6)
     rows = []
-    nom = NominalModelController(NominalParams())
+    nom = NominalModelController(NominalParams(), ArmModel(scale=0.4))
     rows.append(("nominal step (MultibodyPlant M0, C0, G0)",
                  lambda: nom.step(x, s, None, np.zeros(1))))
     rbf = AdaptiveRbfController(RbfParams())

@@ -10,13 +10,11 @@ import argparse
 import statistics
 import sys
 import time
-from pathlib import Path
 
+import numpy as np
 
-import numpy as np  # noqa: E402
-
-from neuroadapt.scenarios import runner  # noqa: E402
-from neuroadapt.systems.networks import growing_rbf as grbf  # noqa: E402
+from neuroadapt.scenarios import runner
+from neuroadapt.systems.networks import growing_rbf as grbf
 
 
 def bench_scenarios(names, repeat):
@@ -25,7 +23,7 @@ def bench_scenarios(names, repeat):
         walls, cpus, sim_t, status = [], [], None, None
         for _ in range(repeat):
             c0 = time.process_time()
-            res = runner.run(name, progress=False)
+            res = runner.run(name, progress=None, with_analysis=False)
             cpus.append(time.process_time() - c0)
             walls.append(res.metrics["wall_time_s"])
             sim_t, status = res.metrics["sim_time_s"], res.metrics["status"]
@@ -40,7 +38,7 @@ def bench_scenarios(names, repeat):
 
 
 def bench_kernel(n_calls=20000):
-    p = grbf.GrowingRbfParams(n_inputs=3, Lambda=(25.0,), Omega=(7.0,), n_max=20,
+    p = grbf.GrowingRbfParams(n_inputs=3, Lambda=[25.0], Omega=[7.0], n_max=20,
                               eps_min=1e-9, eps_max=1e-9)
     lay = grbf.layout_of(p)
     rng = np.random.default_rng(0)

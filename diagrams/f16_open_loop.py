@@ -14,22 +14,22 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import DiagramBuilder
-from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput, TrajectorySource
+from pydrake.systems.primitives import ConstantVectorSource, TrajectorySource
 from pydrake.trajectories import PiecewisePolynomial
 
-from neuroadapt.diagrams.closed_loop import ClosedLoop
+import dataclasses
+
+from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.plants.f16 import linearize as lin
 from neuroadapt.plants.f16 import model as m
 from neuroadapt.plants.f16 import trim as tr
 from neuroadapt.plants.f16.plant import (FLIGHT_DATA_NAMES, FLIGHT_DATA_UNITS, WIND_AXES_NAMES,
                               WIND_AXES_UNITS, F16Plant)
-from neuroadapt.scenarios.config import freeze, yaml_schema
-from neuroadapt.systems.validation import check_positive, check_range, check_size
+from neuroadapt.systems.validation import check_positive, check_range, check_size, validate
 
 
 def _stable_plant():
-    return yaml_schema(m.F16Params)(xcg=0.25)
+    return m.F16Params(xcg=0.25)
 
 
 @dataclass
@@ -43,6 +43,11 @@ class DoubletConfig:
     amplitude_deg: float = 1.0
     start_s: float = 5.0
     half_period_s: float = 1.0
+
+    def check(self) -> None:
+        check_range("amplitude_deg", self.amplitude_deg, -10.0, 10.0)
+        check_range("start_s", self.start_s, 0.0, 1e6)
+        check_positive("half_period_s", self.half_period_s)
 
 
 @dataclass
@@ -64,25 +69,25 @@ class Config:
     turn_bank_deg: float = 40.0
     glide_gammas_deg: list[float] = field(default_factory=lambda: [-3.0, -6.0])
     linear_model_xcg: float = 0.335
-    plant: yaml_schema(m.F16Params) = field(default_factory=_stable_plant)
+    plant: m.F16Params = field(default_factory=_stable_plant)
     doublet: DoubletConfig = field(default_factory=DoubletConfig)
     wind_ned_mps: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
     log_period_s: float = 0.05
 
+    def check(self) -> None:
+        check_range("speed_mps", self.speed_mps, 30.0, 300.0)
+        check_range("altitude_m", self.altitude_m, 0.0, 15000.0)
+        check_range("turn_bank_deg", self.turn_bank_deg, -80.0, 80.0)
+        for i, g in enumerate(self.glide_gammas_deg):
+            check_range(f"glide_gammas_deg[{i}]", g, -30.0, 30.0)
+        check_range("linear_model_xcg", self.linear_model_xcg, 0.05, 0.60)
+        check_size("wind_ned_mps", self.wind_ned_mps, 3)
+        check_positive("log_period_s", self.log_period_s)
+
 
 def _check(config: Config) -> m.F16Params:
-    check_range("config.speed_mps", config.speed_mps, 30.0, 300.0)
-    check_range("config.altitude_m", config.altitude_m, 0.0, 15000.0)
-    check_range("config.turn_bank_deg", config.turn_bank_deg, -80.0, 80.0)
-    for i, g in enumerate(config.glide_gammas_deg):
-        check_range(f"config.glide_gammas_deg[{i}]", g, -30.0, 30.0)
-    check_range("config.linear_model_xcg", config.linear_model_xcg, 0.05, 0.60)
-    check_size("config.wind_ned_mps", config.wind_ned_mps, 3)
-    check_positive("config.log_period_s", config.log_period_s)
-    check_positive("config.doublet.half_period_s", config.doublet.half_period_s)
-    check_range("config.doublet.amplitude_deg", config.doublet.amplitude_deg, -10.0, 10.0)
-    check_range("config.doublet.start_s", config.doublet.start_s, 0.0, 1e6)
-    return freeze(config.plant, m.F16Params, "config.plant")
+    validate(config, "config")
+    return config.plant
 
 
 def trim_table(config: Config, params: m.F16Params | None = None) -> list[tuple[str, tr.TrimResult]]:
@@ -103,10 +108,7 @@ def linear_models(config: Config, params: m.F16Params | None = None) -> dict:
     p = params or _check(config)
     out = {}
     for label, xcg in (("plant", p.xcg), ("reference", config.linear_model_xcg)):
-        pp = m.F16Params(**{**{f: getattr(p, f) for f in
-                                ("ground_effect", "ground_altitude_m", "ground_effect_lift_gain",
-                                 "oswald_efficiency", "diff_elevator_roll_fraction",
-                                 "engine_tau_s", "engine_momentum")}, "xcg": xcg})
+        pp = dataclasses.replace(p, xcg=xcg)
         r = tr.trim_level(config.speed_mps, config.altitude_m, pp)
         A, B = lin.linearize(r, pp).short_period()
         out[label] = (xcg, A, B, np.linalg.eigvals(A))
@@ -126,51 +128,37 @@ def _doublet(trim: tr.TrimResult, d: DoubletConfig) -> PiecewisePolynomial:
     return PiecewisePolynomial.ZeroOrderHold(times, np.array(vals).T)
 
 
-def build(config: Config) -> ClosedLoop:
+def build(config: Config, seed: int = 0) -> ClosedLoop:
+    """Trimmed F-16, open loop, an elevator doublet (``seed`` unused)."""
     p = _check(config)
     trim = tr.trim_level(config.speed_mps, config.altitude_m, p)
 
-    b = DiagramBuilder()
-    plant = b.AddNamedSystem("f16", F16Plant(p, trim.state))
-    cmd = b.AddNamedSystem("elevator_doublet", TrajectorySource(_doublet(trim, config.doublet)))
-    wind = b.AddNamedSystem("wind", ConstantVectorSource(np.asarray(config.wind_ned_mps, float)))
-    b.Connect(cmd.get_output_port(), plant.GetInputPort("controls"))
-    b.Connect(wind.get_output_port(), plant.GetInputPort("wind_ned"))
+    lb = LoopBuilder("f16_open_loop")
+    plant = lb.add(F16Plant(p, trim.state), "f16")
+    cmd = lb.add(TrajectorySource(_doublet(trim, config.doublet)), "elevator_doublet")
+    wind = lb.add(ConstantVectorSource(np.asarray(config.wind_ned_mps, float)), "wind")
+    lb.connect(cmd.get_output_port(), plant.GetInputPort("controls"))
+    lb.connect(wind.get_output_port(), plant.GetInputPort("wind_ned"))
 
     lp = config.log_period_s
-    loggers = {
-        "state": LogVectorOutput(plant.GetOutputPort("state"), b, lp),
-        "wind_axes": LogVectorOutput(plant.GetOutputPort("wind_axes"), b, lp),
-        "flight_data": LogVectorOutput(plant.GetOutputPort("flight_data"), b, lp),
-        "controls": LogVectorOutput(cmd.get_output_port(), b, lp),
-    }
-    signals = {
-        "state": [f"{n} [{u}]" for n, u in zip(m.STATE_NAMES, m.STATE_UNITS)],
-        "wind_axes": [f"{n} [{u}]" for n, u in zip(WIND_AXES_NAMES, WIND_AXES_UNITS)],
-        "flight_data": [f"{n} [{u}]" for n, u in zip(FLIGHT_DATA_NAMES, FLIGHT_DATA_UNITS)],
-        "controls": [f"{n} [{u}]" for n, u in zip(m.CONTROL_NAMES, m.CONTROL_UNITS)],
-    }
-    for name, lg in loggers.items():
-        lg.set_name(f"log_{name}")
-    diagram = b.Build()
-    diagram.set_name("f16_open_loop")
+    lb.log("state", plant.GetOutputPort("state"),
+           [f"{n} [{u}]" for n, u in zip(m.STATE_NAMES, m.STATE_UNITS)], lp)
+    lb.log("wind_axes", plant.GetOutputPort("wind_axes"),
+           [f"{n} [{u}]" for n, u in zip(WIND_AXES_NAMES, WIND_AXES_UNITS)], lp)
+    lb.log("flight_data", plant.GetOutputPort("flight_data"),
+           [f"{n} [{u}]" for n, u in zip(FLIGHT_DATA_NAMES, FLIGHT_DATA_UNITS)], lp)
+    lb.log("controls", cmd.get_output_port(),
+           [f"{n} [{u}]" for n, u in zip(m.CONTROL_NAMES, m.CONTROL_UNITS)], lp)
+    state = plant.GetOutputPort("state")
+    lb.envelope(state, 1, math.radians(-10.0), math.radians(45.0),
+                "angle of attack alpha [rad] (table range -10..45 deg)")
+    lb.envelope(state, 11, 0.0, 1e5, "altitude h [m] (above ground)")
+    lb.envelope(state, 0, 30.0, 1e4, "airspeed V [m/s] (>= 30)")
 
     x0 = trim.state.copy()
 
     def set_initial_conditions(context):
         plant.set_state(plant.GetMyMutableContextFromRoot(context), x0)
 
-    def monitor(context):
-        x = plant.GetOutputPort("state").Eval(plant.GetMyContextFromRoot(context))
-        a = math.degrees(x[1])
-        if not -10.0 <= a <= 45.0:
-            return f"angle of attack out of the table range: alpha = {a:.1f} deg"
-        if x[11] < 0.0:
-            return f"altitude below ground: h = {x[11]:.1f} m"
-        if x[0] < 30.0:
-            return f"speed below 30 m/s: V = {x[0]:.1f} m/s"
-        return None
-
-    return ClosedLoop(diagram=diagram, loggers=loggers, signals=signals,
-                      systems={"plant": plant, "command": cmd, "wind": wind},
-                      set_initial_conditions=set_initial_conditions, monitor=monitor)
+    return lb.build(systems={"plant": plant, "command": cmd, "wind": wind},
+                    set_initial_conditions=set_initial_conditions)

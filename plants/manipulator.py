@@ -33,8 +33,6 @@ scale=0.4)`` is the controller's nominal model of paper 002: the same arm with
 every mass and rotational inertia scaled by 0.4, i.e. M0 = M - 0.6 M,
 C0 = C - 0.6 C, G0 = G - 0.6 G.
 """
-from __future__ import annotations
-
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,13 +43,14 @@ from pydrake.multibody.tree import (FixedOffsetFrame, RevoluteJoint, RotationalI
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder, Gain
 
-from neuroadapt.systems.validation import check_nonnegative, check_positive
+from neuroadapt.plants.multibody_terms import MultibodyTerms
+from neuroadapt.systems.validation import check_nonnegative, check_positive, validated
 
 N_JOINTS = 2
 STATE_LABELS = ["q1 [rad]", "q2 [rad]", "qd1 [rad/s]", "qd2 [rad/s]"]
 
 
-@dataclass(frozen=True)
+@dataclass
 class ArmParams:
     """Inertial and geometric parameters of the planar two-link arm.
 
@@ -75,7 +74,7 @@ class ArmParams:
     I2: float = 0.325
     g: float = 9.8
 
-    def __post_init__(self):
+    def check(self) -> None:
         for name in ("m1", "m2", "l1", "l2", "lc1", "lc2", "I1", "I2"):
             check_positive(name, getattr(self, name))
         check_nonnegative("g", self.g)
@@ -127,16 +126,19 @@ def build_arm_plant(params: ArmParams, scale: float = 1.0) -> MultibodyPlant:
 
 
 class ManipulatorPlant(Diagram):
-    """The arm with named ports ``torque`` (2), ``disturbance`` (2) -> ``state`` (4).
+    """The two-link arm as a MultibodyPlant with named ports.
+
+    Input ports: ``torque`` (2) [N m], ``disturbance`` (2) [N m].
+    Output ports: ``state`` (4) [rad, rad, rad/s, rad/s] = [q1, q2, qd1, qd2].
 
     The MultibodyPlant (subsystem ``arm``) is driven by ``torque - disturbance``
     (paper 002: M qdd + C qd + G = tau - d).  ``plant()`` gives the
     MultibodyPlant, e.g. to set the initial state with ``set_state``.
     """
 
-    def __init__(self, params: ArmParams = ArmParams()):
+    def __init__(self, params: ArmParams | None = None):
         super().__init__()
-        self.params = params
+        self.params = params = validated(params or ArmParams())
         builder = DiagramBuilder()
         plant = builder.AddNamedSystem("arm", build_arm_plant(params))
         neg = builder.AddNamedSystem("minus_disturbance", Gain(-1.0, N_JOINTS))
@@ -159,70 +161,37 @@ class ManipulatorPlant(Diagram):
         self._plant.SetPositionsAndVelocities(ctx, np.asarray(x0, dtype=float))
 
 
-class ArmModel:
-    """M(q), C(q, qd), G(q) of the arm, evaluated through a MultibodyPlant context.
+class ArmModel(MultibodyTerms):
+    """M(q), C(q, qd), G(q) of the arm, through the generic ``MultibodyTerms``.
 
     Parameters
     ----------
     params : the arm.
     scale : inertial scale (1 = true arm, 0.4 = paper 002's nominal model).
 
-    Conventions: M qdd + C(q, qd) qd + G(q) = tau.  Drake's ``CalcBiasTerm``
-    gives c(q, v) = C(q, v) v (quadratic in v) and ``CalcGravityGeneralizedForces``
-    gives -G(q).  The Christoffel-form matrix is recovered exactly by
-    polarisation: C(q, v) w = (c(q, v + w) - c(q, v - w)) / 4.
+    Conventions (``MultibodyTerms``): M qdd + C(q, qd) qd + G(q) = tau; C in the
+    Christoffel form (Mdot - 2 C skew).  ``terms`` adds the fast path the
+    controllers call every sample.
     """
 
-    def __init__(self, params: ArmParams = ArmParams(), scale: float = 1.0):
-        self.params = params
+    def __init__(self, params: ArmParams | None = None, scale: float = 1.0):
+        self.params = params = validated(params or ArmParams())
         self.scale = float(scale)
-        self.plant = build_arm_plant(params, scale)
-        self._ctx = self.plant.CreateDefaultContext()
-        self._zeros = np.zeros(N_JOINTS)
+        super().__init__(build_arm_plant(params, scale))
         self._e1, self._e2, self._e12 = np.eye(N_JOINTS)[0], np.eye(N_JOINTS)[1], np.ones(N_JOINTS)
-
-    def _set(self, q, v) -> None:
-        self.plant.SetPositionsAndVelocities(
-            self._ctx, np.concatenate([np.asarray(q, float), np.asarray(v, float)]))
-
-    def mass_matrix(self, q) -> np.ndarray:
-        """M(q) [kg m^2], shape (2, 2)."""
-        self._set(q, np.zeros(N_JOINTS))
-        return self.plant.CalcMassMatrix(self._ctx)
-
-    def bias(self, q, qd) -> np.ndarray:
-        """c(q, qd) = C(q, qd) qd [N m]."""
-        self._set(q, qd)
-        return self.plant.CalcBiasTerm(self._ctx)
-
-    def coriolis_times(self, q, qd, w) -> np.ndarray:
-        """C(q, qd) w [N m] for any w (Christoffel form, exact by polarisation)."""
-        qd = np.asarray(qd, float)
-        w = np.asarray(w, float)
-        return 0.25 * (self.bias(q, qd + w) - self.bias(q, qd - w))
-
-    def coriolis_matrix(self, q, qd) -> np.ndarray:
-        """C(q, qd) [N m s], shape (2, 2), column j = C e_j."""
-        eye = np.eye(N_JOINTS)
-        return np.column_stack([self.coriolis_times(q, qd, eye[:, j]) for j in range(N_JOINTS)])
-
-    def gravity(self, q) -> np.ndarray:
-        """G(q) [N m]."""
-        self._set(q, np.zeros(N_JOINTS))
-        return -self.plant.CalcGravityGeneralizedForces(self._ctx)
 
     def nominal_torque(self, q, qd, qr_dot, qr_ddot) -> np.ndarray:
         """tau_m = M(q) qr_ddot + C(q, qd) qr_dot + G(q) [N m] (paper eq. 7)."""
-        self._set(q, np.zeros(N_JOINTS))
-        m = self.plant.CalcMassMatrix(self._ctx)
-        g = -self.plant.CalcGravityGeneralizedForces(self._ctx)
-        return m @ np.asarray(qr_ddot, float) + self.coriolis_times(q, qd, qr_dot) + g
+        return (self.mass_matrix(q) @ np.asarray(qr_ddot, float)
+                + self.coriolis_times(q, qd, qr_dot) + self.gravity(q))
 
     def terms(self, q, qd):
-        """(M(q), C(q, qd), G(q)) with one position update and three bias calls.
+        """(M(q), C(q, qd) (2, 2), G(q)) with one position update and three bias calls.
 
         c(q, v) = sum_ij Gamma_ij v_i v_j; Gamma_11 = c(e1), Gamma_22 = c(e2),
         Gamma_12 = (c(e1 + e2) - c(e1) - c(e2)) / 2; C(q, qd) e_j = sum_i Gamma_ij qd_i.
+        (The generic evaluator's ``coriolis_matrix`` gives the same C with four bias
+        calls; a test checks that the two agree.)
         """
         plant, ctx = self.plant, self._ctx
         plant.SetPositions(ctx, np.asarray(q, float))

@@ -8,7 +8,7 @@ diagram: f16_open_loop
 description: "F-16: approach trim table, short-period model vs paper, 60 s open-loop elevator doublet"
 duration_s: 60.0
 seed: 0
-integrator: {scheme: runge_kutta3, max_step_s: 0.1, accuracy: 1.0e-4, fixed_step: false}
+integrator: {integration_scheme: runge_kutta3, max_step_size: 0.1, accuracy: 1.0e-4, use_error_control: true}
 check_interval_s: 1.0
 config:
   speed_mps: 83.0

@@ -209,9 +209,7 @@ def check_raw(raw: Any, tp, path: str) -> None:
         if classes and isinstance(raw, dict):
             tag = raw.get("_tag")
             names = {f"!{c.__name__}": c for c in classes}
-            if tag is None and len(classes) > 1:
-                raise ScenarioError(f"{where}: needs a type tag, one of {', '.join(names)} "
-                                    f"(e.g. {path.split('.')[-1]}: {next(iter(names))} {{}})")
+            # Drake's YAML reads an untagged mapping as the first alternative
             if tag is not None and tag not in names:
                 hint = difflib.get_close_matches(tag, list(names), n=1)
                 raise ScenarioError(f"{where}: unknown type tag {tag}"
@@ -290,9 +288,10 @@ def _child_type(tp, node, part: str, sub: str):
     if opts is not None:
         classes = {f"!{c.__name__}": c for c in opts if _fields_of(c) is not None}
         tag = node.get("_tag") if isinstance(node, dict) else None
-        tp = classes.get(tag) or (next(iter(classes.values())) if len(classes) == 1 else None)
+        # untagged = the first alternative (Drake's YAML convention)
+        tp = classes.get(tag) if tag else next(iter(classes.values()), None)
         if tp is None:
-            raise ScenarioError(f"{sub}: cannot set a field of an alternative without its tag")
+            raise ScenarioError(f"{sub}: unknown type tag {tag}; one of {', '.join(classes)}")
     hints = _fields_of(tp) or {}
     if part not in hints:
         hint = difflib.get_close_matches(part, list(hints), n=1)

@@ -100,3 +100,9 @@ def time_history(data, panels: list[Panel], title: str, path: Path) -> Path:
     axes[-1].set_xlabel("time [s]")
     finish(fig, axes, data)
     return save(fig, path)
+
+
+def legend_outside(ax, **kw) -> None:
+    """The axis legend to the right of the data, where it hides nothing."""
+    if ax.get_legend_handles_labels()[0]:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False, **kw)

@@ -10,7 +10,8 @@ from typing import Optional, Sequence
 
 from neuroadapt.scenarios import artifacts, simulation
 from neuroadapt.scenarios.family import RunData
-from neuroadapt.scenarios.loading import Scenario, ScenarioError, list_scenarios, load_scenario  # noqa: F401
+from neuroadapt.scenarios.loading import (SCENARIO_DIR, Scenario, ScenarioError,  # noqa: F401
+                                          list_scenarios, load_scenario)
 from neuroadapt.systems.validation import fmt
 
 

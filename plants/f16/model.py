@@ -38,15 +38,14 @@ Split-surface mapping (docs/f16.md, "Split surfaces")::
 ``k = F16Params.diff_elevator_roll_fraction`` is the spanwise arm of one tail
 panel's lift divided by the span b.
 """
-from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 
 from neuroadapt.plants.f16 import data as d
-from neuroadapt.systems.validation import check_nonnegative, check_positive, check_range
+from neuroadapt.systems.validation import check_nonnegative, check_positive, check_range, fmt
 
 # ---------------------------------------------------------------------------
 # Indices
@@ -65,7 +64,7 @@ _R2D = 180.0 / math.pi
 _D2R = math.pi / 180.0
 
 
-@dataclass(frozen=True)
+@dataclass
 class F16Params:
     """Parameters of the F-16 plant.
 
@@ -106,19 +105,28 @@ class F16Params:
     diff_elevator_roll_fraction: float = 0.17
     engine_tau_s: float = 5.0
     engine_momentum: float = d.HX_SI
-    _c: tuple = field(init=False, repr=False, compare=False, default=())
 
-    def __post_init__(self):
+    def check(self) -> None:
         check_range("xcg", self.xcg, 0.05, 0.60)
         if not isinstance(self.ground_effect, (bool, np.bool_)):
-            raise ValueError(f"ground_effect: must be a bool (got {self.ground_effect!r})")
+            raise ValueError(f"ground_effect: must be true or false (got {fmt(self.ground_effect)})")
         check_range("ground_altitude_m", self.ground_altitude_m, -500.0, 5000.0)
         check_range("ground_effect_lift_gain", self.ground_effect_lift_gain, 0.0, 0.5)
         check_range("oswald_efficiency", self.oswald_efficiency, 0.0, 1.0, lo_open=True)
         check_range("diff_elevator_roll_fraction", self.diff_elevator_roll_fraction, 0.0, 0.5)
         check_positive("engine_tau_s", self.engine_tau_s)
         check_nonnegative("engine_momentum", self.engine_momentum)
-        object.__setattr__(self, "_c", _constants(self))
+
+    @property
+    def _c(self) -> tuple:
+        """The inner loop's per-parameter constants, recomputed when a field they
+        depend on changes (the model reads them at every evaluation)."""
+        key = (self.diff_elevator_roll_fraction, self.oswald_efficiency)
+        cached = self.__dict__.get("_c_cache")
+        if cached is None or cached[0] != key:
+            cached = (key, _constants(self))
+            self.__dict__["_c_cache"] = cached
+        return cached[1]
 
 
 def _constants(p: F16Params) -> tuple:

@@ -3,7 +3,18 @@ import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
-from neuroadapt.diagrams.manipulator import ManipulatorConfig, build
+from neuroadapt.diagrams.manipulator import Config, build
+from neuroadapt.systems.joint_controller import NominalParams
+from neuroadapt.systems.manipulator_elman import ElmanParams
+from neuroadapt.systems.manipulator_rbf import RbfParams
+
+PARAMS = {"nominal": NominalParams, "rbf": RbfParams, "elman": ElmanParams}
+
+
+def _config(controller="rbf", prefilter=0.0, period_s=0.002, **kw):
+    cfg = Config(controller=PARAMS[controller](period_s=period_s), **kw)
+    cfg.reference.prefilter_rate_per_s = prefilter
+    return cfg
 
 
 def _names(diagram):
@@ -14,7 +25,7 @@ def _names(diagram):
                                              ("rbf", "adaptive_rbf_controller"),
                                              ("elman", "elman_compensator")])
 def test_structure(controller, name):
-    cl = build(ManipulatorConfig(controller=controller))
+    cl = build(_config(controller))
     names = _names(cl.diagram)
     assert {"arm", "command", "disturbance", "disturbance_hold", "sliding_variable",
             "robust_sign_term", name} <= names
@@ -24,15 +35,15 @@ def test_structure(controller, name):
 
 
 def test_remedy_blocks_appear_when_configured():
-    cl = build(ManipulatorConfig(controller="rbf", prefilter_rate_per_s=2.0, torque_limit_Nm=50.0))
+    cl = build(_config("rbf", prefilter=2.0, torque_limit_Nm=50.0))
     assert {"reference_prefilter", "torque_limit"} <= _names(cl.diagram)
 
 
 def test_bad_config_names_field():
-    with pytest.raises(ValueError, match="^controller:"):
-        build(ManipulatorConfig(controller="pid"))
-    with pytest.raises(ValueError, match="^log_period_s:"):
-        build(ManipulatorConfig(log_period_s=0.003))
+    with pytest.raises(ValueError, match=r"^config\.controller\.K: must be a vector of length 2"):
+        build(Config(controller=RbfParams(K=[1.0])))
+    with pytest.raises(ValueError, match="^config.log_period_s:"):
+        build(_config(log_period_s=0.003))
 
 
 def _simulate(cfg, t_end):
@@ -46,7 +57,7 @@ def _simulate(cfg, t_end):
 
 
 def test_initial_state_prefilter_and_torque_limit():
-    cfg = ManipulatorConfig(controller="rbf", prefilter_rate_per_s=2.0, torque_limit_Nm=20.0)
+    cfg = _config("rbf", prefilter=2.0, torque_limit_Nm=20.0)
     cl, ctx = _simulate(cfg, 0.5)
     st = cl.loggers["state"].FindLog(ctx)
     np.testing.assert_allclose(st.data()[:, 0], [0.6, 0.3, 0.0, 0.0], atol=1e-12)
@@ -58,7 +69,7 @@ def test_initial_state_prefilter_and_torque_limit():
 
 
 def test_torque_is_held_between_samples():
-    cfg = ManipulatorConfig(controller="nominal", controller_period_s=0.002, log_period_s=0.002)
+    cfg = _config("nominal", log_period_s=0.002)
     cl, ctx = _simulate(cfg, 0.1)
     log = cl.loggers["torque"].FindLog(ctx)
     assert np.all(np.isfinite(log.data()))

@@ -173,4 +173,4 @@ def test_engine_lag_and_gyroscopic_term():
 ])
 def test_bad_params_name_the_field(field, value):
     with pytest.raises(ValueError, match=f"^{field}"):
-        m.F16Params(**{field: value})
+        m.F16Params(**{field: value}).check()

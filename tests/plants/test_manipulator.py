@@ -74,6 +74,6 @@ def test_plant_is_continuous_and_validation_names_field():
     plant = build_arm_plant(ArmParams())
     assert plant.time_step() == 0.0 and plant.num_positions() == 2
     with pytest.raises(ValueError, match="^m1:"):
-        ArmParams(m1=-1.0)
+        ArmParams(m1=-1.0).check()
     with pytest.raises(ValueError, match="^scale:"):
         build_arm_plant(ArmParams(), scale=0.0)

@@ -6,13 +6,13 @@ import pytest
 
 from neuroadapt.diagrams import f16_open_loop as dg
 from neuroadapt.scenarios import runner
-from neuroadapt.scenarios.families import FAMILY_MODULES
+from neuroadapt.scenarios import families
 
 
 def test_family_registered_and_systems_named():
-    assert FAMILY_MODULES["f16_open_loop"] == "neuroadapt.scenarios.f16"
+    assert "f16_open_loop" in families.family_names()
     sc = runner.load_scenario("f16-trim")
-    cl = sc.family.build(sc.config)
+    cl = sc.family.build(sc.config, seed=0)
     names = {s.get_name() for s in cl.diagram.GetSystems()}
     assert {"f16", "elevator_doublet", "wind", "log_state"} <= names
     for key, logger in cl.loggers.items():
@@ -21,16 +21,12 @@ def test_family_registered_and_systems_named():
 
 
 def test_run_short_writes_artifacts(tmp_path):
-    res = runner.run("f16-trim", ["duration_s=12.0"], tmp_path, progress=False)
+    res = runner.run("f16-trim", ["duration_s=12.0"], tmp_path, progress=None)
     m = res.metrics
     assert m["status"] == "ok"
-    assert len(m["trims"]) == 4
-    assert all(r["max_residual"] < 1e-8 for r in m["trims"])
-    assert m["trims"][1]["phi_deg"] == pytest.approx(40.0, abs=1e-6)
-    ev = sorted(m["short_period"]["reference"]["eigenvalues_real"])
-    assert ev[1] > 0.15 and ev[0] < -1.3            # pitch-unstable, like the paper
+    assert "trims" not in m                          # one-off analysis, not a per-run metric
     assert 0.5 < m["alpha_excursion_deg"] < 2.0      # +-1 deg doublet on a stable c.g.
-    for f in ("metrics.json", "timeseries.npz", "doublet_response.png", "trim_table.md",
+    for f in ("metrics.json", "timeseries.npz", "doublet_response.png", "analysis.md",
               "report.md", "diagram.dot"):
         assert (tmp_path / f).exists(), f
     json.loads((tmp_path / "metrics.json").read_text())
@@ -38,7 +34,7 @@ def test_run_short_writes_artifacts(tmp_path):
 
 def test_bad_config_names_field():
     with pytest.raises(ValueError, match="config.plant.xcg"):
-        dg.build(dg.Config(plant=dg.yaml_schema(dg.m.F16Params)(xcg=0.9)))
+        dg.build(dg.Config(plant=dg.m.F16Params(xcg=0.9)))
     with pytest.raises(runner.ScenarioError, match="speed_mpss"):
         runner.load_scenario("f16-trim", ["config.speed_mpss=80"])
 
@@ -48,7 +44,7 @@ def test_unstable_default_cg_leaves_the_trim():
     does not die out but drives the aircraft far from the trim (here a large,
     slow nose-down excursion into the stable low-alpha region)."""
     res = runner.run("f16-trim", ["duration_s=30.0", "config.plant.xcg=0.335"], None,
-                     progress=False)
+                     progress=None)
     m = res.metrics
     assert m["alpha_excursion_deg"] > 3.0
     assert abs(m["altitude_change_final_m"]) > 50.0
@@ -61,3 +57,15 @@ def test_cli_prints_the_trim_table(capsys, tmp_path):
                      "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out
     assert "| level |" in out and "Short-period model" in out
+
+
+def test_analysis_has_the_trims_and_the_short_period_model():
+    from neuroadapt.scenarios.families import f16_open_loop as fam
+    sc = runner.load_scenario("f16-trim")
+    rows = fam._trim_rows(sc.config)
+    assert len(rows) == 4
+    assert all(r["max_residual"] < 1e-8 for r in rows)
+    assert rows[1]["phi_deg"] == pytest.approx(40.0, abs=1e-6)
+    ev = sorted(fam._linear(sc.config)["reference"]["eigenvalues_real"])
+    assert ev[1] > 0.15 and ev[0] < -1.3            # pitch-unstable, like the paper
+    assert "| level |" in fam.analysis(sc.config)

@@ -6,8 +6,9 @@ import pytest
 
 from neuroadapt.scenarios import runner
 from neuroadapt.scenarios.family import RunData
-from neuroadapt.scenarios.manipulator import metrics
-from neuroadapt.diagrams.manipulator import ManipulatorConfig
+from neuroadapt.diagrams.manipulator import Config
+from neuroadapt.scenarios.families.manipulator import metrics
+from neuroadapt.systems.joint_controller import NominalParams
 
 NAMES = ["manipulator-nominal", "manipulator-rbf-paper", "manipulator-rbf",
          "manipulator-elman-paper", "manipulator-elman"]
@@ -39,7 +40,7 @@ def _synthetic(e_final=0.001):
 
 
 def test_metrics_on_synthetic_run():
-    m = metrics(_synthetic(), ManipulatorConfig(controller="nominal"))
+    m = metrics(_synthetic(), Config(controller=NominalParams(period_s=0.002)))
     np.testing.assert_allclose(m["joint_rms_error_rad"], [0.001, 0.001])
     np.testing.assert_allclose(m["joint_max_abs_error_rad"], [0.001, 0.001])
     assert m["settle_time_s"] == pytest.approx(3.0)
@@ -48,11 +49,11 @@ def test_metrics_on_synthetic_run():
     t = np.arange(0, 20.0001, 0.01)
     np.testing.assert_allclose(m["torque_variation_per_s"][0],   # first sample skipped
                                np.abs(np.diff(np.sin(t[1:]))).sum() / (20.0 - 0.01))
-    assert metrics(_synthetic(0.02), ManipulatorConfig(controller="nominal"))["settle_time_s"] is None
+    assert metrics(_synthetic(0.02), Config(controller=NominalParams(period_s=0.002)))["settle_time_s"] is None
 
 
 def test_cli_run_writes_artifacts(tmp_path):
-    res = runner.run("manipulator-rbf", ["duration_s=2.0"], out_dir=tmp_path, progress=False)
+    res = runner.run("manipulator-rbf", ["duration_s=2.0"], out_dir=tmp_path, progress=None)
     assert res.metrics["status"] == "ok"
     for f in ("metrics.json", "timeseries.npz", "positions.png", "velocities.png",
               "model_norms.png", "disturbance_compensation.png", "diagram.dot", "report.md"):
@@ -63,7 +64,7 @@ def test_cli_run_writes_artifacts(tmp_path):
 
 def test_acceptance_adaptive_controllers_settle_and_beat_baseline():
     """Issue 4, done-when: rbf and elman settle before 15 s and end below the baseline."""
-    out = {n: runner.run(n, progress=False).metrics
+    out = {n: runner.run(n, progress=None).metrics
            for n in ("manipulator-nominal", "manipulator-rbf", "manipulator-elman")}
     base = np.array(out["manipulator-nominal"]["joint_rms_error_rad"])
     for n in ("manipulator-rbf", "manipulator-elman"):

@@ -23,16 +23,17 @@ def test_mistyped_yaml_key_is_named(tmp_path):
     src = (runner.SCENARIO_DIR / "short-period.yaml").read_text()
     bad = tmp_path / "bad.yaml"
     bad.write_text(src.replace("eps_max: 0.002", "eps_mx: 0.002", 1))
-    with pytest.raises(runner.ScenarioError, match=r"config\.nn1\.eps_mx: unknown key.*eps_max"):
+    with pytest.raises(runner.ScenarioError, match=r"config\.controller\.nn1\.eps_mx: unknown key.*eps_max"):
         runner.load_scenario(str(bad))
 
 
 @pytest.mark.parametrize("assignment,match", [
-    ("config.nn1.n_mx=3", r"config\.nn1\.n_mx: unknown key \(did you mean 'n_max'\?\)"),
-    ("config.nn1.n_max=abc", r"config\.nn1\.n_max=abc|config\.nn1\.n_max: expected int"),
-    ("duration_s", "expected key=value"),
-    ("config.failures[3].time_s=1", r"config\.failures\[3\]: no element 3"),
-    ("config.nn1[0].n_max=1", r"config\.nn1\[0\]: nn1 is not a list"),
+    ("config.controller.nn1.n_mx=3",
+     r"config\.controller\.nn1\.n_mx: unknown key \(did you mean 'n_max'\?\)"),
+    ("config.controller.nn1.n_max=abc", r"config\.controller\.nn1\.n_max: expected a whole number"),
+    ("duration_s", "expected KEY=VALUE"),
+    ("config.failures[3].time_s=1", r"config\.failures\[3\]: no such element \(the list has 1\)"),
+    ("config.controller.nn1[0].n_max=1", r"config\.controller\.nn1: is not a list"),
     ("config.failures[x].time_s=1", r"whole number"),
 ])
 def test_bad_overrides_are_named(assignment, match):
@@ -41,9 +42,9 @@ def test_bad_overrides_are_named(assignment, match):
 
 
 def test_override_changes_the_value():
-    sc = runner.load_scenario("short-period", ["config.nn1.n_max=7", "duration_s=12",
+    sc = runner.load_scenario("short-period", ["config.controller.nn1.n_max=7", "duration_s=12",
                                                "config.failures[0].position_deg=-5"])
-    assert sc.config.nn1.n_max == 7 and sc.spec.duration_s == 12.0
+    assert sc.config.controller.nn1.n_max == 7 and sc.spec.duration_s == 12.0
     assert sc.config.failures[0].position_deg == -5.0
 
 
@@ -64,30 +65,34 @@ def test_run_writes_every_artifact(tmp_path):
         assert (out / name).exists(), name
     m = json.loads((out / "metrics.json").read_text())
     for key in ("scenario", "status", "reason", "sim_time_s", "wall_time_s", "real_time_factor",
-                "alpha_nrmse_pre_failure", "alpha_nrmse_post_failure", "alpha_max_abs_deg",
-                "elevator_max_abs_deg", "neurons"):
+                "alpha_nrmse_all", "alpha_max_abs_deg", "elevator_max_abs_deg", "neurons",
+                "overrides", "null_reasons"):
         assert key in m
     assert m["status"] == "ok" and m["sim_time_s"] == 20.0
-    assert m["alpha_nrmse_pre_failure"] is None        # the window 100-300 s was not reached
+    # the failure at 300 s is after the run: one window, 100-20 s, which is empty
+    assert m["alpha_nrmse_all"] is None and "empty" in m["null_reasons"]["alpha_nrmse_all"]
+    assert m["overrides"] == ["duration_s=20"]
+    assert (out / "scenario.yaml").exists()
     ts = np.load(out / "timeseries.npz")
     assert ts["aircraft/values"].shape[1] == 2
     assert list(ts["aircraft/labels"]) == ["alpha [rad]", "q [rad/s]"]
 
 
 def test_same_scenario_same_numbers():
-    a = runner.run("short-period", ["duration_s=15"], progress=False)
-    b = runner.run("short-period", ["duration_s=15"], progress=False)
+    a = runner.run("short-period", ["duration_s=15"], progress=None)
+    b = runner.run("short-period", ["duration_s=15"], progress=None)
     np.testing.assert_array_equal(a.data.values["aircraft"], b.data.values["aircraft"])
 
 
 def test_divergence_stops_the_run_keeps_partial_logs(tmp_path):
-    # wrong-signed NN1 gain: the pitch-unstable aircraft departs
+    # NN1's update gain with the wrong sign: the pitch-unstable aircraft departs
     out = tmp_path / "div"
-    res = runner.run("short-period-ndi", ["config.nn1.Gamma=-5", "duration_s=200",
-                                          "check_interval_s=0.5"], out, progress=False)
+    res = runner.run("short-period", ["config.controller.nn1.Lambda=[70.0]", "duration_s=200",
+                                      "check_interval_s=0.5"], out, progress=None)
     m = res.metrics
     assert m["status"] == "diverged"
-    assert "detected at t =" in m["reason"] and "looks every 0.5 s" in m["reason"]
+    assert "detected at t =" in m["reason"] and "look every 0.5 s" in m["reason"]
+    assert m["reason"].startswith("angle of attack alpha [rad] left its envelope")
     assert m["sim_time_s"] < 200.0
     assert (out / "metrics.json").exists() and (out / "timeseries.npz").exists()
     assert json.loads((out / "metrics.json").read_text())["status"] == "diverged"

@@ -15,7 +15,7 @@ pytestmark = pytest.mark.reproduction
 
 @pytest.fixture(scope="module")
 def results():
-    return {name: runner.run(name, progress=False).metrics
+    return {name: runner.run(name, progress=None).metrics
             for name in ("short-period", "short-period-integral", "short-period-ndi")}
 
 

@@ -18,11 +18,11 @@ from pathlib import Path
 import numpy as np
 
 from neuroadapt.diagrams import manipulator as dg
-from neuroadapt.plants.manipulator import ArmModel, ArmParams
+from neuroadapt.plants.manipulator import ArmModel
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import settle_time, total_variation_rate, window_mask
-from neuroadapt.scenarios.plotting import figure, save
-from neuroadapt.systems.manipulator_control import sliding_variable
+from neuroadapt.scenarios.plotting import figure, legend_outside, save
+from neuroadapt.systems.sliding_variable import sliding_variable
 
 SETTLE_TOL_RAD = 0.01
 FINAL_WINDOW_S = 5.0
@@ -30,8 +30,8 @@ EARLY_WINDOW_S = (1.0, 2.0)
 CANCEL_TOL_NM = 1.0        # half the constant part d1 = 2 N m
 
 
-def _lam(config: dg.ManipulatorConfig) -> np.ndarray:
-    return np.asarray(config.elman_lam if config.controller == "elman" else config.lam, float)
+def _lam(config: dg.Config) -> np.ndarray:
+    return np.asarray(config.sliding.lam, float)
 
 
 def joint_errors(data: RunData) -> tuple[np.ndarray, np.ndarray]:
@@ -43,7 +43,7 @@ def joint_errors(data: RunData) -> tuple[np.ndarray, np.ndarray]:
     return t[:n], cmd[:n, :2] - x[:n, :2]
 
 
-def model_terms(data: RunData, config: dg.ManipulatorConfig) -> dict:
+def model_terms(data: RunData, config: dg.Config) -> dict:
     """True-arm quantities along the logged run (MultibodyPlant evaluations).
 
     Returns t, f (= M qr_ddot + C qr_dot + G of the true arm, (n, 2)) and the norms
@@ -53,7 +53,7 @@ def model_terms(data: RunData, config: dg.ManipulatorConfig) -> dict:
     x = data.values["state"]
     ref = data.values["reference"]
     n = min(len(t), len(ref))
-    arm = ArmModel(ArmParams())
+    arm = ArmModel(config.arm)
     lam = _lam(config)
     f = np.zeros((n, 2))
     norms = np.zeros((n, 3))
@@ -70,7 +70,7 @@ def _window(t, t0, t1):
     return m if m is not None and m.any() else None
 
 
-def metrics(data: RunData, config: dg.ManipulatorConfig) -> dict:
+def metrics(data: RunData, config: dg.Config) -> dict:
     t, e = joint_errors(data)
     ok = data.status == "ok" and t.size > 0
     t_end = float(t[-1]) if t.size else 0.0
@@ -106,30 +106,31 @@ def metrics(data: RunData, config: dg.ManipulatorConfig) -> dict:
                 comp[key] = np.sqrt(np.mean(resid[m] ** 2, axis=0)).tolist()
         out["disturbance_cancel_time_s"] = settle_time(mt["t"], resid, CANCEL_TOL_NM)
     out["disturbance_compensation_rms_Nm"] = comp
-    out["controller"] = config.controller
+    name = dg.controller_name(config)
+    ctrl = config.controller
+    out["controller"] = name
     out["remedies"] = {
-        "prefilter_rate_per_s": config.prefilter_rate_per_s,
+        "prefilter_rate_per_s": config.reference.prefilter_rate_per_s,
         "torque_limit_Nm": config.torque_limit_Nm or None,
-        "leakage": (f"{config.leakage} {config.sigma}" if config.controller == "rbf"
-                    and config.leakage != "none" else
-                    (f"e {config.elman_e_mod}" if config.controller == "elman"
-                     and config.elman_e_mod > 0 else None)),
-        "elman_gamma": config.elman_gamma if config.controller == "elman" else None,
+        "leakage": (f"{ctrl.leakage} {ctrl.sigma}" if name == "rbf" and ctrl.leakage != "none"
+                    else (f"e {ctrl.e_mod}" if name == "elman" and ctrl.e_mod > 0 else None)),
+        "elman_gamma": ctrl.gamma if name == "elman" else None,
     }
     return out
 
 
-def plots(data: RunData, config: dg.ManipulatorConfig, out_dir: Path) -> list[Path]:
+def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
     out_dir = Path(out_dir)
     files = []
-    name = {"nominal": "nominal model", "rbf": "adaptive RBF", "elman": "Elman"}[config.controller]
+    cname = dg.controller_name(config)
+    name = {"nominal": "nominal model", "rbf": "adaptive RBF", "elman": "Elman"}[cname]
     t = data.times["state"]
     x = data.values["state"]
     tc = data.times["command"]
     cmd = data.values["command"]
     tr = data.times["reference"]
     ref = data.values["reference"]
-    prefiltered = config.prefilter_rate_per_s > 0
+    prefiltered = config.reference.prefilter_rate_per_s > 0
     # Figs. 2/5 and 3/6: positions and velocities against the command
     for kind, col, unit, fname, fig_no in (("position", 0, "rad", "positions.png", "2/5"),
                                            ("velocity", 2, "rad/s", "velocities.png", "3/6")):
@@ -143,7 +144,7 @@ def plots(data: RunData, config: dg.ManipulatorConfig, out_dir: Path) -> list[Pa
                         label=rf"${sym}_{{{j + 1}}}$ reference (prefiltered)")
             ax.plot(t, x[:, col + j], lw=1, label=rf"${sym}_{j + 1}$")
             ax.set_ylabel(f"joint {j + 1} {kind} [{unit}]")
-            ax.legend(loc="upper right", fontsize=8)
+            legend_outside(ax)
         axes[-1].set_xlabel("time [s]")
         files.append(save(fig, out_dir / fname))
     # tracking error, log scale, with the settling band
@@ -155,7 +156,7 @@ def plots(data: RunData, config: dg.ManipulatorConfig, out_dir: Path) -> list[Pa
     ax.axhline(SETTLE_TOL_RAD, color="r", ls=":", lw=1, label="0.01 rad")
     ax.set_ylabel("|error| [rad]")
     ax.set_xlabel("time [s]")
-    ax.legend(loc="upper right", fontsize=8)
+    legend_outside(ax)
     files.append(save(fig, out_dir / "tracking_error.png"))
     # torques
     fig, axes = figure(2, f"{data.scenario}: joint torques")
@@ -170,8 +171,8 @@ def plots(data: RunData, config: dg.ManipulatorConfig, out_dir: Path) -> list[Pa
     n = len(mt["t"])
     net = data.values["network"][:n]
     # Figs. 4 / 7: model approximation
-    if config.controller in ("rbf", "nominal"):
-        hat = "hat" if config.controller == "rbf" else "0"
+    if cname in ("rbf", "nominal"):
+        hat = "hat" if cname == "rbf" else "0"
         fig, axes = figure(3, f"{data.scenario}: model norms, estimate vs true arm "
                               "(cf. paper Fig. 7)")
         for k, (sym, unit) in enumerate((("M", "kg m^2"), ("C", "kg m^2/s"), ("G", "N m"))):
@@ -180,7 +181,7 @@ def plots(data: RunData, config: dg.ManipulatorConfig, out_dir: Path) -> list[Pa
             lab = rf"$\|\hat{{{sym}}}\|$" if hat == "hat" else rf"$\|{sym}_0\|$ (nominal)"
             ax.plot(mt["t"], net[:, 2 + k], lw=1, label=lab)
             ax.set_ylabel(rf"$\|{sym}\|$ [{unit}]")
-            ax.legend(loc="upper right", fontsize=8)
+            legend_outside(ax)
         axes[-1].set_xlabel("time [s]")
         files.append(save(fig, out_dir / "model_norms.png"))
     else:
@@ -191,7 +192,7 @@ def plots(data: RunData, config: dg.ManipulatorConfig, out_dir: Path) -> list[Pa
             ax.plot(mt["t"], mt["f"][:, j] + d[:, j], "k--", lw=1, label=f"f{j + 1} + d{j + 1} (true)")
             ax.plot(mt["t"], net[:, j], lw=1, label=rf"$\hat f_{j + 1}$ (Elman)")
             ax.set_ylabel(f"joint {j + 1} [N m]")
-            ax.legend(loc="upper right", fontsize=8)
+            legend_outside(ax)
         axes[-1].set_xlabel("time [s]")
         files.append(save(fig, out_dir / "model_estimate.png"))
     # Figs. 8-9: disturbance and what the network term compensates beyond the true model
@@ -203,12 +204,12 @@ def plots(data: RunData, config: dg.ManipulatorConfig, out_dir: Path) -> list[Pa
         ax.plot(mt["t"], net[:, j] - mt["f"][:, j], lw=1,
                 label=rf"compensation $\hat f_{j + 1} - f_{j + 1}$")
         ax.set_ylabel(f"joint {j + 1} torque [N m]")
-        ax.legend(loc="upper right", fontsize=8)
+        legend_outside(ax)
     axes[-1].set_xlabel("time [s]")
     files.append(save(fig, out_dir / "disturbance_compensation.png"))
     return files
 
 
-FAMILY = Family(config_type=dg.ManipulatorConfig, build=dg.build, metrics=metrics, plots=plots,
+FAMILY = Family(config_type=dg.Config, build=dg.build, metrics=metrics, plots=plots,
                 description="Two-link arm (MultibodyPlant): nominal-model, adaptive-RBF and "
                             "Elman controllers (paper 002)")

@@ -1,15 +1,19 @@
-"""Blocks of paper 002's manipulator controllers: ports, sizes, numbers."""
+"""Blocks of paper 002's manipulator controllers (joint_reference, sliding_variable,
+sign_robust_term, joint_disturbance, joint_controller, manipulator_rbf,
+manipulator_elman): ports, sizes, numbers."""
 import numpy as np
 import pytest
 
 from neuroadapt.plants.manipulator import ArmModel, ArmParams
-from neuroadapt.systems.manipulator_control import (AdaptiveRbfController, CommandGenerator,
-                                         DisturbanceGenerator, DisturbanceParams,
-                                         ElmanController, ElmanParams, NominalModelController,
-                                         NominalParams, RbfParams, ReferenceParams,
-                                         ReferencePrefilter, RobustSignTerm, RobustTermParams,
-                                         SlidingParams, SlidingVariable, command, disturbance,
-                                         reference, sliding_variable)
+from neuroadapt.systems.joint_controller import NominalModelController, NominalParams
+from neuroadapt.systems.joint_disturbance import DisturbanceGenerator, DisturbanceParams, disturbance
+from neuroadapt.systems.joint_reference import (CommandGenerator, ReferenceParams, ReferencePrefilter,
+                                                command, reference)
+from neuroadapt.systems.manipulator_elman import ElmanController, ElmanParams
+from neuroadapt.systems.manipulator_rbf import AdaptiveRbfController, RbfParams
+from neuroadapt.systems.sign_robust_term import RobustSignTerm, RobustTermParams
+from neuroadapt.systems.sliding_variable import SlidingParams, SlidingVariable, sliding_variable
+from neuroadapt.systems.validation import validated
 from neuroadapt.systems.networks.fixed_rbf import gaussian_features, rbf_centres
 
 X = np.array([0.6, 0.3, 0.1, -0.2])
@@ -40,23 +44,25 @@ def test_command_matches_paper_and_derivatives():
 
 
 def test_prefilter_starts_at_initial_state_and_joins_command():
-    p = ReferenceParams(prefilter_rate_per_s=2.0, q0_rad=(0.6, 0.3), qd0_rad_s=(0.0, 0.0))
-    r0 = reference(p, 0.0)
+    p = ReferenceParams(prefilter_rate_per_s=2.0)
+    q0, qd0 = (0.6, 0.3), (0.0, 0.0)
+    r0 = reference(p, 0.0, q0, qd0)
     np.testing.assert_allclose(r0[:4], [0.6, 0.3, 0.0, 0.0], atol=1e-12)
     h = 1e-5
     for t in (0.0 + 2 * h, 0.4, 1.5):
-        r = reference(p, t)
-        np.testing.assert_allclose(r[2:4], (reference(p, t + h)[:2] - reference(p, t - h)[:2]) / (2 * h), atol=1e-7)
-        np.testing.assert_allclose(r[4:], (reference(p, t + h)[2:4] - reference(p, t - h)[2:4]) / (2 * h), atol=1e-6)
-    np.testing.assert_allclose(reference(p, 15.0), command(p, 15.0), atol=1e-9)
+        r = reference(p, t, q0, qd0)
+        rp, rm = reference(p, t + h, q0, qd0), reference(p, t - h, q0, qd0)
+        np.testing.assert_allclose(r[2:4], (rp[:2] - rm[:2]) / (2 * h), atol=1e-7)
+        np.testing.assert_allclose(r[4:], (rp[2:4] - rm[2:4]) / (2 * h), atol=1e-6)
+    np.testing.assert_allclose(reference(p, 15.0, q0, qd0), command(p, 15.0), atol=1e-9)
     # the Drake block (LinearSystem) gives the same numbers once its state is set
-    pre = ReferencePrefilter(p)
+    pre = ReferencePrefilter(p, q0, qd0)
     ctx = pre.CreateDefaultContext()
     pre.set_initial_state(ctx)
     pre.GetInputPort("command").FixValue(ctx, command(p, 0.0))
     np.testing.assert_allclose(pre.GetOutputPort("reference").Eval(ctx), r0, atol=1e-12)
     with pytest.raises(ValueError, match="^prefilter_rate_per_s:"):
-        ReferencePrefilter(ReferenceParams())
+        ReferencePrefilter(ReferenceParams(), q0, qd0)
 
 
 def test_sliding_variable_numbers_and_block():
@@ -69,13 +75,13 @@ def test_sliding_variable_numbers_and_block():
     assert block.GetOutputPort("sliding").size() == 10
     np.testing.assert_allclose(_out(block, "sliding", {"state": X, "reference": REF}), s, atol=1e-14)
     with pytest.raises(ValueError, match="^lam:"):
-        SlidingParams((1.0, -1.0))
+        validated(SlidingParams([1.0, -1.0]), "")
 
 
 def test_robust_term_and_disturbance():
     s = np.zeros(10)
     s[4:6] = [0.2, -0.0001]
-    out = _out(RobustSignTerm(RobustTermParams((0.5, 0.3))), "torque", {"sliding": s})
+    out = _out(RobustSignTerm(RobustTermParams([0.5, 0.3])), "torque", {"sliding": s})
     np.testing.assert_allclose(out, [0.5, -0.3])
     p = DisturbanceParams()
     d = disturbance(X, REF, p)
@@ -93,7 +99,7 @@ def _update(ctrl, inputs, period=None):
 
 
 def test_nominal_controller_one_update():
-    ctrl = NominalModelController(NominalParams())
+    ctrl = NominalModelController(NominalParams(), ArmModel(ArmParams(), 0.4))
     s = sliding_variable(X, REF, (15.0, 15.0))
     robust = np.array([0.5, -0.5])
     _, (tau, _, diag) = _update(ctrl, {"state": X, "sliding": s, "robust_torque": robust})
@@ -131,7 +137,7 @@ def test_rbf_controller_one_update_from_zero_weights():
     np.testing.assert_allclose(new.get_vector(0).CopyToVector(),
                                m_hat @ qr_dd + c_hat @ qr_d + g_hat + 30 * r, rtol=1e-12)
     with pytest.raises(ValueError, match="^leakage:"):
-        RbfParams(leakage="x")
+        validated(RbfParams(leakage="x"), "")
 
 
 def test_elman_controller_one_update():
@@ -149,4 +155,4 @@ def test_elman_controller_one_update():
     np.testing.assert_allclose(w, 0.1 + 1e-3 * 20 * np.outer(h, s[4:6]), rtol=1e-12)
     np.testing.assert_allclose(ctx_next, h)
     with pytest.raises(ValueError, match="^feedback:"):
-        ElmanParams(feedback=1.0)
+        validated(ElmanParams(feedback=1.0), "")

@@ -1,11 +1,11 @@
 """Scenario family ``f16_open_loop``: approach trims, short-period model, open-loop doublet.
 
-Metrics: the trim table of the approach conditions (level, coordinated turn, glides),
+Analysis (one-off, ``analysis.md``; not part of a run, so a campaign does not repeat
+it): the trim table of the approach conditions (level, coordinated turn, glides) and
 the short-period (alpha, q) model at the plant c.g. and at the reference c.g. next to
-the paper's (Sec. II.E), and the open-loop doublet response.  Plots: the response
-(alpha, q, V, h, elevators, n_z) and the trim table (``trim_table.md`` beside them).
+the paper's (Sec. II.E).  Metrics: the open-loop doublet response.  Plots: the
+response (alpha, q, V, h, elevators, n_z).
 """
-from __future__ import annotations
 
 import math
 from pathlib import Path
@@ -15,7 +15,7 @@ import numpy as np
 from neuroadapt.diagrams import f16_open_loop as dg
 from neuroadapt.plants.f16 import linearize as lin
 from neuroadapt.scenarios.family import Family, RunData
-from neuroadapt.scenarios.plotting import figure, mark_times, save
+from neuroadapt.scenarios.plotting import figure, finish, mark_times, save
 
 _COLUMNS = ("alpha_deg", "beta_deg", "phi_deg", "theta_deg", "throttle", "elevator_deg",
             "aileron_deg", "rudder_deg", "thrust_kN", "turn_rate_deg_s", "max_residual")
@@ -65,18 +65,14 @@ def trim_markdown(rows: list[dict], linear: dict) -> str:
     return "\n".join(lines) + "\n"
 
 
-def after_run(closed_loop, context, data: RunData, config: dg.Config) -> None:
-    rows = _trim_rows(config)
-    linear = _linear(config)
-    data.extras["trim_rows"] = rows
-    data.extras["linear"] = linear
-    data.extras["console"] = trim_markdown(rows, linear)   # printed by `neuroadapt run`
+def analysis(config: dg.Config) -> str:
+    """Trim table and short-period models, as markdown."""
+    return trim_markdown(_trim_rows(config), _linear(config))
 
 
 def metrics(data: RunData, config: dg.Config) -> dict:
-    rows = data.extras.get("trim_rows") or _trim_rows(config)
-    linear = data.extras.get("linear") or _linear(config)
-    out = {"trims": rows, "short_period": linear}
+    """The open-loop doublet response (excursions from the trim)."""
+    out = {}
     t = data.times["state"]
     if t.size:
         a = data.column("state", "alpha")
@@ -96,9 +92,6 @@ def metrics(data: RunData, config: dg.Config) -> dict:
 
 def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
     out_dir = Path(out_dir)
-    rows = data.extras.get("trim_rows") or _trim_rows(config)
-    linear = data.extras.get("linear") or _linear(config)
-    (out_dir / "trim_table.md").write_text(trim_markdown(rows, linear))
     files = []
     t = data.times["state"]
     if t.size == 0:
@@ -128,13 +121,12 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
     axes[5].set_ylabel("load factor n_z [-]")
     axes[5].set_xlabel("time [s]")
     for ax in axes:
-        mark_times(ax, marks, "doublet")
-    axes[0].legend(loc="upper right", fontsize=8)
-    axes[4].legend(loc="upper right", fontsize=8)
+        mark_times(ax, marks, "doublet start / end")
+    finish(fig, axes, data)
     files.append(save(fig, out_dir / "doublet_response.png"))
     return files
 
 
 FAMILY = Family(config_type=dg.Config, build=dg.build, metrics=metrics, plots=plots,
-                after_run=after_run,
+                analysis=analysis,
                 description="F-16 (S&L model): approach trims, short-period model, open-loop doublet")
