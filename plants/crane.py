@@ -53,7 +53,6 @@ The plant sees U - D on its actuators.  Geometry is visual only (no contact): ra
 bridge beam, trolley, payload sphere; the rope is drawn by the replay (its length
 varies).
 """
-from __future__ import annotations
 
 from dataclasses import dataclass
 

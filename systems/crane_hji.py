@@ -26,7 +26,6 @@ Readings (docs/crane.md):
 The command is computed from the sample at t_k and held on [t_k, t_k+1) (state output
 port: one sample of delay, no algebraic loop).
 """
-from __future__ import annotations
 
 from dataclasses import dataclass, field
 

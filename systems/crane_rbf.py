@@ -17,7 +17,6 @@ the network period; the published estimate is W_hat(t_k+1)^T h(z(t_k)).
 The paper gives neither sizes, centres, inputs nor gains (README "004 Crane"):
 the scenarios' choices and their reasons are in docs/crane.md.
 """
-from __future__ import annotations
 
 from dataclasses import dataclass, field
 

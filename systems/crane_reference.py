@@ -13,7 +13,6 @@ quintic's peak acceleration is 10 / sqrt(3) |q_f - q0| / T^2), and at least
 ``min_duration_s``.  A quasi-static pendulum swings by about atan(a / g), so a_max
 bounds the swing independently of the distance (0.2 m/s^2 -> about 1.2 deg).
 """
-from __future__ import annotations
 
 from dataclasses import dataclass, field
 

@@ -2,7 +2,6 @@
 |u_i| <= u_max (15 N).  A Drake ``Saturation`` primitive (C++; it sits between the
 held controller command and the plant, so the integrator evaluates it at every
 stage)."""
-from __future__ import annotations
 
 from dataclasses import dataclass
 

@@ -8,7 +8,6 @@ so that on s = 0 the trolley moves with the payload (swing damping; sign checked
 docs/crane.md).  A linear map of [reference; state], built as a Drake MatrixGain
 (C++, sampled by the discrete controller and networks).
 """
-from __future__ import annotations
 
 from dataclasses import dataclass, field
 

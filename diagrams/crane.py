@@ -1,0 +1,271 @@
+"""3-D overhead crane under adaptive HJI sliding-mode control (paper 004, Fig. 2).
+
+Loop (controller blocks discrete at ``config.controller.period_s``):
+
+    reference q_ad(t) --+--> [sliding variable (6)] --s--+--> [HJI law (13)] --v--> [sat] --u--> [crane]
+                        |                                |          ^                           |
+    crane state --------+--------------------------------+          | delta1_hat + delta2_hat   |
+                                                                    |                           |
+      v --> [RBF net 1: saturation error delta1 = sat(v) - v] ------+                           |
+      (s_i, xd_i) --> [RBF net 2: disturbance D] --------------------+                          |
+    crane state <--------------------------------------------------------------------------------+
+
+* Network 1 (``saturation_network``) has per axis the input v_i (the previous held
+  command, scaled by u_max): the paper's "delta1_hat obtained on account of the input
+  vector v".  Network 2 (``disturbance_network``) has per axis (s_i, qd_a,i): the
+  disturbance D of (1) is friction, a function of the axis velocity, and s carries
+  where the controller wants the axis to go (docs/crane.md: why not (e, ed)).
+  Both adapt with W_dot = -eta (h s^T + sigma W) (crane_rbf).
+* ``use_saturation_network: false, use_disturbance_network: false`` is the baseline:
+  the same sliding-mode law (12) without networks and without compensation; the
+  force is still limited by the actuators (the saturation block is physical).
+* The controller's model (``model``) is the analytic Lagrangian of plants/crane.py
+  with its own parameter set (default: the plant's).
+* Logs at the controller period (forces, for the chatter metric) and at
+  ``log_period_s`` (states).  A Meshcat replay (``replay``) records the run; the
+  family's ``after_run`` adds the rope and writes ``replay.html``.
+"""
+import dataclasses
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.geometry import Cylinder
+from pydrake.math import RigidTransform, RotationMatrix
+from pydrake.systems.primitives import Adder, ConstantVectorSource, MatrixGain, Multiplexer
+
+from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
+from neuroadapt.diagrams.replay import Replay, ReplayParams
+from neuroadapt.plants.crane import (STATE_LABELS, CraneLagrangian, CraneParams, CranePlant,
+                                     payload_position)
+from neuroadapt.systems.crane_hji import TERM_LABELS, HjiParams, HjiSlidingController
+from neuroadapt.systems.crane_rbf import AxisRbfNetwork, AxisRbfParams
+from neuroadapt.systems.crane_reference import REFERENCE_LABELS, CraneReference, ReferenceParams
+from neuroadapt.systems.crane_saturation import ForceSaturation, SaturationParams
+from neuroadapt.systems.crane_sliding import (N_A, N_Q, SLIDING_LABELS, CraneSlidingVariable,
+                                              sliding_matrix)
+from neuroadapt.systems.validation import (check_finite, check_positive, check_range, check_size,
+                                           fmt, validate)
+
+AXES = ("x", "y", "l")
+
+
+def _saturation_network_default() -> AxisRbfParams:
+    """Net 1: per axis v_i / 15 N on 9 centres in [-2, 2] (up to twice the limit), b = 0.5."""
+    return AxisRbfParams(n_inputs=1, input_scale=[15.0],
+                         centres=[-2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0],
+                         width=0.5, eta=1.0, sigma=0.0)
+
+
+def _disturbance_network_default() -> AxisRbfParams:
+    """Net 2: per axis (s_i / 0.05 m/s, qd_i / 0.2 m/s) on a 5 x 5 grid in [-1, 1]^2, b = 0.5."""
+    return AxisRbfParams(n_inputs=2, input_scale=[0.05, 0.2],
+                         centres=[-1.0, -0.5, 0.0, 0.5, 1.0], width=0.5, eta=10.0, sigma=0.0)
+
+
+@dataclass
+class EnvelopeParams:
+    """Divergence monitors: |swing| <= swing_max_deg, |x|, |y| <= travel_max_m,
+    rope length in [rope_min_m, rope_max_m]."""
+
+    swing_max_deg: float = 60.0
+    travel_max_m: float = 20.0
+    rope_min_m: float = 0.1
+    rope_max_m: float = 20.0
+
+    def check(self) -> None:
+        check_range("swing_max_deg", self.swing_max_deg, 0.0, 90.0, lo_open=True)
+        check_positive("travel_max_m", self.travel_max_m)
+        check_positive("rope_min_m", self.rope_min_m)
+        if not self.rope_max_m > self.rope_min_m:
+            raise ValueError(f"rope_max_m: must be > rope_min_m ({fmt(self.rope_min_m)}) "
+                             f"(got {fmt(self.rope_max_m)})")
+
+
+@dataclass
+class Config:
+    """The crane closed loop (the scenario's ``config:`` mapping).
+
+    plant : the crane (masses, friction reading).
+    model : the controller's model parameters (default: the plant's).
+    reference : targets and profile (its ``start_m`` is set from the initial state).
+    initial_position_m : [x0, y0, l0] [m]; initial_swing_deg : [phi0, theta0] [deg].
+    controller : gamma, period, lambda, alpha (the networks run at the same period).
+    saturation : |u_i| <= u_max_N.
+    use_saturation_network, use_disturbance_network : the two RBF networks of (13).
+    saturation_network, disturbance_network : their parameters (n_axes and period_s
+        are set by the diagram).
+    log_period_s : state log period [s]; replay : record a Meshcat replay.
+    """
+
+    plant: CraneParams = field(default_factory=CraneParams)
+    model: CraneParams = field(default_factory=CraneParams)
+    reference: ReferenceParams = field(default_factory=ReferenceParams)
+    initial_position_m: list[float] = field(default_factory=lambda: [0.0, 0.0, 1.0])
+    initial_swing_deg: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    controller: HjiParams = field(default_factory=lambda: HjiParams(gamma=0.2, period_s=0.002))
+    saturation: SaturationParams = field(default_factory=SaturationParams)
+    use_saturation_network: bool = True
+    use_disturbance_network: bool = True
+    saturation_network: AxisRbfParams = field(default_factory=_saturation_network_default)
+    disturbance_network: AxisRbfParams = field(default_factory=_disturbance_network_default)
+    log_period_s: float = 0.01
+    replay: bool = True
+    replay_params: ReplayParams = field(default_factory=ReplayParams)
+    envelope: EnvelopeParams = field(default_factory=EnvelopeParams)
+
+    def check(self) -> None:
+        check_size("initial_position_m", self.initial_position_m, N_A)
+        check_size("initial_swing_deg", self.initial_swing_deg, 2)
+        for v in self.initial_swing_deg:
+            check_range("initial_swing_deg", v, -80.0, 80.0)
+        if not self.initial_position_m[2] > 0:
+            raise ValueError(f"initial_position_m: the rope length (third entry) must be > 0 "
+                             f"(got {fmt(self.initial_position_m[2])})")
+        check_positive("log_period_s", self.log_period_s)
+        if self.saturation.size != N_A:
+            raise ValueError(f"saturation.size: must be 3 (got {self.saturation.size})")
+        if self.saturation_network.n_inputs != 1:
+            raise ValueError("saturation_network.n_inputs: must be 1 (the command v_i) "
+                             f"(got {self.saturation_network.n_inputs})")
+        if self.disturbance_network.n_inputs != 2:
+            raise ValueError("disturbance_network.n_inputs: must be 2 (s_i, qd_i) "
+                             f"(got {self.disturbance_network.n_inputs})")
+
+
+def initial_state(config: Config) -> np.ndarray:
+    """[q0; qd0] (10) of the scenario (at rest)."""
+    x0 = np.zeros(2 * N_Q)
+    x0[:N_A] = config.initial_position_m
+    x0[N_A:N_Q] = np.radians(config.initial_swing_deg)
+    return x0
+
+
+def reference_params(config: Config) -> ReferenceParams:
+    """The reference with its start at the initial actuated position."""
+    return dataclasses.replace(config.reference, start_m=list(config.initial_position_m))
+
+
+def disturbance_feature_matrix(config: Config) -> np.ndarray:
+    """F with [s_1, xd_1, s_2, yd_2, s_3, ld_3] = F [reference (9); state (10)]."""
+    s = sliding_matrix(config.controller.sliding)
+    f = np.zeros((2 * N_A, s.shape[1]))
+    for i in range(N_A):
+        f[2 * i] = s[i]
+        f[2 * i + 1, 3 * N_A + N_Q + i] = 1.0
+    return f
+
+
+def build(config: Config, seed: int = 0) -> ClosedLoop:
+    """The closed loop of Fig. 2 (``seed`` is unused: the loop is deterministic)."""
+    validate(config, "config")
+    dt = config.controller.period_s
+    lb = LoopBuilder("crane_hji")
+    crane = lb.add(CranePlant(config.plant), "crane")
+    ref = lb.add(CraneReference(reference_params(config)), "reference")
+    sliding = lb.add(CraneSlidingVariable(config.controller.sliding), "sliding_variable")
+    ctl = lb.add(HjiSlidingController(config.controller, CraneLagrangian(config.model)),
+                 "hji_controller")
+    sat = lb.add(ForceSaturation(config.saturation), "force_saturation")
+    state = crane.GetOutputPort("state")
+    lb.connect(state, sliding.GetInputPort("state"))
+    lb.connect(ref.get_output_port(), sliding.GetInputPort("reference"))
+    lb.connect(state, ctl.GetInputPort("state"))
+    lb.connect(ref.get_output_port(), ctl.GetInputPort("reference"))
+    lb.connect(sliding.GetOutputPort("sliding"), ctl.GetInputPort("sliding"))
+    lb.connect(ctl.GetOutputPort("command"), sat.GetInputPort("command"))
+    lb.connect(sat.GetOutputPort("force"), crane.GetInputPort("force"))
+
+    systems = {"plant": crane, "controller": ctl}
+    estimates = []
+    labels = {"saturation_network": "delta1_hat", "disturbance_network": "delta2_hat"}
+    if config.use_saturation_network:
+        p1 = dataclasses.replace(config.saturation_network, n_axes=N_A, period_s=dt)
+        net1 = lb.add(AxisRbfNetwork(p1), "saturation_network")
+        lb.connect(ctl.GetOutputPort("command"), net1.GetInputPort("features"))
+        lb.connect(sliding.GetOutputPort("sliding"), net1.GetInputPort("sliding"))
+        estimates.append(("saturation_network", net1))
+    if config.use_disturbance_network:
+        p2 = dataclasses.replace(config.disturbance_network, n_axes=N_A, period_s=dt)
+        net2 = lb.add(AxisRbfNetwork(p2), "disturbance_network")
+        stack = lb.add(Multiplexer([3 * N_A, 2 * N_Q]), "disturbance_features_stack")
+        feat = lb.add(MatrixGain(disturbance_feature_matrix(config)), "disturbance_features")
+        lb.connect(ref.get_output_port(), stack.get_input_port(0))
+        lb.connect(state, stack.get_input_port(1))
+        lb.connect(stack.get_output_port(), feat.get_input_port())
+        lb.connect(feat.get_output_port(), net2.GetInputPort("features"))
+        lb.connect(sliding.GetOutputPort("sliding"), net2.GetInputPort("sliding"))
+        estimates.append(("disturbance_network", net2))
+    if not estimates:
+        zero = lb.add(ConstantVectorSource(np.zeros(N_A)), "no_compensation")
+        lb.connect(zero.get_output_port(), ctl.GetInputPort("compensation"))
+    elif len(estimates) == 1:
+        lb.connect(estimates[0][1].GetOutputPort("estimate"), ctl.GetInputPort("compensation"))
+    else:
+        add = lb.add(Adder(2, N_A), "compensation_sum")
+        for i, (_, net) in enumerate(estimates):
+            lb.connect(net.GetOutputPort("estimate"), add.get_input_port(i))
+        lb.connect(add.get_output_port(), ctl.GetInputPort("compensation"))
+    for name, net in estimates:
+        systems[name] = net
+        lb.log(name, net.GetOutputPort("estimate"),
+               [f"{labels[name]}_{a} [N]" for a in AXES], dt * max(1, round(0.01 / dt)))
+        lb.log(f"{name}_norm", net.GetOutputPort("weight_norm"), ["weight_norm [N]"],
+               dt * max(1, round(0.01 / dt)))
+
+    lp = config.log_period_s
+    lb.log("crane", state, STATE_LABELS, lp)
+    lb.log("reference", ref.get_output_port(), REFERENCE_LABELS, lp)
+    lb.log("sliding", sliding.GetOutputPort("sliding"), SLIDING_LABELS, lp)
+    lb.log("friction", crane.GetOutputPort("friction"), [f"D_{a} [N]" for a in AXES], lp)
+    lb.log("command", ctl.GetOutputPort("command"), [f"v_{a} [N]" for a in AXES], dt)
+    lb.log("force", sat.GetOutputPort("force"), [f"u_{a} [N]" for a in AXES], dt)
+    lb.log("terms", ctl.GetOutputPort("terms"), TERM_LABELS, lp)
+
+    env = config.envelope
+    for i, (what, lo, hi) in enumerate((
+            ("bridge travel x [m]", -env.travel_max_m, env.travel_max_m),
+            ("trolley travel y [m]", -env.travel_max_m, env.travel_max_m),
+            ("rope length l [m]", env.rope_min_m, env.rope_max_m),
+            ("swing phi [rad]", -math.radians(env.swing_max_deg), math.radians(env.swing_max_deg)),
+            ("swing theta [rad]", -math.radians(env.swing_max_deg), math.radians(env.swing_max_deg)))):
+        lb.envelope(state, i, lo, hi, what)
+
+    replay = Replay(lb.builder, crane.GetOutputPort("query"), config.replay_params) \
+        if config.replay else None
+    if replay is not None:
+        systems["replay"] = replay
+    x0 = initial_state(config)
+
+    def set_initial_conditions(root_context):
+        crane.set_state(root_context, x0)
+        if replay is not None:
+            replay.start()
+
+    return lb.build(systems=systems, set_initial_conditions=set_initial_conditions)
+
+
+# --------------------------------------------------------------------------- replay rope
+ROPE_SEGMENTS = 24
+ROPE_RGBA = (0.15, 0.15, 0.15, 1.0)
+
+
+def add_rope(replay: Replay, times: np.ndarray, states: np.ndarray) -> None:
+    """Draw the rope into the replay as ROPE_SEGMENTS thin cylinders along the line
+    from the trolley pivot to the payload, one pose per recorded frame.  A segment
+    is l_max / ROPE_SEGMENTS long, so the segments overlap when the rope is shorter;
+    the ends hide in the trolley and the payload."""
+    if len(times) == 0:
+        return
+    l_max = float(np.max(states[:, 2]))
+    seg = l_max / ROPE_SEGMENTS
+    for k in range(ROPE_SEGMENTS):
+        frac = (k + 0.5) / ROPE_SEGMENTS
+
+        def pose(i, frac=frac):
+            q = states[i, :N_Q]
+            pivot = np.array([q[0], q[1], 0.0])
+            rot = RotationMatrix.MakeYRotation(-q[3]) @ RotationMatrix.MakeXRotation(q[4])
+            return RigidTransform(rot, pivot + frac * (payload_position(q) - pivot))
+
+        replay.add_path(f"rope/segment_{k:02d}", Cylinder(0.008, seg), ROPE_RGBA, times, pose)
