@@ -32,7 +32,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 from neuroadapt.plants import rbv_aero as aero
 from neuroadapt.plants import us76
 from neuroadapt.systems.validation import (check_finite, check_nonnegative, check_positive,
-                                           check_range, check_size)
+                                           check_range, check_size, validated)
 
 STATE_NAMES = ("x_N", "y_E", "h", "V", "gamma", "chi", "alpha", "beta", "mu", "p", "q", "r")
 STATE_UNITS = ("m", "m", "m", "m/s", "rad", "rad", "rad", "rad", "rad", "rad/s", "rad/s", "rad/s")
@@ -102,20 +102,6 @@ class RbvParams:
         for i, v in enumerate(self.moment_scale):
             check_range(f"moment_scale[{i}]", v, 0.0, 3.0)
         check_nonnegative("perturbation_onset_s", self.perturbation_onset_s)
-
-
-def _checked(params):
-    try:
-        from neuroadapt.systems.validation import validated
-    except ImportError:      # the shared helper is being added by the lead
-        import copy
-        params = copy.deepcopy(params)
-        for sub in vars(params).values():
-            if hasattr(sub, "check"):
-                sub.check()
-        params.check()
-        return params
-    return validated(params)
 
 
 def aero_forces_moments(x, params: RbvParams, k=(1.0, 1.0, 1.0)):
@@ -201,10 +187,11 @@ class RbvNominalModel:
     """
 
     def __init__(self, params: RbvParams):
-        self.params = _checked(params)
+        self.params = validated(params)
         self.mass_kg = self.params.mass_kg
         self.inertia_kg_m2 = list(self.params.inertia_kg_m2)
         self.thrust_N = self.params.thrust_N
+        self._last_x, self._last = None, None
 
     def forces(self, x):
         L, D, Y, *_rest = aero_forces_moments(x, self.params)
@@ -214,9 +201,14 @@ class RbvNominalModel:
         return aero_forces_moments(x, self.params)[3:6]
 
     def forces_and_moments(self, x):
-        """(L, D, Y, g, Mx, My, Mz) from one evaluation of the fits."""
+        """(L, D, Y, g, Mx, My, Mz) from one evaluation of the fits (the last state is
+        remembered: the slow and fast loops ask at the same sample)."""
+        x = list(x)
+        if x == self._last_x:
+            return self._last
         L, D, Y, Mx, My, Mz, _, _, g, _ = aero_forces_moments(x, self.params)
-        return L, D, Y, g, Mx, My, Mz
+        self._last_x, self._last = x, (L, D, Y, g, Mx, My, Mz)
+        return self._last
 
 
 class RbvPlant(LeafSystem):
@@ -231,7 +223,7 @@ class RbvPlant(LeafSystem):
 
     def __init__(self, params: RbvParams | None = None, name: str = "rbv"):
         super().__init__()
-        self.params = _checked(params if params is not None else RbvParams())
+        self.params = validated(params if params is not None else RbvParams())
         self._x0 = self.params.initial.state()
         self.DeclareContinuousState(BasicVector(self._x0))
         self._u = self.DeclareVectorInputPort("moment", 3)
@@ -263,5 +255,9 @@ class RbvPlant(LeafSystem):
 
     def _calc_air(self, context, output):
         x = context.get_continuous_state_vector().CopyToVector().tolist()
-        r = aero_forces_moments(x, self.params)
-        output.SetFromVector(np.array([r[6], r[7], 1.0 if r[9] else 0.0]))
+        rho, a, _ = us76.air_data(x[2])
+        mach = x[3] / a
+        A = math.degrees(x[6])
+        out = not (aero.MACH_MIN <= mach <= aero.MACH_MAX
+                   and aero.ALPHA_MIN_DEG <= A <= aero.ALPHA_MAX_DEG)
+        output.SetFromVector(np.array([0.5 * rho * x[3] * x[3], mach, 1.0 if out else 0.0]))

@@ -203,9 +203,11 @@ def coefficients(mach, alpha_rad, beta_rad, p, q, r, V, dR_deg=0.0, dL_deg=0.0, 
 
 def coefficients_zero_deflection(mach, alpha_rad, beta_rad, p, q, r, V):
     """Same as ``coefficients`` with all surfaces at 0 (the default set-up, spec 3.5);
-    the antisymmetric increments cancel, the symmetric ones count twice.  Faster."""
+    the antisymmetric increments cancel, the symmetric ones count twice.  The same
+    polynomials with the powers computed once (about twice as fast; the tests check it
+    against ``coefficients``)."""
     M = mach
-    A = math.degrees(alpha_rad)
+    A = alpha_rad * 57.29577951308232
     out = False
     if M < MACH_MIN or M > MACH_MAX:
         M = min(max(M, MACH_MIN), MACH_MAX)
@@ -213,20 +215,72 @@ def coefficients_zero_deflection(mach, alpha_rad, beta_rad, p, q, r, V):
     if A < ALPHA_MIN_DEG or A > ALPHA_MAX_DEG:
         A = min(max(A, ALPHA_MIN_DEG), ALPHA_MAX_DEG)
         out = True
+    b_ = beta_rad
+    M2 = M * M
+    M3 = M2 * M
+    M4 = M3 * M
+    M5 = M4 * M
+    A2 = A * A
+    A3 = A2 * A
+    A4 = A3 * A
+    A5 = A4 * A
     AM = A * M
+    AM2 = AM * AM
     kb = B_REF_M / (2.0 * V)
     kc = C_REF_M / (2.0 * V)
-    A2 = A * A
-    M2 = M * M
-    # zero-deflection increments
-    cl_de0 = -1.45e-5 + 1.01e-4 * A + 7.10e-6 * M + 4.70e-6 * AM
-    cd_de0 = 4.5548e-4 + 2.5411e-5 * A - 1.1436e-4 * M + 3.2187e-6 * A2 + 3.0140e-6 * M2
-    cd_dr0 = 7.50e-4 - 2.29e-5 * A - 9.69e-5 * M + 8.76e-7 * A2 + 2.70e-6 * M2
-    cm_de0 = -5.67e-5 - 6.59e-5 * A - 1.51e-6 * M - 4.46e-6 * AM
-    CL = CLa(M, A) + 2.0 * cl_de0
-    CD = CDa(M, A) + 2.0 * cd_de0 + cd_dr0
-    CY = CYb(M, A) * beta_rad + CYdr(M, A, 0.0)
-    Cl = Clb(M, A) * beta_rad + Cldr(M, A, 0.0) + (Clp(M, A) * p + Clr(M, A) * r) * kb
-    Cm = Cma(M, A) + 2.0 * cm_de0 + Cmdr(M, A, 0.0) + Cmq(M, A) * q * kc
-    Cn = Cnb(M, A) * beta_rad + Cndr(M, A, 0.0) + (Cnp(M, A) * p + Cnr(M, A) * r) * kb
+    CL = (-8.19e-2 + 4.70e-2 * M + 1.86e-2 * A - 4.73e-4 * AM - 9.19e-3 * M2
+          - 1.52e-4 * A2 + 5.99e-7 * AM2 + 7.74e-4 * M3 + 4.08e-6 * A3
+          - 2.93e-5 * M4 - 3.91e-7 * A4 + 4.12e-7 * M5 + 1.30e-8 * A5
+          + 2.0 * (-1.45e-5 + 1.01e-4 * A + 7.10e-6 * M + 4.70e-6 * AM))
+    CD = (8.717e-2 - 3.307e-2 * M + 3.179e-3 * A - 1.250e-4 * AM + 5.036e-3 * M2
+          - 1.100e-3 * A2 + 1.405e-7 * AM2 - 3.658e-4 * M3 + 3.175e-4 * A3
+          + 1.274e-5 * M4 - 2.985e-5 * A4 - 1.705e-7 * M5 + 9.766e-7 * A5
+          + 2.0 * (4.5548e-4 + 2.5411e-5 * A - 1.1436e-4 * M + 3.2187e-6 * A2 + 3.0140e-6 * M2)
+          + (7.50e-4 - 2.29e-5 * A - 9.69e-5 * M + 8.76e-7 * A2 + 2.70e-6 * M2))
+    A2M = A2 * M
+    AM_2 = A * M2
+    CYb_ = (-2.9253e-1 * M + 2.8803e-3 * A - 2.8943e-4 * AM + 5.4822e-2 * M2
+            + 7.3535e-4 * A2 - 4.6490e-9 * AM_2 * AM_2 - 2.0675e-8 * A2M * A2M
+            + 4.6205e-6 * AM2 + 2.6144e-11 * AM2 * AM2 - 4.3203e-3 * M3
+            - 3.7405e-4 * A3 + 1.5495e-4 * M4 + 2.8183e-5 * A4 - 2.0829e-6 * M5
+            - 5.2083e-7 * A5)
+    CY = CYb_ * b_ + (-1.43e-18 + 4.86e-20 * A + 1.86e-19 * M)
+    Clb_ = (-1.402e-1 + 3.326e-2 * M - 7.590e-4 * A + 8.596e-6 * AM - 3.794e-3 * M2
+            + 2.354e-6 * A2 - 1.044e-8 * AM2 + 2.219e-4 * M3 - 8.964e-18 * A3
+            - 6.462e-6 * M4 + 3.803e-19 * A4 + 7.419e-8 * M5 - 3.353e-21 * A5)
+    Clp_ = (-2.99e-1 + 7.47e-2 * M + 1.38e-3 * A - 8.78e-5 * AM - 9.13e-3 * M2
+            - 2.04e-4 * A2 - 1.52e-7 * AM2 + 5.73e-4 * M3 - 3.86e-5 * A3
+            - 1.79e-5 * M4 + 4.21e-6 * A4 + 2.20e-7 * M5 - 1.15e-7 * A5)
+    Clr_ = (3.82e-1 - 1.06e-1 * M + 1.94e-3 * A - 8.15e-5 * AM + 1.45e-2 * M2
+            - 9.76e-6 * A2 + 4.49e-8 * AM2 - 1.02e-3 * M3 - 2.70e-7 * A3
+            + 3.56e-5 * M4 + 3.19e-8 * A4 - 4.81e-7 * M5 - 1.06e-9 * A5)
+    Cl = (Clb_ * b_ + (-5.0103e-19 + 6.2723e-20 * A + 2.3418e-20 * M - 3.4201e-21 * AM)
+          + (Clp_ * p + Clr_ * r) * kb)
+    A6 = A5 * A
+    A7 = A6 * A
+    M6 = M5 * M
+    M7 = M6 * M
+    Cm = (-2.192e-2 + 7.739e-3 * M - 2.260e-3 * A + 1.808e-4 * AM - 8.849e-4 * M2
+          + 2.616e-4 * A2 - 2.880e-7 * AM2 + 4.617e-5 * M3 - 7.887e-5 * A3
+          - 1.143e-6 * M4 + 8.288e-6 * A4 + 1.082e-8 * M5 - 2.789e-7 * A5
+          + 2.0 * (-5.67e-5 - 6.59e-5 * A - 1.51e-6 * M - 4.46e-6 * AM)
+          + (-2.79e-5 * A - 5.89e-8 * A2 + 1.58e-3 * M2 + 6.42e-8 * A3 - 6.69e-4 * M3
+             - 2.10e-8 * A4 + 1.05e-4 * M4 + 3.14e-9 * A5 - 7.74e-6 * M5
+             - 2.18e-10 * A6 + 2.70e-7 * M6 + 5.74e-12 * A7 - 3.58e-9 * M7)
+          + (-1.36 + 3.86e-1 * M + 7.85e-4 * A + 1.40e-4 * AM - 5.42e-2 * M2
+             + 2.36e-3 * A2 - 1.95e-6 * AM2 + 3.80e-3 * M3 - 1.48e-3 * A3
+             - 1.30e-4 * M4 + 1.69e-4 * A4 + 1.71e-6 * M5 - 5.93e-6 * A5) * q * kc)
+    AM3 = AM2 * AM
+    Cnb_ = (6.998e-4 * A + 5.9115e-2 * M - 7.525e-5 * AM + 2.516e-4 * A2
+            - 1.4824e-2 * M2 - 2.1924e-7 * AM2 - 1.0777e-4 * A3 + 1.2692e-3 * M3
+            + 1.0707e-8 * AM3 + 9.4989e-6 * A4 - 4.7098e-5 * M4 - 5.5472e-11 * AM3 * AM
+            - 2.5953e-7 * A5 + 6.4284e-7 * M5 + 8.5863e-14 * AM3 * AM2)
+    Cnp_ = (3.68e-1 - 9.79e-2 * M + 7.61e-16 * A + 1.24e-2 * M2 - 4.64e-16 * A2
+            - 8.05e-4 * M3 + 1.01e-16 * A3 + 2.57e-5 * M4 - 9.18e-18 * A4
+            - 3.20e-7 * M5 + 2.96e-19 * A5)
+    Cnr_ = (-2.41 + 5.96e-1 * M - 2.74e-3 * A + 2.09e-4 * AM - 7.57e-2 * M2
+            + 1.15e-3 * A2 - 6.53e-8 * AM2 + 4.90e-3 * M3 - 3.87e-4 * A3
+            - 1.57e-4 * M4 + 3.60e-5 * A4 + 1.96e-6 * M5 - 1.18e-6 * A5)
+    Cn = (Cnb_ * b_ + (2.85e-18 - 3.59e-19 * A - 1.26e-19 * M + 1.57e-20 * AM)
+          + (Cnp_ * p + Cnr_ * r) * kb)
     return CL, CD, CY, Cl, Cm, Cn, out

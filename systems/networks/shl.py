@@ -128,6 +128,7 @@ class ShlNetwork(LeafSystem):
         self.V0, self.W0 = initial_weights(self.n1, self.n2, self.n3, p.init_range, p.seed)
         self._nV = self.V0.size
         self._scale = 1.0 / np.asarray(p.input_scale, float)
+        self._xbar = np.ones(self.n1 + 1)
         self._x = self.DeclareVectorInputPort("input", self.n1)
         self._xi = self.DeclareVectorInputPort("xi", self.n3)
         self._gw = self.DeclareDiscreteState(BasicVector(
@@ -149,8 +150,11 @@ class ShlNetwork(LeafSystem):
 
     def _update(self, context, discrete_state):
         p = self.params
-        V, W = self.weights(context)
-        xbar = np.concatenate(([1.0], self._x.Eval(context) * self._scale))
+        w = context.get_discrete_state(self._gw).get_value()
+        V = w[:self._nV].reshape(self.n1 + 1, self.n2)
+        W = w[self._nV:].reshape(self.n2 + 1, self.n3)
+        xbar = self._xbar
+        xbar[1:] = self._x.Eval(context) * self._scale
         xi = self._xi.Eval(context)
         z, sb, ds, v_ad = forward(V, W, xbar)
         discrete_state.set_value(self._gout, v_ad)
@@ -160,7 +164,7 @@ class ShlNetwork(LeafSystem):
                                p.gamma_W, p.lambda_V, p.lambda_W)
             V = V + p.period_s * Vd
             W = W + p.period_s * Wd
-            discrete_state.set_value(self._gw, np.concatenate([V.ravel(), W.ravel()]))
+            discrete_state.set_value(self._gw, np.concatenate((V.ravel(), W.ravel())))
         dV = V - self.V0
         discrete_state.set_value(self._gn, [math.sqrt(float(np.vdot(W, W))),
                                             math.sqrt(float(np.vdot(V, V))),

@@ -204,3 +204,16 @@ def test_bad_parameters_name_the_field():
         RbvPlant(RbvParams(moment_scale=[1.0, 1.0]))
     with pytest.raises(ValueError, match="h_m"):
         RbvPlant(RbvParams(initial=RbvInitialState(h_m=-5.0)))
+
+
+def test_fast_zero_deflection_path_equals_the_general_build_up():
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        M = rng.uniform(3, 15)
+        a = rng.uniform(-1, 12) * D2R
+        b = rng.uniform(-3, 3) * D2R
+        p, q, r = rng.normal(0, 0.1, 3)
+        V = rng.uniform(900, 4500)
+        full = aero.coefficients(M, a, b, p, q, r, V)
+        fast = aero.coefficients_zero_deflection(M, a, b, p, q, r, V)
+        assert fast[:6] == pytest.approx(full[:6], rel=1e-11, abs=1e-15)
