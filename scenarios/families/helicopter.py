@@ -11,7 +11,8 @@ Metrics (metrics.json), all from the logs:
 * ``nn_weight_norm_max`` : max ||W||_F (null without network);
 * ``dob_estimate_error_rms`` : rms(chi_hat - chi_true) per axis over the run, chi_true = h + d
   in the controller's units (N m under the printed law, I^-1 (h + d) under the consistent
-  one), sampled where chi_hat is logged (null without DOB);
+  one), sampled where chi_hat is logged (null without DOB); ``dob_estimate_error_rms_last5s``
+  the same over the last 5 s (after the initial transient);
   ``compensation_error_rms`` : the same for chi_hat + eta^-1 W^T S (what stage 2 cancels).
 """
 from pathlib import Path
@@ -50,7 +51,22 @@ def _true_chi(data: RunData, config: dg.Config, t_at):
     return out
 
 
+def _finite(v):
+    """JSON-safe: non-finite numbers (a diverged run) become null."""
+    if isinstance(v, list):
+        return [_finite(x) for x in v]
+    if isinstance(v, float) and not np.isfinite(v):
+        return None
+    return v
+
+
 def metrics(data: RunData, config: dg.Config) -> dict:
+    with np.errstate(all="ignore"):
+        out = _metrics(data, config)
+    return {k: _finite(v) for k, v in out.items()}
+
+
+def _metrics(data: RunData, config: dg.Config) -> dict:
     t, err = _errors(data)
     out: dict = {}
     if t.size == 0:
@@ -63,7 +79,8 @@ def metrics(data: RunData, config: dg.Config) -> dict:
     last = t >= data.sim_time_s - 5.0
     out["tracking_error_max_rad"] = [float(v) for v in np.max(np.abs(err), axis=0)]
     out["tracking_error_rms_last5s_rad"] = [rms(err[last, j]) for j in range(3)]
-    out["inside_envelope"] = bool(np.all(margin > 0) and data.status == "ok")
+    out["inside_envelope"] = bool(np.all(np.isfinite(margin)) and np.all(margin > 0)
+                                  and data.status == "ok")
     out["envelope_margin_min_rad"] = float(np.min(margin))
     out["envelope_margin_min_per_axis_rad"] = [float(v) for v in np.min(margin, axis=0)]
     out["envelope_margin_min_time_s"] = float(t[int(np.argmin(np.min(margin, axis=1)))])
@@ -78,6 +95,8 @@ def metrics(data: RunData, config: dg.Config) -> dict:
         td, chi = data.times["dob_estimate"], data.values["dob_estimate"]
         true = _true_chi(data, config, td)
         out["dob_estimate_error_rms"] = [rms(chi[:, j] - true[:, j]) for j in range(3)]
+        late = td >= data.sim_time_s - 5.0
+        out["dob_estimate_error_rms_last5s"] = [rms(chi[late, j] - true[late, j]) for j in range(3)]
         out["true_lumped_disturbance_rms"] = [rms(true[:, j]) for j in range(3)]
         comp = chi.copy()
         if "nn_output" in data.values and data.values["nn_output"].size:
@@ -88,6 +107,7 @@ def metrics(data: RunData, config: dg.Config) -> dict:
         out["compensation_error_rms"] = [rms(comp[:, j] - true[:, j]) for j in range(3)]
     else:
         out["dob_estimate_error_rms"] = None
+        out["dob_estimate_error_rms_last5s"] = None
         out["compensation_error_rms"] = None
     return out
 
