@@ -24,7 +24,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.primitives import Adder, ConstantVectorSource, Multiplexer, Sine
+from pydrake.systems.primitives import Adder, ConstantVectorSource, Demultiplexer, Multiplexer, Sine
 
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.plants.helicopter import (CONTROL_LABELS, RATE_LABELS,
@@ -140,7 +140,11 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     delay = lb.add(HistoryDelay(HistoryDelayParams(
         size=3, delays_s=[tau, 3.0 * tau], sample_period_s=config.delay_sample_period_s)),
         "rate_history_delay")
-    lb.connect(plant.GetOutputPort("rates"), delay.GetInputPort("signal"))
+    # the buffer samples at 5 ms: feed it from the C++ state port through a C++ demux
+    # rather than the Python ``rates`` output (a Python call per buffer sample)
+    split = lb.add(Demultiplexer([3, 3]), "state_split")
+    lb.connect(plant.GetOutputPort("state"), split.get_input_port())
+    lb.connect(split.get_output_port(1), delay.GetInputPort("signal"))
     lb.connect(delay.GetOutputPort("delayed"), plant.GetInputPort("delayed_rates"))
 
     r = config.reference

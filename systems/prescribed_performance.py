@@ -130,11 +130,28 @@ class PrescribedPerformance(LeafSystem):
                           ("drift", np.zeros(n)), ("envelope", rho0), ("error", np.zeros(n))):
             self._g[key] = self.DeclareDiscreteState(BasicVector(np.asarray(init, float)))
             self.DeclareStateOutputPort(key, self._g[key])
+        p = self.params
+        self._ri = np.asarray(p.rho_inf_rad, dtype=float)
+        self._dr = np.asarray(p.rho0_rad, dtype=float) - self._ri
+        self._ml = -np.asarray(p.decay_rate_per_s, dtype=float)
+        self._lo = np.asarray(p.alpha_lower, dtype=float)
+        self._up = np.asarray(p.alpha_upper, dtype=float)
+        self._sum = self._lo + self._up
+        self._elo, self._eup = -(1.0 - p.clip_fraction) * self._lo, (1.0 - p.clip_fraction) * self._up
+        g = self._g
+        self._g_z, self._g_M, self._g_N = g["transformed_error"], g["gain"], g["drift"]
+        self._g_rho, self._g_err = g["envelope"], g["error"]
         self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
 
     def _update(self, context, ds):
+        # transformation_terms() inlined on precomputed arrays (50 Hz, small vectors)
         err = self._y.Eval(context) - self._yd.Eval(context)
-        z, M, N, rho = transformation_terms(err, context.get_time(), self.params)
-        for key, v in (("transformed_error", z), ("gain", M), ("drift", N), ("envelope", rho),
-                       ("error", err)):
-            ds.get_mutable_value(self._g[key])[:] = v
+        ex = np.exp(self._ml * context.get_time())
+        rho = self._dr * ex + self._ri
+        e = np.minimum(np.maximum(err / rho, self._elo), self._eup)
+        lo_e, up_e = self._lo + e, self._up - e
+        M = self._sum / (2.0 * rho * lo_e * up_e)
+        for g, v in ((self._g_z, 0.5 * np.log(lo_e / up_e)), (self._g_M, M),
+                     (self._g_N, M * e * self._ml * self._dr * ex), (self._g_rho, rho),
+                     (self._g_err, err)):
+            ds.get_mutable_value(g)[:] = v

@@ -19,6 +19,7 @@ Discretisation: between samples z and S are held, so W_dot is linear in W and th
 is exact for that hold: W_{k+1} = e^{-sigma T} W_k + (1 - e^{-sigma T}) / sigma * k_z Gamma S z^T
 (``step``; with sigma = 0 the factor is T).
 """
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -119,6 +120,11 @@ class AdaptiveRbfNetwork(LeafSystem):
         self._c = np.asarray(p.widths, dtype=float)
         self._gamma = np.asarray(p.gamma, dtype=float)
         self._shape = (p.n_neurons, p.n_outputs)
+        # step() with its constants folded: W <- decay W + (k k_z Gamma S) z^T
+        self._decay = float(np.exp(-p.sigma * p.period_s))
+        k = (1.0 - self._decay) / p.sigma if p.sigma > 0 else p.period_s
+        self._kg = k * p.error_gain * self._gamma
+        self._og = float(p.output_gain)
         self.set_name(name)
         self._x = self.DeclareVectorInputPort("input", p.n_inputs)
         self._e = self.DeclareVectorInputPort("error", p.n_outputs)
@@ -131,11 +137,10 @@ class AdaptiveRbfNetwork(LeafSystem):
         self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
 
     def _update(self, context, ds):
-        p = self.params
-        S = basis(self._x.Eval(context), self._C, self._c)
+        d = self._C - self._x.Eval(context)
+        S = np.exp(-(d * d).sum(axis=1) / self._c)
         wv = ds.get_mutable_value(self._g_w)
-        W = step(wv.reshape(self._shape), S, self._e.Eval(context), self._gamma, p.sigma,
-                 p.period_s, p.error_gain)
+        W = self._decay * wv.reshape(self._shape) + np.outer(self._kg * S, self._e.Eval(context))
         wv[:] = W.ravel()
-        ds.get_mutable_value(self._g_y)[:] = output(W, S, p.output_gain)
-        ds.get_mutable_value(self._g_n)[0] = np.linalg.norm(W)
+        ds.get_mutable_value(self._g_y)[:] = self._og * (S @ W)
+        ds.get_mutable_value(self._g_n)[0] = math.sqrt(float(np.dot(wv, wv)))

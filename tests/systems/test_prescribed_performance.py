@@ -66,6 +66,10 @@ def test_leaf_system_ports_and_one_sample():
     Simulator(sys, ctx).AdvanceTo(0.001)          # the update at t = 0
     z = sys.GetOutputPort("transformed_error").Eval(ctx)
     assert np.allclose(z, np.arctanh(np.array([1.0, 0.1, -0.2]) / 1.5))   # both bounds 1: atanh
+    _, M, N, rho = ppc.transformation_terms(np.array([1.0, 0.1, -0.2]), 0.0, p)
+    assert np.allclose(sys.GetOutputPort("gain").Eval(ctx), M)
+    assert np.allclose(sys.GetOutputPort("drift").Eval(ctx), N)
+    assert np.allclose(sys.GetOutputPort("envelope").Eval(ctx), rho)
 
 
 def test_bad_parameters():
