@@ -78,6 +78,8 @@ class ClosedLoop:
     stops : ``f(root_context) -> str | None``; a string ends the run with status ok
         (a landing's touchdown) and becomes the run's ``reason``.
     events : known events (failures), for plot markers and metric windows.
+    port_labels : system name -> (input labels, output labels) for the drawing.
+    logged : logger key -> "system.port" it records.
     """
 
     diagram: Diagram
@@ -88,6 +90,13 @@ class ClosedLoop:
     envelopes: list[Envelope] = field(default_factory=list)
     stops: list[Callable[[Context], Optional[str]]] = field(default_factory=list)
     events: list[Event] = field(default_factory=list)
+    port_labels: dict[str, tuple] = field(default_factory=dict)
+    logged: dict[str, str] = field(default_factory=dict)
+
+    def dot(self, max_depth: int = 1) -> str:
+        """The block diagram as Graphviz text (``neuroadapt.diagrams.graphviz``)."""
+        from neuroadapt.diagrams.graphviz import readable_dot
+        return readable_dot(self.diagram, max_depth, self.port_labels, self.logged)
 
     def monitor(self, root_context: Context) -> Optional[str]:
         """The first envelope violation, or None."""
@@ -116,13 +125,27 @@ class LoopBuilder:
         self._envelopes: list[Envelope] = []
         self._stops: list = []
         self._events: list[Event] = []
+        self._port_labels: dict[str, tuple] = {}
+        self._logged: dict[str, str] = {}
 
-    def add(self, system, name: Optional[str] = None):
-        """Add ``system`` under ``name`` (default: the system's own name); returns it."""
+    def add(self, system, name: Optional[str] = None, inputs: Optional[Sequence[str]] = None,
+            outputs: Optional[Sequence[str]] = None):
+        """Add ``system`` under ``name`` (default: the system's own name); returns it.
+
+        ``inputs`` / ``outputs`` label its ports in the block diagram (for Drake
+        primitives whose ports are ``u0``, ``y0``: a demux's ``alpha``, ``q``).
+        """
         if name is not None:
             system.set_name(name)
         elif not system.get_name():
             raise ValueError(f"{type(system).__name__}: every system in a loop needs a name")
+        for what, labels, n in (("inputs", inputs, system.num_input_ports()),
+                                ("outputs", outputs, system.num_output_ports())):
+            if labels is not None and len(labels) != n:
+                raise ValueError(f"{system.get_name()}: {len(labels)} {what} labels for {n} ports")
+        if inputs is not None or outputs is not None:
+            self._port_labels[system.get_name()] = (list(inputs or []) or None,
+                                                    list(outputs or []) or None)
         return self.builder.AddSystem(system)
 
     def connect(self, src, dst) -> None:
@@ -142,6 +165,7 @@ class LoopBuilder:
         sink.set_name(LOG_PREFIX + key)
         self._loggers[key] = sink
         self._signals[key] = labels
+        self._logged[key] = f"{port.get_system().get_name()}.{port.get_name()} every {fmt(period_s)} s"
         return sink
 
     def envelope(self, port: OutputPort, index: int, lo: float, hi: float, what: str) -> None:
@@ -165,4 +189,5 @@ class LoopBuilder:
                           signals=dict(self._signals), systems=dict(systems or {}),
                           set_initial_conditions=set_initial_conditions,
                           envelopes=list(self._envelopes), stops=list(self._stops),
-                          events=sorted(self._events, key=lambda e: e.time_s))
+                          events=sorted(self._events, key=lambda e: e.time_s),
+                          port_labels=dict(self._port_labels), logged=dict(self._logged))

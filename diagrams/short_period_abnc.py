@@ -176,7 +176,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     lb = LoopBuilder("short_period_abnc" if abnc else "short_period_ndi")
     cmd = lb.add(FilteredPulseCommand(config.command), "alpha_command")
     aircraft = lb.add(ShortPeriodPlant(config.plant), "aircraft")
-    split = lb.add(Demultiplexer(2, 1), "aircraft_state_split")
+    split = lb.add(Demultiplexer(2, 1), "aircraft_state_split", inputs=["state"],
+                   outputs=["alpha", "q"])
     lb.connect(aircraft.get_output_port(), split.get_input_port())
     alpha, q = split.get_output_port(0), split.get_output_port(1)
 
@@ -195,7 +196,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         nn1 = lb.add(LinearInverse([[1.0, 1.0, 1.0]], dt), "NDI_q_to_elevator")
 
     # alpha stage: measured alpha, desired alpha_d, feedback (alpha, delta_e^Delta)
-    fb2 = lb.add(Multiplexer([1, 1]), "alpha_stage_feedback")
+    fb2 = lb.add(Multiplexer([1, 1]), "alpha_stage_feedback", inputs=["alpha", "delta_e (delayed)"],
+                 outputs=["feedback"])
     lb.connect(alpha, fb2.get_input_port(0))
     lb.connect(nn1.GetOutputPort("output"), fb2.get_input_port(1))
     lb.connect(alpha, alpha_stage.GetInputPort("measured"))
@@ -212,7 +214,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     lb.connect(q_stage.GetOutputPort("error"), nn1.GetInputPort("error"))
 
     # SSRC: the one elevator command drives both elevators (Sec. II.F)
-    ssrc = lb.add(MatrixGain(np.ones((2, 1))), "SSRC_elevator_split")
+    ssrc = lb.add(MatrixGain(np.ones((2, 1))), "SSRC_elevator_split", inputs=["delta_e"],
+                  outputs=["left, right"])
     act = lb.add(Actuator(config.actuator), "elevator_actuators")
     limits = (config.actuator.position_min_deg, config.actuator.position_max_deg)
     try:

@@ -10,7 +10,6 @@ from typing import Optional
 
 import numpy as np
 
-from neuroadapt.diagrams.graphviz import readable_dot
 from neuroadapt.scenarios.family import RunData
 from neuroadapt.systems.validation import fmt
 
@@ -73,12 +72,12 @@ def run_metrics(scenario, data: RunData) -> dict:
     return json_safe(m)
 
 
-def write_diagram(diagram, out_dir: Path, max_depth: int = 1) -> list[Path]:
+def write_diagram(closed_loop, out_dir: Path, max_depth: int = 1) -> list[Path]:
     """diagram.dot always (byte-identical across runs); diagram.svg when ``dot`` is on PATH."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     dot = out_dir / "diagram.dot"
-    dot.write_text(readable_dot(diagram, max_depth=max_depth))
+    dot.write_text(closed_loop.dot(max_depth=max_depth))
     files = [dot]
     exe = shutil.which("dot")
     if exe:
@@ -168,6 +167,6 @@ def write_all(scenario, closed_loop, data: RunData, metrics: dict, out: Path,
         p = out / "analysis.md"
         p.write_text(analysis + "\n")
         files.append(p)
-    files += write_diagram(closed_loop.diagram, out)
+    files += write_diagram(closed_loop, out)
     files.append(write_report(scenario, metrics, out, files, analysis))
     return files

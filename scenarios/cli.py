@@ -84,7 +84,7 @@ def _cmd_diagram(args) -> int:
     scenario = load_scenario(args.name, args.set or [])
     out = artifacts.prepare_out_dir(Path(args.out) if args.out else _default_out(args.name))
     closed_loop = simulation.build(scenario)
-    files = artifacts.write_diagram(closed_loop.diagram, out, max_depth=args.depth)
+    files = artifacts.write_diagram(closed_loop, out, max_depth=args.depth)
     for f in files:
         print(f)
     if len(files) == 1:

@@ -65,8 +65,11 @@ class AbncStageParams:
 class AbncStage(Diagram):
     """Tracking error, pseudo-control and network input of one ABNC stage.
 
-    Input ports: ``measured`` (p), ``desired`` (p), ``feedback`` (n_feedback, if > 0).
-    Output ports: ``error`` (p), ``pseudo_control`` (p), ``network_input`` (p + n_feedback).
+    Input ports: ``measured`` (p) [unit of the tracked state x], ``desired`` (p) [as
+    x], ``feedback`` (n_feedback, if > 0) [units of the plant states / controls fed
+    to the network].  Output ports: ``error`` (p) [as x], ``pseudo_control`` (p)
+    [unit of x per second], ``network_input`` (p + n_feedback) [scaled v, then the
+    scaled feedback].
 
     The stage law is linear, so its one LeafSystem is a discrete-time Drake
     ``LinearSystem`` (period ``period_s``) with the integral as its state,

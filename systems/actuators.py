@@ -136,7 +136,7 @@ class FailureSchedule(LeafSystem):
     """The timed part of failure injection: which source each failed surface uses.
 
     Input ports: ``position`` (n) [rad], read only at a failure instant (for ``stuck``).
-    Output ports: ``held`` (n) [rad], ``selector_<i>`` (abstract InputPortIndex).
+    Output ports: ``held`` (n) [rad], ``selector_<i>`` (abstract) [InputPortIndex].
     Outputs ``held`` (n) [rad]: the held positions; ``selector_<i>`` (abstract
     ``InputPortIndex``) for each surface i that has a failure: the input of its
     ``PortSwitch`` in ``SurfaceFailure`` (1 healthy, 2 held, 3 reduced).  Each

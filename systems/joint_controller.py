@@ -22,7 +22,7 @@ from neuroadapt.systems.validation import check_nonnegative, check_positive, che
 class DiscreteJointController(LeafSystem):
     """Shell of the discrete joint-space controllers (subclasses define ``step``).
 
-    Input ports: ``state`` (4) [rad, rad/s], ``sliding`` (10) [see SlidingVariable],
+    Input ports: ``state`` (4) [rad, rad/s], ``sliding`` (10) [rad, rad/s, rad/s, rad/s, rad/s^2],
     ``robust_torque`` (2) [N m] and, for some, ``reference`` (6) [rad, rad/s, rad/s^2].
     Output ports: ``torque`` (2) [N m] = control law + the sampled robust term,
     ``learning_state`` (controller's size) [-], ``diagnostics`` (controller's size)
@@ -84,7 +84,7 @@ class NominalModelController(DiscreteJointController):
     ``terms(q, qd) -> (M (2, 2), C (2, 2), G (2))`` in the Christoffel form, e.g.
     ``plants.manipulator.ArmModel`` built by the diagram from a MultibodyPlant.
 
-    Input ports: ``state`` (4) [rad, rad/s], ``sliding`` (10), ``robust_torque`` (2)
+    Input ports: ``state`` (4) [rad, rad/s], ``sliding`` (10) [rad, rad/s, rad/s, rad/s, rad/s^2], ``robust_torque`` (2)
     [N m].  Output ports: ``torque`` (2) [N m]; ``diagnostics`` (5): f_hat =
     M0 qr_ddot + C0 qr_dot + G0 (2) [N m], ||M0||_F [kg m^2], ||C0||_F [kg m^2/s],
     ||G0|| [N m]; ``learning_state`` (1) [-]: unused (zero), it does not learn.

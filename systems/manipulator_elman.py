@@ -59,7 +59,7 @@ class ElmanController(DiscreteJointController):
     """tau = W^T h(k) + K_v r (eq. 14; the robust term is the separate block), law (15)
     by explicit Euler at period_s.
 
-    Input ports: ``state`` (4) [rad, rad/s], ``sliding`` (10), ``robust_torque`` (2)
+    Input ports: ``state`` (4) [rad, rad/s], ``sliding`` (10) [rad, rad/s, rad/s, rad/s, rad/s^2], ``robust_torque`` (2)
     [N m], ``reference`` (6) [rad, rad/s, rad/s^2].  Output ports: ``torque`` (2)
     [N m]; ``learning_state`` (3 m) [-]: [vec(W) (m x 2), context h(k-1) (m)];
     ``diagnostics`` (3): f_hat (2) [N m], ||W||_F [-].

@@ -62,7 +62,7 @@ class AdaptiveRbfController(DiscreteJointController):
     Law (33), every element at once, explicit Euler at period_s:
       theta_kj' = Gamma_k xi(q) qr_ddot_j r_k,  alpha_kj' = Q_k xi(z) qr_dot_j r_k,
       beta_k' = N_k eta(q) r_k   (+ leakage if configured).
-    Input ports: ``state`` (4) [rad, rad/s], ``sliding`` (10), ``robust_torque`` (2)
+    Input ports: ``state`` (4) [rad, rad/s], ``sliding`` (10) [rad, rad/s, rad/s, rad/s, rad/s^2], ``robust_torque`` (2)
     [N m].  Output ports: ``torque`` (2) [N m]; ``learning_state`` (n_q*6 + n_z*4)
     [-]: [vec(W_q) (n_q x 6, W_q = [Theta | B]), vec(A) (n_z x 4)];
     ``diagnostics`` (5): f_hat = M_hat qr_ddot + C_hat qr_dot + G_hat (2) [N m],

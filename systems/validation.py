@@ -94,8 +94,16 @@ def validated(params: Any, path: str | None = None):
     return copy.deepcopy(params)
 
 
+def _array(field: str, value, rule: str = "numbers") -> np.ndarray:
+    """``value`` as a float array, or a ValueError naming ``field``."""
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        _fail(field, rule, value)
+
+
 def check_finite(field: str, value) -> None:
-    arr = np.asarray(value, dtype=float)
+    arr = _array(field, value)
     if not np.all(np.isfinite(arr)):
         _fail(field, "finite", value)
 
@@ -136,14 +144,14 @@ def check_int(field: str, value, lo: int | None = None, hi: int | None = None) -
 
 def check_size(field: str, value: Sequence[float], size: int) -> None:
     """A flat vector of exactly ``size`` finite entries."""
-    arr = np.asarray(value, dtype=float)
+    arr = _array(field, value, f"a vector of length {size}")
     if arr.ndim != 1 or arr.shape[0] != size:
         _fail(field, f"a vector of length {size}", list(np.ravel(arr)))
     check_finite(field, arr)
 
 
 def check_shape(field: str, value, shape: tuple[int, ...]) -> None:
-    arr = np.asarray(value, dtype=float)
+    arr = _array(field, value, f"an array of shape {tuple(shape)}")
     if arr.shape != tuple(shape):
         _fail(field, f"an array of shape {tuple(shape)}", arr.tolist())
     check_finite(field, arr)

@@ -25,8 +25,8 @@ class GrowingRbfNetwork(LeafSystem):
     that stage, which drives the update rule (14).
 
     Output ports: ``output`` (p) [units of the commanded quantity], the network
-    output sigma, held between samples (state output); ``parameters`` (layout
-    size, see ``growing_rbf``) [-], the full learning state, for logging.
+    output sigma, held between samples (state output); ``parameters`` (the
+    layout's size, see growing_rbf.Layout) [-], the full learning state, for logging.
     """
 
     def __init__(self, params: grbf.GrowingRbfParams, initial_bias=None, name: str = "rbf"):
@@ -73,8 +73,9 @@ class LinearInverse(LeafSystem):
     C : (p, n) matrix.
     period_s : sample period [s]; output held between samples (state output).
 
-    Input ports: ``input`` (n) [as the network it replaces], ``error`` (p) (unused:
-    the same wiring as a network).  Output ports: ``output`` (p) [as the network].
+    Input ports: ``input`` (n) [as the network it replaces], ``error`` (p) [as the
+    network; unused: the same wiring as a network].  Output ports: ``output`` (p)
+    [as the network].
     """
 
     def __init__(self, C, period_s: float, name: str = "linear_inverse"):
