@@ -40,7 +40,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from neuroadapt.systems.validation import check_positive, check_range, validated
+from neuroadapt.systems.validation import check_choice, check_positive, check_range, validated
 
 G_MPS2 = 9.805416  # S&L g (32.17 ft/s^2) as in plants/f16/data.py; a parameter of the path
 
@@ -64,6 +64,8 @@ class TrajectoryParams:
     touchdown_cg_height_m: float = 1.5
     touchdown_sink_mps: float = 0.5
     beta_d_deg: float = 0.0
+    flare_lead_s: float = 0.0
+    flare_law: str = "time"
     gravity_mps2: float = G_MPS2
 
     def check(self) -> None:
@@ -90,6 +92,8 @@ class TrajectoryParams:
                 f"{self.speed_mps * math.sin(math.radians(-self.glide2_deg)):.3f} m/s "
                 f"(got {self.touchdown_sink_mps})")
         check_range("beta_d_deg", self.beta_d_deg, -20.0, 20.0)
+        check_range("flare_lead_s", self.flare_lead_s, 0.0, 10.0)
+        check_choice("flare_law", self.flare_law, ("time", "height"))
         check_positive("gravity_mps2", self.gravity_mps2)
 
 
@@ -290,6 +294,14 @@ class LandingGuidance(LeafSystem):
             if flare_t >= 0.0:
                 seg = 6
                 h_ref, hdot_ref, V_ref = P.flare(t - flare_t)
+                if p.flare_law == "height":
+                    # the same exponential as a law of the measured height:
+                    # h_dot_d = -(h - h_TD + h_c)/tau (no altitude-error term)
+                    h_ref = h
+                    hdot_ref = -(h - p.touchdown_cg_height_m + P.h_c) / P.tau
+                elif p.flare_lead_s > 0.0:
+                    # feed-forward previewed by the flight-path loop's lag (calibration)
+                    hdot_ref = P.flare(t - flare_t + p.flare_lead_s)[1]
         else:
             seg, h_ref, hdot_ref = element, p.altitude_m, 0.0
         o = self.outer

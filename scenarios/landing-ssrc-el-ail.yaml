@@ -1,0 +1,8 @@
+# Paper 000 Fig. 6: SSRC, left elevator hardover -8 deg at 10 s, left aileron +8 deg at 8 s.
+diagram: landing
+base: landing-ssrc-nominal
+description: "ABNC SSRC landing, left elevator -8 deg at 10 s + left aileron +8 deg at 8 s (paper 000 Fig. 6)"
+config:
+  failures:
+    - {surface: 0, time_s: 10.0, mode: hardover, position_deg: -8.0}
+    - {surface: 2, time_s: 8.0, mode: hardover, position_deg: 8.0}
