@@ -176,9 +176,10 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
         W = data.values["weight_norms"]
         axes[0].plot(tw, W[:, 0], lw=1, label=r"$\|\hat W\|_F$")
         axes[0].set_ylabel(r"$\|\hat W\|_F$ [-]")
-        axes[1].plot(tw, W[:, 1], lw=1, label=r"$\|\hat V\|_F$")
-        axes[1].plot(tw, W[:, 2], lw=1, label=r"$\|\hat V - V_0\|_F$")
-        axes[1].set_ylabel(r"$\|\hat V\|$ [-]")
+        axes[1].plot(tw, W[:, 2], lw=1, color="tab:orange",
+                     label=r"$\|\hat V - V_0\|_F$" + f"\n" + r"($\|\hat V\|_F$ "
+                     + f"{W[:, 1].min():.3f}...{W[:, 1].max():.3f})")
+        axes[1].set_ylabel(r"$\|\hat V - V_0\|_F$ [-]")
         if "psi" in data.values:
             axes[2].plot(data.times["psi"], data.values["psi"][:, 0], lw=1, label=r"$\psi$")
         axes[2].plot(data.times["v_ad"], np.linalg.norm(data.values["v_ad"], axis=1), lw=0.8,

@@ -111,9 +111,9 @@ class ShlParams:
 class ShlNetwork(LeafSystem):
     """SHL network v_ad = W^T sigma(V^T xbar) adapted by (44), discrete at ``period_s``.
 
-    Input ports: ``input`` (n1) [units of ``input_scale``; for the RBV fast loop
-    (e_omega rad/s, omega_d rad/s, omega_d_dot rad/s^2)]; ``xi`` (n3) [rad/s] the error
-    row xi = E^T P B.
+    Input ports: ``input`` (n1) [the units of input_scale; for the RBV fast loop
+    rad/s, rad/s, rad/s^2 for e_omega, omega_d, omega_d_dot]; ``xi`` (n3) [rad/s] the
+    error row xi = E^T P B.
     Output ports (state, one-sample hold): ``output`` (n3) [rad/s^2] v_ad;
     ``s_star`` (1) [-] s* = 1 + s_w of (34)/(44) for the robust term;
     ``weight_norms`` (3) [-] (||W||_F, ||V||_F, ||V - V0||_F).
