@@ -10,7 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from neuroadapt.scenarios import cli
+from neuroadapt import cli
+from neuroadapt.scenarios import runner
 
 SP = "short-period"
 MAN = "manipulator-rbf"
@@ -155,7 +156,7 @@ def test_failure_after_the_run_is_a_warning(capsys, tmp_path):
 
 
 def test_absolute_yaml_path_defaults_to_out_stem(tmp_path, monkeypatch):
-    src = Path(cli.__file__).parent / "short-period.yaml"
+    src = Path(runner.SCENARIO_DIR) / "short-period.yaml"
     path = tmp_path / "my-case.yaml"
     path.write_text(src.read_text())
     monkeypatch.chdir(tmp_path)
@@ -165,7 +166,7 @@ def test_absolute_yaml_path_defaults_to_out_stem(tmp_path, monkeypatch):
 
 def test_output_into_a_closed_pipe_is_quiet():
     """``neuroadapt list | head -1``: no traceback when the reader goes away."""
-    code = ("import sys; from neuroadapt.scenarios import cli; sys.exit(cli.main(['list']))")
+    code = ("import sys; from neuroadapt import cli; sys.exit(cli.main(['list']))")
     p = subprocess.run(f"{sys.executable} -c \"{code}\" | head -1", shell=True,
                        capture_output=True, text=True, timeout=120)
     assert p.stdout.startswith("scenario")

@@ -52,7 +52,7 @@ def test_unstable_default_cg_leaves_the_trim():
 
 
 def test_cli_prints_the_trim_table(capsys, tmp_path):
-    from neuroadapt.scenarios import cli
+    from neuroadapt import cli
     assert cli.main(["run", "f16-trim", "--quiet", "--set", "duration_s=1",
                      "--out", str(tmp_path)]) == 0
     out = capsys.readouterr().out

@@ -4,7 +4,8 @@ import json
 import numpy as np
 import pytest
 
-from neuroadapt.scenarios import cli, runner
+from neuroadapt import cli
+from neuroadapt.scenarios import runner
 
 
 def test_list_shows_the_short_period_scenarios(capsys):

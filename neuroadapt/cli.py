@@ -5,6 +5,7 @@
   neuroadapt run NAME [--out DIR] [--set K=V ...]
                                          simulate and write the artifacts (out/NAME by default)
   neuroadapt diagram NAME [--depth N]    the block diagram (.dot, and .svg with graphviz)
+  neuroadapt campaign NAME [--workers N] sweeps and Monte Carlo over a scenario (docs/campaigns.md)
 
 Exit codes: 0 ok, 2 bad input (scenario, key, value, output folder), 3 the run
 diverged, 130 interrupted.
@@ -121,6 +122,12 @@ def parser() -> argparse.ArgumentParser:
                    help="how many levels of nested diagrams to draw (default 1)")
     _overrides(d)
     d.set_defaults(func=_cmd_diagram)
+    try:                                   # campaigns sit on top of the scenarios
+        from neuroadapt.campaigns.cli import add_parser as add_campaign
+    except ImportError:
+        add_campaign = None
+    if add_campaign is not None:
+        add_campaign(sub)
     return ap
 
 
