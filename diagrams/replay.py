@@ -19,6 +19,7 @@ while recording (``set_transforms_while_recording = False``).  One ``Meshcat``
 is created per replay.
 """
 
+import logging
 from dataclasses import dataclass
 from typing import Callable, Optional, Sequence
 
@@ -46,7 +47,13 @@ class Replay:
     def __init__(self, builder: DiagramBuilder, query_port: OutputPort,
                  params: ReplayParams = ReplayParams(), prefix: str = "replay"):
         self.params = validated(params)
-        self.meshcat = Meshcat(MeshcatParams(host="localhost"))
+        drake_log = logging.getLogger("drake")
+        level = drake_log.level
+        drake_log.setLevel(logging.WARNING)    # no "Meshcat listening ..." line: runs print nothing
+        try:
+            self.meshcat = Meshcat(MeshcatParams(host="localhost"))
+        finally:
+            drake_log.setLevel(level)
         vis = MeshcatVisualizerParams()
         vis.publish_period = 1.0 / self.params.fps
         vis.role = Role.kIllustration
@@ -86,3 +93,15 @@ class Replay:
             self._recording = False
         self.visualizer.PublishRecording()
         return self.meshcat.StaticHtml()
+
+
+def embedded_commands(html: str) -> list[bytes]:
+    """The Meshcat commands inlined in a StaticHtml page (msgpack bytes, one per
+    command; they are embedded as base64 ``data:`` URIs).  For tests and checks: a
+    recorded page holds a ``set_animation`` command naming every animated path."""
+    import base64
+    import re
+    out = []
+    for m in re.finditer(r'data:application/octet-binary;base64,([A-Za-z0-9+/=]+)', html):
+        out.append(base64.b64decode(m.group(1)))
+    return out

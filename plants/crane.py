@@ -56,13 +56,15 @@ varies).
 
 from dataclasses import dataclass
 
+import math
+
 import numpy as np
 from pydrake.geometry import Box, SceneGraph, Sphere
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import (PrismaticJoint, RevoluteJoint, SpatialInertia, UnitInertia)
-from pydrake.systems.framework import BasicVector, Diagram, DiagramBuilder, LeafSystem
-from pydrake.systems.primitives import Adder, Gain, MatrixGain
+from pydrake.systems.framework import Diagram, DiagramBuilder
+from pydrake.systems.primitives import Adder, Gain, MatrixGain, Saturation
 
 from neuroadapt.plants.multibody_terms import MultibodyTerms, joint_order
 from neuroadapt.systems.validation import (check_choice, check_nonnegative, check_positive,
@@ -111,7 +113,7 @@ def mass_matrix(p: CraneParams, q) -> np.ndarray:
     """M(q) of eq. (1), corrected, shape (5, 5) [kg, kg m, kg m^2]."""
     _, _, l, ph, th = q
     mc = p.m_c_kg
-    sp, cp, st, ct = np.sin(ph), np.cos(ph), np.sin(th), np.cos(th)
+    sp, cp, st, ct = math.sin(ph), math.cos(ph), math.sin(th), math.cos(th)
     m = np.zeros((N_Q, N_Q))
     m[0, 0] = p.m_b_kg + p.m_t_kg + mc
     m[1, 1] = p.m_t_kg + mc
@@ -168,8 +170,8 @@ def gravity(p: CraneParams, q) -> np.ndarray:
     """G(q) = dV/dq, V = -m_c g l cos(phi) cos(theta), shape (5,) [N, N m]."""
     _, _, l, ph, th = q
     w = p.m_c_kg * p.g_m_s2
-    return np.array([0.0, 0.0, -w * np.cos(ph) * np.cos(th),
-                     w * l * np.sin(ph) * np.cos(th), w * l * np.cos(ph) * np.sin(th)])
+    sp, cp, st, ct = math.sin(ph), math.cos(ph), math.sin(th), math.cos(th)
+    return np.array([0.0, 0.0, -w * cp * ct, w * l * sp * ct, w * l * cp * st])
 
 
 def friction(p: CraneParams, q, qd) -> np.ndarray:
@@ -185,6 +187,40 @@ def lagrangian_terms(p: CraneParams, q, qd):
     return mass_matrix(p, q), coriolis_matrix(p, q, qd), gravity(p, q)
 
 
+def bias(p: CraneParams, q, qd) -> np.ndarray:
+    """c(q, qd) = C(q, qd) qd written out (scalar arithmetic, for the controller's
+    sample rate); equal to ``coriolis_matrix(p, q, qd) @ qd`` (tested).
+
+    c_k = sum_ij (dM_kj/dq_i - 1/2 dM_ij/dq_k) qd_i qd_j."""
+    _, _, l, ph, th = q
+    _, _, ld, phd, thd = qd
+    mc = p.m_c_kg
+    sp, cp, st, ct = math.sin(ph), math.cos(ph), math.sin(th), math.cos(th)
+    # Mdot qd rows minus 1/2 qd^T dM/dq_k qd
+    # x row: d/dt(m13 ld + m14 phd + m15 thd)
+    m13d = mc * (cp * ct * phd - sp * st * thd)
+    m14d = mc * (cp * ct * ld - l * sp * ct * phd - l * cp * st * thd)
+    m15d = mc * (-sp * st * ld - l * cp * st * phd - l * sp * ct * thd)
+    c0 = m13d * ld + m14d * phd + m15d * thd
+    m23d = mc * ct * thd
+    m25d = mc * (ct * ld - l * st * thd)
+    c1 = m23d * ld + m25d * thd
+    m44d = mc * (2 * l * ct * ct * ld - 2 * l * l * ct * st * thd)
+    m55d = mc * 2 * l * ld
+    xd, yd = qd[0], qd[1]
+    # 1/2 qd^T dM/dq_k qd for k = l, phi, theta
+    h_l = (mc * cp * ct * xd * phd - mc * sp * st * xd * thd + mc * ct * yd * thd
+           + 0.5 * 2 * mc * l * ct * ct * phd * phd + 0.5 * 2 * mc * l * thd * thd)
+    h_p = (mc * cp * ct * xd * ld - mc * l * sp * ct * xd * phd - mc * l * cp * st * xd * thd)
+    h_t = (-mc * sp * st * xd * ld - mc * l * cp * st * xd * phd - mc * l * sp * ct * xd * thd
+           + mc * ct * yd * ld - mc * l * st * yd * thd - mc * l * l * ct * st * phd * phd)
+    # row l: d/dt(m31 xd + m32 yd) = m13d xd + m23d yd
+    c2 = m13d * xd + m23d * yd - h_l
+    c3 = m14d * xd + m44d * phd - h_p
+    c4 = m15d * xd + m25d * yd + m55d * thd - h_t
+    return np.array([c0, c1, c2, c3, c4])
+
+
 class CraneLagrangian:
     """The analytic model as an object with ``terms(q, qd) -> (M, C qd, G)``, the
     interface the controller blocks take their model through (like
@@ -194,8 +230,8 @@ class CraneLagrangian:
         self.params = validated(params)
 
     def terms(self, q, qd):
-        m, c, g = lagrangian_terms(self.params, q, qd)
-        return m, c @ np.asarray(qd, dtype=float), g
+        p = self.params
+        return mass_matrix(p, q), bias(p, q, qd), gravity(p, q)
 
 
 def payload_position(q) -> np.ndarray:
@@ -292,29 +328,43 @@ def state_permutation(plant: MultibodyPlant) -> np.ndarray:
     return perm
 
 
-class CraneFriction(LeafSystem):
-    """Friction D of the crane, continuous (no state).
+FRICTION_SIGN_BAND = 1e-9   # [m/s or m]: sgn(a) is realised as clip(a / band, -1, 1)
+
+
+def friction_matrix(p: CraneParams) -> np.ndarray:
+    """K with clip(K state, -F, F) = D: selects qd_a (velocity) or q_a (position) and
+    scales by F / FRICTION_SIGN_BAND, shape (3, 10)."""
+    k = np.zeros((N_A, 2 * N_Q))
+    if p.friction_reading == "none" or p.friction_N == 0.0:
+        return k
+    off = N_Q if p.friction_reading == "velocity" else 0
+    k[:, off:off + N_A] = np.eye(N_A) * (p.friction_N / FRICTION_SIGN_BAND)
+    return k
+
+
+class CraneFriction(Diagram):
+    """Friction D of the crane, continuous, no state.
 
     Input ports: ``state`` (10) [x, y, l, phi, theta, xd, yd, ld, phid, thetad]
     [m, m, m, rad, rad, m/s, m/s, m/s, rad/s, rad/s].
     Output ports: ``friction`` (3) D = F sgn(qd_1..3) or F sgn(q_1..3) [N].
+
+    Built from Drake primitives (MatrixGain, Saturation; C++, it is evaluated at every
+    integrator stage): D = clip(F a / band, -F, F) with band = 1e-9, i.e. F sgn(a)
+    except for |a| < 1e-9 m/s (or m), where it is linear through zero.
     """
 
     def __init__(self, params: CraneParams):
         super().__init__()
         self.params = validated(params)
-        f = float(self.params.friction_N)
-        offset = N_Q if self.params.friction_reading == "velocity" else 0
-        none = self.params.friction_reading == "none"
-        port = self.DeclareVectorInputPort("state", 2 * N_Q)
-
-        def calc(ctx, out):
-            if none:
-                out.SetFromVector(np.zeros(N_A))
-            else:
-                out.SetFromVector(f * np.sign(port.Eval(ctx)[offset:offset + N_A]))
-
-        self.DeclareVectorOutputPort("friction", BasicVector(N_A), calc)
+        f = float(self.params.friction_N) if self.params.friction_reading != "none" else 0.0
+        b = DiagramBuilder()
+        gain = b.AddNamedSystem("select_and_scale", MatrixGain(friction_matrix(self.params)))
+        sat = b.AddNamedSystem("sign", Saturation(np.full(N_A, -f), np.full(N_A, f)))
+        b.Connect(gain.get_output_port(), sat.get_input_port())
+        b.ExportInput(gain.get_input_port(), "state")
+        b.ExportOutput(sat.get_output_port(), "friction")
+        b.BuildInto(self)
 
 
 class CranePlant(Diagram):

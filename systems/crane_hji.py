@@ -54,20 +54,21 @@ class HjiParams:
         check_positive("period_s", self.period_s)
 
 
-def hji_command(model, p: HjiParams, x, ref, s, delta_hat):
+def hji_command(model, p: HjiParams, x, ref, s, delta_hat, lam=None, alpha=None):
     """(v, terms): v of (13) [N] and terms = [Mbar (qdd_ad - lambda ed_a - alpha ed_u),
-    cbar + Gbar, -(1 + 1/gamma^2) s] (9) [N]."""
-    x = np.asarray(x, dtype=float)
-    ref = np.asarray(ref, dtype=float)
+    cbar + Gbar, -(1 + 1/gamma^2) s] (9) [N].  x, ref, s, delta_hat are numpy arrays;
+    lam, alpha : precomputed lambda (3,) and alpha (3, 2) (default: from p)."""
     q, qd = x[:N_Q], x[N_Q:]
     m, c, g = model.terms(q, qd)
     mbar, cbar, gbar = reduce_model(m, c, g, N_A)
     eda = qd[:N_A] - ref[N_A:2 * N_A]
-    acc = ref[2 * N_A:] - np.asarray(p.sliding.lambda_per_s) * eda - p.sliding.alpha_matrix() @ qd[N_A:]
+    if lam is None:
+        lam, alpha = np.asarray(p.sliding.lambda_per_s, dtype=float), p.sliding.alpha_matrix()
+    acc = ref[2 * N_A:] - lam * eda - alpha @ qd[N_A:]
     ff = mbar @ acc
     bias = cbar + gbar
-    fb = -(1.0 + 1.0 / (p.gamma * p.gamma)) * np.asarray(s, dtype=float)
-    v = ff + bias + fb + np.asarray(delta_hat, dtype=float)
+    fb = -(1.0 + 1.0 / (p.gamma * p.gamma)) * s
+    v = ff + bias + fb + delta_hat
     return v, np.concatenate([ff, bias, fb])
 
 
@@ -87,6 +88,8 @@ class HjiSlidingController(LeafSystem):
         if not callable(getattr(model, "terms", None)):
             raise ValueError("model: must have a terms(q, qd) -> (M, C qd, G) method")
         self.model = model
+        self._lam = np.asarray(self.params.sliding.lambda_per_s, dtype=float)
+        self._alpha = self.params.sliding.alpha_matrix()
         self._x = self.DeclareVectorInputPort("state", 2 * N_Q)
         self._r = self.DeclareVectorInputPort("reference", 3 * N_A)
         self._s = self.DeclareVectorInputPort("sliding", N_A)
@@ -99,6 +102,6 @@ class HjiSlidingController(LeafSystem):
 
     def _update(self, ctx, dstate):
         v, terms = hji_command(self.model, self.params, self._x.Eval(ctx), self._r.Eval(ctx),
-                               self._s.Eval(ctx), self._d.Eval(ctx))
+                               self._s.Eval(ctx), self._d.Eval(ctx), self._lam, self._alpha)
         dstate.get_mutable_vector(self._iv).SetFromVector(v)
         dstate.get_mutable_vector(self._it).SetFromVector(terms)

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
-from neuroadapt.systems.networks.fixed_rbf import gaussian_features, rbf_centres
+from neuroadapt.systems.networks.fixed_rbf import rbf_centres
 from neuroadapt.systems.validation import (check_int, check_nonnegative, check_positive,
                                            check_size, validated)
 
@@ -68,19 +68,24 @@ class RbfBank:
         self.c = rbf_centres(p.centres, p.n_inputs, "grid")      # (n_nodes, n_inputs)
         self.n_nodes = self.c.shape[0]
         self.scale = np.asarray(p.input_scale, dtype=float)
+        self._shape = (p.n_axes, p.n_inputs)
+        self._k = -0.5 / (p.width * p.width)
+        self._a = -p.period_s * p.eta                 # W_next = W + a (h s + sigma W)
+        self._decay = 1.0 - p.period_s * p.eta * p.sigma
 
     def features(self, z) -> np.ndarray:
-        """h for every axis, shape (n_axes, n_nodes); z is (n_axes * n_inputs,) axis-major."""
-        z = np.asarray(z, dtype=float).reshape(self.p.n_axes, self.p.n_inputs) / self.scale
-        return gaussian_features(z, self.c, self.p.width)
+        """h for every axis, shape (n_axes, n_nodes); z is (n_axes * n_inputs,) axis-major
+        (``gaussian_features`` of fixed_rbf, inlined)."""
+        z = np.reshape(z, self._shape) / self.scale
+        d = z[:, None, :] - self.c
+        return np.exp((d * d).sum(axis=2) * self._k)
 
     def step(self, w, z, s):
-        """(W_next, estimate) for weights w (n_axes, n_nodes), input z, sliding s."""
+        """(W_next, estimate) for weights w (n_axes, n_nodes), input z, sliding s:
+        W_next = W - T eta (h s + sigma W) (explicit Euler of the law)."""
         h = self.features(z)
-        p = self.p
-        wdot = -p.eta * (h * np.asarray(s, dtype=float)[:, None] + p.sigma * w)
-        w_next = w + p.period_s * wdot
-        return w_next, np.einsum("il,il->i", w_next, h)
+        w_next = self._decay * w + self._a * (h * np.reshape(s, (-1, 1)))
+        return w_next, (w_next * h).sum(axis=1)
 
 
 class AxisRbfNetwork(LeafSystem):
@@ -111,6 +116,7 @@ class AxisRbfNetwork(LeafSystem):
         p = self.params
         w = ctx.get_discrete_state(self._iw).get_value().reshape(p.n_axes, self.bank.n_nodes)
         w_next, est = self.bank.step(w, self._z.Eval(ctx), self._s.Eval(ctx))
-        dstate.get_mutable_vector(self._iw).SetFromVector(w_next.ravel())
+        flat = w_next.ravel()
+        dstate.get_mutable_vector(self._iw).SetFromVector(flat)
         dstate.get_mutable_vector(self._ie).SetFromVector(est)
-        dstate.get_mutable_vector(self._in).SetFromVector([np.linalg.norm(w_next)])
+        dstate.get_mutable_vector(self._in).SetAtIndex(0, float(np.sqrt(flat @ flat)))

@@ -34,12 +34,15 @@ def reduce_model(m, c, g, n_a: int):
         raise ValueError(f"n_a: must be in [1, {n - 1}] (got {n_a})")
     m11, m12 = m[:n_a, :n_a], m[:n_a, n_a:]
     m21, m22 = m[n_a:, :n_a], m[n_a:, n_a:]
-    k = np.linalg.solve(m22, np.column_stack([m21, c[n_a:], g[n_a:]])).T   # rows: M22^-1 (.)
-    # k[:n_a] = (M22^-1 M21)^T, k[n_a] = M22^-1 c_u, k[n_a + 1] = M22^-1 G_u
-    mbar = m11 - m12 @ k[:n_a].T
-    cbar = c[:n_a] - m12 @ k[n_a]
-    gbar = g[:n_a] - m12 @ k[n_a + 1]
-    return mbar, cbar, gbar
+    if n - n_a == 2:        # closed-form 2 x 2 inverse (the crane), much cheaper than solve
+        a, b, cc, d = m22[0, 0], m22[0, 1], m22[1, 0], m22[1, 1]
+        det = a * d - b * cc
+        if det == 0.0:
+            raise np.linalg.LinAlgError("M22 is singular")
+        k = m12 @ (np.array([[d, -b], [-cc, a]]) / det)         # M12 M22^-1
+    else:
+        k = np.linalg.solve(m22.T, m12.T).T                     # M12 M22^-1
+    return m11 - k @ m21, c[:n_a] - k @ c[n_a:], g[:n_a] - k @ g[n_a:]
 
 
 def unactuated_acceleration(m, c, g, qdd_a, n_a: int) -> np.ndarray:
