@@ -227,8 +227,9 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     pl = config.plant_log_period_s
     lb.log("state", plant.GetOutputPort("state"), STATE_LABELS, pl)
     lb.log("reference", ref.get_output_port(), ["phi_r [rad]", "theta_r [rad]", "psi_r [rad]"], pl)
+    # h + d is a Python output: logged at the controller rate, where the DOB estimate is
     lb.log("lumped_disturbance", plant.GetOutputPort("lumped_disturbance"),
-           ["hd_p [N m]", "hd_q [N m]", "hd_r [N m]"], pl)
+           ["hd_p [N m]", "hd_q [N m]", "hd_r [N m]"], cl)
     lb.log("v_c", s2.GetOutputPort("v_c"), CONTROL_LABELS, cl)
     lb.log("virtual_rate", s1.GetOutputPort("virtual_rate"),
            ["p_star [rad/s]", "q_star [rad/s]", "r_star [rad/s]"], cl)
