@@ -52,8 +52,8 @@ class HistoryDelayParams:
 class HistoryDelay(Diagram):
     """History-buffer delay with one tap per entry of ``delays_s``.
 
-    Input ports: ``signal`` (size) [unit of the signal].
-    Output ports: ``delayed`` (size * len(delays_s)) [unit of the signal] =
+    Input ports: ``signal`` (size; 3 in the helicopter loop) [unit of the signal; rad/s there].
+    Output ports: ``delayed`` (size * len(delays_s); 6 there) [unit of the signal] =
     [signal(t - delays_s[0]), signal(t - delays_s[1]), ...], exact at the buffer's
     sample instants, held in between.
     """

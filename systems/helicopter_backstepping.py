@@ -33,6 +33,7 @@ Both stages are discrete LeafSystems with state outputs (held between samples). 
 reads the measured rates directly, so its rate feedback K_Omega z_Omega acts on the rates
 of the current sample; the stage-1 signals it uses are one sample old.
 """
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -65,19 +66,28 @@ def euler_rate_matrix_inverse(att) -> np.ndarray:
 
 
 def virtual_rate(att, ref_rate, z, M, N, K_theta) -> np.ndarray:
-    """Omega* of (64); M, N, K_theta are the diagonals (vectors)."""
-    return euler_rate_matrix_inverse(att) @ ((-K_theta * z + N) / M + ref_rate)
+    """Omega* of (64); M, N, K_theta are the diagonals (vectors).
+
+    R^-1 is applied in scalar form (this runs at every controller sample)."""
+    u0, u1, u2 = ((-K_theta * z + N) / M + ref_rate).tolist()
+    phi, th = float(att[0]), float(att[1])
+    sp, cp, st, ct = math.sin(phi), math.cos(phi), math.sin(th), math.cos(th)
+    return np.array([u0 - st * u2, cp * u1 + sp * ct * u2, -sp * u1 + cp * ct * u2])
 
 
 def control_law(rates, omega_star, omega_star_dot, z_theta, att, nn_out, chi_hat,
                 K_omega, A_inv, B, inertia, law: str) -> np.ndarray:
     """v_c of (68) (``law`` printed or consistent, see module docstring)."""
-    z_om = rates - omega_star
-    a = -K_omega * z_om - euler_rate_matrix(att).T @ z_theta + omega_star_dot - nn_out - chi_hat
-    gyro = _cross(rates, inertia * rates)
+    phi, th = float(att[0]), float(att[1])
+    sp, cp, ct = math.sin(phi), math.cos(phi), math.cos(th)
+    tt = sp / ct, cp / ct
+    z0, z1, z2 = z_theta.tolist()
+    rtz = np.array([z0, sp * math.tan(th) * z0 + cp * z1 + tt[0] * z2,
+                    cp * math.tan(th) * z0 - sp * z1 + tt[1] * z2])       # R(Theta)^T z_Theta
+    a = -K_omega * (rates - omega_star) - rtz + omega_star_dot - nn_out - chi_hat
     if law == "consistent":
         a = inertia * a
-    return A_inv @ (a + gyro - B)
+    return A_inv @ (a + _cross(rates, inertia * rates) - B)
 
 
 DERIVATIVES = ("filter", "difference", "none")

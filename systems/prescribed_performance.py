@@ -109,6 +109,7 @@ class PrescribedPerformance(LeafSystem):
     At each sample t_k it reads the output and its reference, forms z~ = y - y_d and
     publishes (state outputs, held until t_{k+1}):
 
+    n = len(rho0_rad), 3 for the helicopter.
     Input ports: ``output`` (n) [rad]; ``reference`` (n) [rad].
     Output ports: ``transformed_error`` (n) [-] z of (5); ``gain`` (n) [1/rad] the
     diagonal of M of (8); ``drift`` (n) [1/s] N of (8); ``envelope`` (n) [rad] rho(t_k);

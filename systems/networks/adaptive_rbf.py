@@ -106,10 +106,11 @@ def step(W, S, z, gamma, sigma, T, error_gain=1.0) -> np.ndarray:
 class AdaptiveRbfNetwork(LeafSystem):
     """RBF network with the adaptive law (66), sampled every ``period_s``.
 
-    Input ports: ``input`` (n_inputs) [rad, rad/s for the helicopter: (Theta, Omega)];
-    ``error`` (n_outputs) [rad/s] the error z_Omega that drives (66).
-    Output ports: ``output`` (n_outputs) g W^T S(x_k) [units of the compensated term];
-    ``weights`` (N * n_outputs) [-] W row-major; ``weight_norm`` (1) [-] ||W||_F.
+    Input ports: ``input`` (n_inputs; 6 for the helicopter) [rad, rad/s: (Theta, Omega)];
+    ``error`` (n_outputs; 3) [rad/s] the error z_Omega that drives (66).
+    Output ports: ``output`` (n_outputs; 3) g W^T S(x_k) [units of the compensated term,
+    N m under the printed law]; ``weights`` (N * n_outputs; 21) [-] W row-major;
+    ``weight_norm`` (1) [-] ||W||_F.
     """
 
     def __init__(self, params: AdaptiveRbfParams = None, name: str = "adaptive_rbf"):
