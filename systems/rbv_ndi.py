@@ -22,7 +22,8 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
+from pydrake.systems.primitives import Demultiplexer, LinearSystem
 
 from neuroadapt.systems.validation import check_positive, check_size, validated
 
@@ -111,8 +112,12 @@ class PrefilterParams:
             raise ValueError(f"period_s: must be <= 0.5 / max natural frequency (got {self.period_s!r})")
 
 
-class CommandPrefilter(LeafSystem):
-    """Guidance command -> reference and its rate (forward Euler).
+class CommandPrefilter(Diagram):
+    """Guidance command -> reference and its rate (forward Euler), a discrete C++
+    ``LinearSystem`` at ``period_s`` (state [Omega_d, Omega_d_dot], output = state):
+
+        Omega_d(k+1)     = Omega_d + h Omega_d_dot
+        Omega_d_dot(k+1) = Omega_d_dot + h (w_n^2 (Omega_c - Omega_d) - 2 zeta w_n Omega_d_dot)
 
     Input ports: ``command`` (3) [rad] Omega_c = (alpha_c, beta_c, mu_c).
     Output ports (state): ``reference`` (3) [rad] Omega_d; ``reference_rate`` (3) [rad/s]
@@ -122,27 +127,25 @@ class CommandPrefilter(LeafSystem):
     def __init__(self, params: PrefilterParams | None = None, name: str = "prefilter"):
         super().__init__()
         self.params = p = validated(params if params is not None else PrefilterParams())
-        self._wn = np.asarray(p.natural_frequency_rad_s, float)
-        self._u = self.DeclareVectorInputPort("command", 3)
-        self._gd = self.DeclareDiscreteState(3)
-        self._gr = self.DeclareDiscreteState(3)
-        self.DeclareStateOutputPort("reference", self._gd)
-        self.DeclareStateOutputPort("reference_rate", self._gr)
-        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        h = p.period_s
+        wn = np.asarray(p.natural_frequency_rad_s, float)
+        I = np.eye(3)
+        A = np.block([[I, h * I], [-h * np.diag(wn ** 2), I - h * np.diag(2 * p.damping * wn)]])
+        B = np.vstack([np.zeros((3, 3)), h * np.diag(wn ** 2)])
+        b = DiagramBuilder()
+        self._lin = b.AddNamedSystem("prefilter_state", LinearSystem(A, B, np.eye(6), np.zeros((6, 3)), h))
+        split = b.AddNamedSystem("reference_split", Demultiplexer([3, 3]))
+        b.Connect(self._lin.get_output_port(), split.get_input_port())
+        b.ExportInput(self._lin.get_input_port(), "command")
+        b.ExportOutput(split.get_output_port(0), "reference")
+        b.ExportOutput(split.get_output_port(1), "reference_rate")
+        b.BuildInto(self)
         self.set_name(name)
 
     def set_reference(self, context, Omega_d, Omega_d_dot=(0.0, 0.0, 0.0)) -> None:
-        context.SetDiscreteState(int(self._gd), np.asarray(Omega_d, float))
-        context.SetDiscreteState(int(self._gr), np.asarray(Omega_d_dot, float))
-
-    def _update(self, context, ds):
-        h = self.params.period_s
-        d = context.get_discrete_state(self._gd).get_value()
-        r = context.get_discrete_state(self._gr).get_value()
-        u = self._u.Eval(context)
-        acc = self._wn ** 2 * (u - d) - 2.0 * self.params.damping * self._wn * r
-        ds.set_value(self._gd, d + h * r)
-        ds.set_value(self._gr, r + h * acc)
+        """Set the state in this diagram's ``context``."""
+        sub = self.GetMutableSubsystemContext(self._lin, context)
+        sub.SetDiscreteState(np.concatenate([np.asarray(Omega_d, float), np.asarray(Omega_d_dot, float)]))
 
 
 # ---------------------------------------------------------------- slow loop
@@ -201,34 +204,38 @@ class RateFilterParams:
             raise ValueError(f"period_s: must be <= tau_s ({self.tau_s}) (got {self.period_s!r})")
 
 
-class RateCommandFilter(LeafSystem):
-    """omega_c -> omega_d with omega_d_dot = (omega_c - omega_d)/tau (forward Euler).
+class RateCommandFilter(Diagram):
+    """omega_c -> omega_d with omega_d_dot = (omega_c - omega_d)/tau (forward Euler), a
+    discrete C++ ``LinearSystem`` at ``period_s`` (state [omega_d, omega_d_dot]):
+
+        omega_d_dot(k+1) = (omega_c - omega_d)/tau,   omega_d(k+1) = omega_d + h omega_d_dot(k+1)
 
     Input ports: ``rate_command`` (3) [rad/s] omega_c.
     Output ports (state): ``rate_reference`` (3) [rad/s] omega_d;
-    ``rate_reference_rate`` (3) [rad/s^2] omega_d_dot = (omega_c - omega_d)/tau over the
-    last step (so omega_d(k+1) = omega_d(k) + h omega_d_dot(k+1)).
+    ``rate_reference_rate`` (3) [rad/s^2] omega_d_dot over the last step.
     """
 
     def __init__(self, params: RateFilterParams | None = None, name: str = "rate_filter"):
         super().__init__()
         self.params = p = validated(params if params is not None else RateFilterParams())
-        self._u = self.DeclareVectorInputPort("rate_command", 3)
-        self._gd = self.DeclareDiscreteState(3)
-        self._gr = self.DeclareDiscreteState(3)
-        self.DeclareStateOutputPort("rate_reference", self._gd)
-        self.DeclareStateOutputPort("rate_reference_rate", self._gr)
-        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        h, tau = p.period_s, p.tau_s
+        I = np.eye(3)
+        A = np.block([[(1 - h / tau) * I, np.zeros((3, 3))], [-I / tau, np.zeros((3, 3))]])
+        B = np.vstack([h / tau * I, I / tau])
+        b = DiagramBuilder()
+        self._lin = b.AddNamedSystem("rate_filter_state", LinearSystem(A, B, np.eye(6), np.zeros((6, 3)), h))
+        split = b.AddNamedSystem("rate_reference_split", Demultiplexer([3, 3]))
+        b.Connect(self._lin.get_output_port(), split.get_input_port())
+        b.ExportInput(self._lin.get_input_port(), "rate_command")
+        b.ExportOutput(split.get_output_port(0), "rate_reference")
+        b.ExportOutput(split.get_output_port(1), "rate_reference_rate")
+        b.BuildInto(self)
         self.set_name(name)
 
     def set_rate_reference(self, context, omega_d) -> None:
-        context.SetDiscreteState(int(self._gd), np.asarray(omega_d, float))
-
-    def _update(self, context, ds):
-        d = context.get_discrete_state(self._gd).get_value()
-        rate = (self._u.Eval(context) - d) / self.params.tau_s
-        ds.set_value(self._gr, rate)
-        ds.set_value(self._gd, d + self.params.period_s * rate)
+        """Set omega_d (and omega_d_dot = 0) in this diagram's ``context``."""
+        sub = self.GetMutableSubsystemContext(self._lin, context)
+        sub.SetDiscreteState(np.concatenate([np.asarray(omega_d, float), np.zeros(3)]))
 
 
 # ---------------------------------------------------------------- fast loop

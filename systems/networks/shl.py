@@ -129,6 +129,8 @@ class ShlNetwork(LeafSystem):
         self._nV = self.V0.size
         self._scale = 1.0 / np.asarray(p.input_scale, float)
         self._xbar = np.ones(self.n1 + 1)
+        self._sb = np.ones(self.n2 + 1)
+        self._V0flat = self.V0.ravel().copy()
         self._x = self.DeclareVectorInputPort("input", self.n1)
         self._xi = self.DeclareVectorInputPort("xi", self.n3)
         self._gw = self.DeclareDiscreteState(BasicVector(
@@ -149,23 +151,39 @@ class ShlNetwork(LeafSystem):
                 w[self._nV:].reshape(self.n2 + 1, self.n3).copy())
 
     def _update(self, context, discrete_state):
+        # (44) by forward Euler, written in place into Drake's discrete-state buffer:
+        # V+ = V - h gamma_V [xbar (xi W^T sigma') + lambda_V (V - V0)], same for W.
         p = self.params
+        h = p.period_s
+        n1, n2 = self.n1 + 1, self.n2
         w = context.get_discrete_state(self._gw).get_value()
-        V = w[:self._nV].reshape(self.n1 + 1, self.n2)
-        W = w[self._nV:].reshape(self.n2 + 1, self.n3)
+        V = w[:self._nV].reshape(n1, n2)
+        W = w[self._nV:].reshape(n2 + 1, self.n3)
         xbar = self._xbar
         xbar[1:] = self._x.Eval(context) * self._scale
-        xi = self._xi.Eval(context)
-        z, sb, ds, v_ad = forward(V, W, xbar)
-        discrete_state.set_value(self._gout, v_ad)
-        discrete_state.set_value(self._gs, [1.0 + s_w(W, xbar, z, ds)])
+        z = xbar @ V
+        s = 1.0 / (1.0 + np.exp(-z))
+        ds = s * (1.0 - s)
+        sb = self._sb
+        sb[1:] = s
+        discrete_state.get_mutable_value(int(self._gout))[:] = sb @ W
+        w1 = W.sum(axis=1)
+        dz = ds * z
+        discrete_state.get_mutable_value(int(self._gs))[0] = (
+            math.sqrt(float(xbar @ xbar) * float(w1 @ w1)) + math.sqrt(float(dz @ dz)) + 2.0)   # s* = 1 + s_w
+        new = discrete_state.get_mutable_value(int(self._gw))
         if p.adapt:
-            Vd, Wd = law_rates(V, W, self.V0, self.W0, xbar, xi, z, sb, ds, p.gamma_V,
-                               p.gamma_W, p.lambda_V, p.lambda_W)
-            V = V + p.period_s * Vd
-            W = W + p.period_s * Wd
-            discrete_state.set_value(self._gw, np.concatenate((V.ravel(), W.ravel())))
-        dV = V - self.V0
-        discrete_state.set_value(self._gn, [math.sqrt(float(np.vdot(W, W))),
-                                            math.sqrt(float(np.vdot(V, V))),
-                                            math.sqrt(float(np.vdot(dV, dV)))])
+            xi = self._xi.Eval(context)
+            Vn = new[:self._nV].reshape(n1, n2)
+            Wn = new[self._nV:].reshape(n2 + 1, self.n3)
+            gV, gW = h * p.gamma_V, h * p.gamma_W
+            row = (W[1:] @ xi) * ds
+            lin = sb.copy()
+            lin[1:] -= dz
+            Vn[:] = V - gV * (np.outer(xbar, row) + p.lambda_V * (V - self.V0))
+            Wn[:] = W - gW * (np.outer(lin, xi) + p.lambda_W * (W - self.W0))
+        Vn = new[:self._nV]
+        Wn = new[self._nV:]
+        dV = Vn - self._V0flat
+        discrete_state.get_mutable_value(int(self._gn))[:] = (
+            math.sqrt(float(Wn @ Wn)), math.sqrt(float(Vn @ Vn)), math.sqrt(float(dV @ dV)))
