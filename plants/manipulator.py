@@ -209,12 +209,6 @@ class ArmModel(MultibodyTerms):
         c[:, 1] = g12 * v0 + g22 * v1
         return m, c, g
 
-    def norms(self, q, qd) -> np.ndarray:
-        """[||M||_F, ||C||_F, ||G||_2] at (q, qd)."""
-        return np.array([np.linalg.norm(self.mass_matrix(q)),
-                         np.linalg.norm(self.coriolis_matrix(q, qd)),
-                         np.linalg.norm(self.gravity(q))])
-
 
 def analytic_terms(params: ArmParams, q, qd):
     """Textbook two-link M, C (Christoffel form), G from the lumped parameters.

@@ -160,14 +160,3 @@ def check_shape(field: str, value, shape: tuple[int, ...]) -> None:
 def check_choice(field: str, value, choices: Sequence) -> None:
     if value not in choices:
         _fail(field, f"one of {list(choices)}", value)
-
-
-def check_input_size(system_name: str, port_name: str, got: int, expected: int) -> None:
-    """Clear error for a port wired to a signal of the wrong size."""
-    if got != expected:
-        raise ValueError(
-            f"{system_name}.{port_name}: expected a vector of size {expected}, got {got}")
-
-
-def deg(x: float) -> float:
-    return math.radians(x)

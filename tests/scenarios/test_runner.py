@@ -104,3 +104,52 @@ def test_diagram_command_writes_dot(tmp_path, capsys):
     assert cli.main(["diagram", "short-period", "--out", str(tmp_path)]) == 0
     dot = (tmp_path / "diagram.dot").read_text()
     assert "NN1_q_to_elevator" in dot and "elevator_failures" in dot
+
+
+def test_ctrl_c_stops_cleanly_and_writes_partial_artifacts(tmp_path):
+    """A KeyboardInterrupt during the run (here raised by the progress callback at
+    t >= 2 s, as Ctrl-C would arrive) ends it as ``interrupted`` with its logs."""
+    def progress(t, T, wall):
+        if t >= 2.0:
+            raise KeyboardInterrupt
+
+    res = runner.run("short-period", ["duration_s=30", "check_interval_s=1"], tmp_path,
+                     progress=progress)
+    m = res.metrics
+    assert m["status"] == "interrupted"
+    assert m["reason"].startswith("interrupted by the user at t = 2.000 s")
+    assert 2.0 <= m["sim_time_s"] < 30.0
+    assert json.loads((tmp_path / "metrics.json").read_text())["status"] == "interrupted"
+    assert res.data.values["aircraft"].shape[0] > 50
+
+
+def test_simulate_is_pure():
+    """No process-wide state changes: gc and numpy's error state are as they were."""
+    import gc
+    from neuroadapt.scenarios import loading, simulation
+    before = (gc.isenabled(), np.geterr())
+    data = simulation.simulate(loading.load_scenario("short-period", ["duration_s=2"]))
+    assert data.status == "ok" and data.sim_time_s == 2.0
+    assert (gc.isenabled(), np.geterr()) == before
+
+
+def test_dot_is_identical_across_builds_and_compact(tmp_path):
+    from neuroadapt.scenarios import loading, simulation
+    sc = loading.load_scenario("short-period")
+    a, b = simulation.build(sc).dot(), simulation.build(sc).dot()
+    assert a == b
+    assert "log_" not in a and "neuroadapt." not in a       # no log sinks, no module paths
+    assert "alpha</TD>" in a and ">q</TD>" in a             # the demux's ports are named
+
+
+def test_rendered_short_period_diagram_is_at_most_three_to_one(tmp_path):
+    import re
+    import shutil
+    if shutil.which("dot") is None:
+        pytest.skip("graphviz 'dot' is not installed")
+    from neuroadapt.scenarios import artifacts, loading, simulation
+    loop = simulation.build(loading.load_scenario("short-period"))
+    files = artifacts.write_diagram(loop, tmp_path)
+    svg = (tmp_path / "diagram.svg").read_text()
+    w, h = map(float, re.search(r'width="([\d.]+)pt" height="([\d.]+)pt"', svg).groups())
+    assert len(files) == 2 and w <= 3 * h, (w, h)
