@@ -11,7 +11,7 @@ thrust [N]) and R the standard Euler-rate matrix (60)
          [0, cos(phi),            -sin(phi)          ],
          [0, sin(phi)/cos(theta), cos(phi)/cos(theta)]].
 
-Readings (``../shared/papers/README.md`` section 003):
+Readings (docs/helicopter.md):
 
 * The text lists Theta = [psi, theta, phi], but (60) is the roll-pitch-yaw matrix
   that belongs to [phi, theta, psi]; this module uses [phi, theta, psi].

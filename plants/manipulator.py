@@ -13,7 +13,7 @@ lumped parameters of the two-link arm
 
 equal (2.90, 0.76, 0.87, 3.04, 0.87): the values of the textbook example that
 paper 002 reproduces (its printed M, C, G are garbled, see
-/work/shared/papers/README.md, "002 Manipulator").  Then
+docs/manipulator.md).  Then
 
     M(q) = [[p1 + p2 + 2 p3 cos q2, p2 + p3 cos q2], [p2 + p3 cos q2, p2]]
     C(q, qd) = p3 sin q2 [[-qd2, -(qd1 + qd2)], [qd1, 0]]

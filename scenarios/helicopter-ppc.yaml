@@ -1,7 +1,7 @@
 # Paper 003, Sec. 5: unmanned-helicopter attitude, prescribed-performance backstepping
 # (64)/(68) with the RBF network (66) and the DOB (67), time-delay term h and
 # disturbance d = 2 sin(2 t + 0.6). Printed inertia reading, 50 Hz. Readings:
-# docs/helicopter.md and ../shared/papers/README.md section 003.
+# docs/helicopter.md (readings).
 diagram: helicopter
 description: "Helicopter attitude, prescribed-performance backstepping + RBF + DOB, printed law, 50 Hz, 10 s (paper 003 Figs. 1-9)"
 duration_s: 10.0

@@ -20,7 +20,7 @@ e_j = (alpha_up_j exp(2 z_j) - alpha_lo_j) / (1 + exp(2 z_j)). Differentiating (
 
 The paper's alpha bounds and rho_0, rho_inf, l are not given; the defaults
 (rho_0 = 1.5 rad, rho_inf = 0.05 rad, l = 1 /s, both bounds 1) are the project's
-reading (``../shared/papers/README.md`` 003): the initial roll error of 1 rad starts at
+reading (docs/helicopter.md): the initial roll error of 1 rad starts at
 e = 0.67, inside the envelope. With both bounds 1, z = atanh(e) and M = 1/(rho (1 - e^2)).
 
 ``clip_fraction`` keeps e a hair inside (-alpha_lo, alpha_up) so that a sampled error that
