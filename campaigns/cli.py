@@ -1,0 +1,126 @@
+"""``neuroadapt campaign NAME [--workers N] [--scheduler ADDRESS] [--out DIR] [--samples N] [--resume]``
+
+Expands the campaign (campaigns/NAME.yaml), loads every sample's scenario (a bad
+key or value is exit code 2 with one line naming the campaign field, before
+anything runs), runs the samples on a local process pool (``--workers``, default
+all cores) or on a Dask cluster (``--scheduler ADDRESS``, ``--scheduler local`` for a
+LocalCluster of ``--workers`` processes), and writes results.csv, results.json,
+summary.md, scenarios/ and the plots into ``--out`` (default out/campaigns/NAME).
+"""
+import os
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Optional
+
+from neuroadapt.campaigns import expand as ex
+from neuroadapt.campaigns import execute, plots, results
+from neuroadapt.campaigns.spec import list_campaigns, load_campaign
+from neuroadapt.scenarios.artifacts import prepare_out_dir
+from neuroadapt.scenarios.loading import ScenarioError
+
+
+@dataclass
+class CampaignRun:
+    out: Path
+    table: list
+    info: dict
+    files: list = field(default_factory=list)
+    interrupted: bool = False
+
+
+def default_workers() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:
+        return max(1, os.cpu_count() or 1)
+
+
+def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int] = None,
+                 scheduler: Optional[str] = None, samples: Optional[int] = None,
+                 resume: bool = False, progress_stream=None, quiet: bool = False,
+                 fn=execute.run_sample) -> CampaignRun:
+    """Expand, check, run and write a campaign; see the module docstring."""
+    campaign = load_campaign(name)
+    if samples is not None and samples < 1:
+        raise ScenarioError(f"--samples: must be >= 1 (got {samples})")
+    workers = default_workers() if workers is None else workers
+    if workers < 1:
+        raise ScenarioError(f"--workers: must be >= 1 (got {workers})")
+    n_draws = len(ex.draws(campaign))
+    total = n_draws * len(ex.controllers(campaign))
+    todo = ex.expand(campaign, limit=samples)
+    ex.check_samples(campaign, todo)
+    out = prepare_out_dir(Path(out) if out else Path("out") / "campaigns" / campaign.name)
+    journal = execute.Journal(out / "journal.jsonl", resume=resume)
+    dicts = [s.to_dict() for s in todo]
+    skipped = sum(journal.finished(d) is not None for d in dicts)
+    prog = None if quiet else execute.Progress(campaign.name, len(todo), skipped=skipped,
+                                               stream=progress_stream)
+    t0 = time.perf_counter()
+    interrupted = False
+    try:
+        records = execute.execute(dicts, journal, workers=workers, scheduler=scheduler,
+                                  progress=prog, fn=fn)
+    except KeyboardInterrupt:
+        interrupted = True
+        records = {d["index"]: journal.finished(d) for d in dicts if journal.finished(d) is not None}
+    finally:
+        journal.close()
+    info = {"engine": f"dask ({scheduler})" if scheduler else ("in-process" if workers == 1 else "process pool"),
+            "workers": workers, "samples_total": total, "draws": n_draws,
+            "samples_requested": samples, "resumed": skipped,
+            "elapsed_s": round(time.perf_counter() - t0, 2), "interrupted": interrupted}
+    table = results.rows(campaign, todo, records)
+    files = [results.write_csv(table, out / "results.csv"),
+             results.write_json(campaign, todo, records, out / "results.json", info)]
+    results.write_scenarios(todo, records, out / "scenarios")
+    figs = plots.all_plots(campaign, table, out)
+    text = results.summary(campaign, todo, table, info, figs, out)
+    (out / "summary.md").write_text(text)
+    files += figs + [out / "summary.md"]
+    return CampaignRun(out, table, info, files, interrupted)
+
+
+def _cmd_campaign(args) -> int:
+    if args.name == "list":
+        for n, d in list_campaigns():
+            print(f"{n:<28} {d}")
+        return 0
+    run = run_campaign(args.name, args.out, workers=args.workers, scheduler=args.scheduler,
+                       samples=args.samples, resume=args.resume)
+    t = run.table
+    by = {}
+    for r in t:
+        c = by.setdefault(r["controller"], [0, 0])
+        c[0] += 1
+        c[1] += bool(r["success"])
+    print(f"{run.out.name}: {len(t)} samples in {run.info['elapsed_s']} s "
+          f"({run.info['engine']}, {run.info['workers']} workers)"
+          + (f", {run.info['resumed']} resumed" if run.info["resumed"] else ""))
+    for c, (n, ok) in by.items():
+        print(f"  {c}: {ok}/{n} successful")
+    print(f"summary: {run.out / 'summary.md'}")
+    print(f"table: {run.out / 'results.csv'}, {run.out / 'results.json'}; plots and scenarios/: {run.out}/")
+    if run.interrupted:
+        print("neuroadapt: interrupted; run again with --resume to finish", file=sys.stderr)
+        return 130
+    return 0
+
+
+def add_parser(subparsers) -> None:
+    """The ``campaign`` subcommand (called by neuroadapt.cli)."""
+    p = subparsers.add_parser("campaign", help="run a sweep / Monte Carlo campaign (docs/campaigns.md)",
+                              description=__doc__)
+    p.add_argument("name", help="campaign name (campaigns/NAME.yaml), a path to a campaign YAML, "
+                                "or 'list'")
+    p.add_argument("--workers", type=int, default=None, metavar="N",
+                   help="worker processes (default: all cores)")
+    p.add_argument("--scheduler", metavar="ADDRESS", default=None,
+                   help="run on a Dask cluster (tcp://host:8786), or 'local' for a LocalCluster")
+    p.add_argument("--out", metavar="DIR", help="output folder (default out/campaigns/NAME)")
+    p.add_argument("--samples", type=int, default=None, metavar="N", help="run only the first N samples")
+    p.add_argument("--resume", action="store_true",
+                   help="skip the samples already in DIR/journal.jsonl")
+    p.set_defaults(func=_cmd_campaign)

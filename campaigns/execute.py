@@ -1,0 +1,281 @@
+"""Running samples: a local process pool (default) or a Dask cluster, with a journal.
+
+``run_sample(sample)`` is the unit of work: load the sample's scenario, simulate it
+(the spine's pure ``simulate``), compute its metrics.  It never raises: an
+exception becomes a record with status ``error`` and the exception as the reason;
+a divergence is a record with status ``diverged`` (from the simulation).
+
+The journal (``journal.jsonl`` in the output folder) gets one JSON line per
+finished sample, flushed and fsynced as it arrives, so a campaign killed at any
+point loses at most the samples in flight.  ``--resume`` reads it and skips the
+samples whose record is there with the same definition (scenario + overrides).
+A run interrupted by Ctrl-C is not journalled (it did not finish).
+
+Engines.  ``local``: ``concurrent.futures.ProcessPoolExecutor`` with spawned
+workers (one BLAS thread each).  ``dask``: ``dask.distributed.Client(address)``, or
+a ``LocalCluster`` of single-threaded worker processes for ``--scheduler local``;
+Dask is imported only then (the optional extra ``neuroadapt[campaigns]``).  The
+records do not depend on the engine or on the number of workers: each sample is
+a deterministic function of its definition, and the results are sorted by index.
+"""
+import json
+import os
+import sys
+import time
+import traceback
+from pathlib import Path
+from typing import Callable, Iterable, Optional
+
+# ---------------------------------------------------------------- the unit of work
+_THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+def _worker_init() -> None:
+    """One BLAS thread per worker process: the workers are the parallelism."""
+    for v in _THREAD_VARS:
+        os.environ.setdefault(v, "1")
+
+
+def run_sample(sample: dict) -> dict:
+    """Simulate one sample (a ``Sample.to_dict()``); returns its record, never raises."""
+    t0 = time.perf_counter()
+    rec = {"index": sample["index"], "key": sample["key"], "status": "error", "reason": None,
+           "metrics": {}, "scenario_yaml": None, "wall_time_s": None, "sample_time_s": None}
+    try:
+        from neuroadapt.scenarios.artifacts import run_metrics
+        from neuroadapt.scenarios.loading import load_scenario
+        from neuroadapt.scenarios.simulation import simulate
+
+        scenario = load_scenario(sample["scenario"], sample["overrides"])
+        rec["scenario_yaml"] = scenario.to_yaml()
+        data = simulate(scenario)
+        m = run_metrics(scenario, data)
+        rec["status"], rec["reason"] = m.pop("status"), m.pop("reason")
+        rec["wall_time_s"] = m.pop("wall_time_s", None)
+        m.pop("real_time_factor", None)
+        for k in ("scenario", "overrides", "seed"):
+            m.pop(k, None)
+        rec["metrics"] = m
+    except KeyboardInterrupt:
+        rec["status"], rec["reason"] = "interrupted", "interrupted by the user"
+    except Exception as exc:               # isolation: one bad sample never stops a campaign
+        last = traceback.extract_tb(exc.__traceback__)[-1:]
+        where = f" at {Path(last[0].filename).name}:{last[0].lineno}" if last else ""
+        rec["status"] = "error"
+        rec["reason"] = f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}{where}"
+    rec["sample_time_s"] = round(time.perf_counter() - t0, 4)
+    return rec
+
+
+# ---------------------------------------------------------------- journal
+class Journal:
+    """Append-only JSON lines, one per finished sample; fsynced after each."""
+
+    def __init__(self, path: Path, resume: bool):
+        self.path = Path(path)
+        self.done: dict[int, dict] = {}
+        if resume and self.path.exists():
+            for line in self.path.read_text().splitlines():
+                line = line.strip()
+                if not line:
+                    continue
+                try:
+                    rec = json.loads(line)
+                except json.JSONDecodeError:     # a line cut by a kill
+                    continue
+                if isinstance(rec, dict) and "index" in rec:
+                    self.done[int(rec["index"])] = rec
+        mode = "a" if resume else "w"
+        self._f = open(self.path, mode)
+        if resume and self.path.stat().st_size > 0:
+            # make sure a line cut by a kill does not swallow the next record
+            with open(self.path, "rb") as f:
+                f.seek(-1, os.SEEK_END)
+                if f.read(1) != b"\n":
+                    self._f.write("\n")
+
+    def finished(self, sample: dict) -> Optional[dict]:
+        rec = self.done.get(sample["index"])
+        return rec if rec is not None and rec.get("key") == sample["key"] else None
+
+    def write(self, rec: dict) -> None:
+        self._f.write(json.dumps(rec, sort_keys=True) + "\n")
+        self._f.flush()
+        os.fsync(self._f.fileno())
+        self.done[int(rec["index"])] = rec
+
+    def close(self) -> None:
+        self._f.close()
+
+
+# ---------------------------------------------------------------- progress
+def _hms(s: float) -> str:
+    if s != s or s == float("inf"):
+        return "?"
+    s = int(round(s))
+    return f"{s // 3600}h{s // 60 % 60:02d}m" if s >= 3600 else (f"{s // 60}m{s % 60:02d}s" if s >= 60 else f"{s}s")
+
+
+class Progress:
+    """A progress bar on stderr: done / failed counts, elapsed time and ETA."""
+
+    def __init__(self, name: str, total: int, skipped: int = 0, stream=None, every_s: float = 5.0):
+        self.name, self.total, self.skipped = name, total, skipped
+        self.stream = stream if stream is not None else sys.stderr
+        self.tty = hasattr(self.stream, "isatty") and self.stream.isatty()
+        self.every_s = 0.2 if self.tty else every_s
+        self.done = self.failed = 0
+        self.counts: dict[str, int] = {}
+        self.t0 = time.perf_counter()
+        self.last = -1e9
+
+    def update(self, rec: dict) -> None:
+        self.done += 1
+        st = rec.get("status", "error")
+        self.counts[st] = self.counts.get(st, 0) + 1
+        if st != "ok":
+            self.failed += 1
+        self.show(final=self.done + self.skipped >= self.total)
+
+    def line(self) -> str:
+        n = self.done + self.skipped
+        el = time.perf_counter() - self.t0
+        rate = self.done / el if el > 0 and self.done else 0.0
+        eta = (self.total - n) / rate if rate > 0 else float("nan")
+        w = 24
+        fill = int(w * n / self.total) if self.total else w
+        detail = ", ".join(f"{k} {v}" for k, v in sorted(self.counts.items()) if k != "ok")
+        return (f"{self.name}: [{'#' * fill}{'.' * (w - fill)}] {n}/{self.total} done, "
+                f"{self.failed} failed" + (f" ({detail})" if detail else "")
+                + (f", {self.skipped} resumed" if self.skipped else "")
+                + f", {_hms(el)} elapsed, ETA {_hms(eta) if n < self.total else '0s'}")
+
+    def show(self, final: bool = False) -> None:
+        now = time.perf_counter()
+        if not final and now - self.last < self.every_s:
+            return
+        self.last = now
+        if self.tty:
+            self.stream.write("\r" + self.line() + ("\n" if final else ""))
+        else:
+            self.stream.write(self.line() + "\n")
+        self.stream.flush()
+
+
+# ---------------------------------------------------------------- engines
+def _run_local(todo: list[dict], workers: int, fn, on_record) -> None:
+    import multiprocessing as mp
+    from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+    from concurrent.futures.process import BrokenProcessPool
+
+    pending = list(todo)
+    crashes = {}
+    while pending:
+        ctx = mp.get_context("spawn")
+        ex = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init)
+        broken = False
+        try:
+            futs = {ex.submit(fn, s): s for s in pending}
+            pending = []
+            waiting = set(futs)
+            while waiting:
+                done, waiting = wait(waiting, return_when=FIRST_COMPLETED)
+                for f in done:
+                    s = futs[f]
+                    try:
+                        rec = f.result()
+                    except BrokenProcessPool:
+                        broken = True
+                        crashes[s["index"]] = crashes.get(s["index"], 0) + 1
+                        if crashes[s["index"]] >= 2:
+                            on_record(_error_record(s, "a worker process died (twice) while this "
+                                                       "sample was running"))
+                        else:
+                            pending.append(s)
+                        continue
+                    except Exception as exc:      # e.g. the record could not be pickled
+                        rec = _error_record(s, f"{type(exc).__name__}: {exc}")
+                    on_record(rec)
+        except KeyboardInterrupt:
+            ex.shutdown(wait=False, cancel_futures=True)
+            raise
+        finally:
+            if not broken:
+                ex.shutdown(wait=True, cancel_futures=True)
+            else:
+                ex.shutdown(wait=False, cancel_futures=True)
+        pending.sort(key=lambda s: s["index"])
+
+
+def _error_record(s: dict, reason: str) -> dict:
+    return {"index": s["index"], "key": s["key"], "status": "error", "reason": reason,
+            "metrics": {}, "scenario_yaml": None, "wall_time_s": None, "sample_time_s": None}
+
+
+def dask_client(address: str, workers: int):
+    """A Dask client: to a running scheduler, or to a new LocalCluster for ``local``."""
+    try:
+        from dask.distributed import Client, LocalCluster
+    except ImportError:
+        from neuroadapt.scenarios.loading import ScenarioError
+        raise ScenarioError("--scheduler: needs Dask (pip install 'neuroadapt[campaigns]')") from None
+    if address == "local":
+        cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                               dashboard_address=None, silence_logs=40,
+                               env={v: "1" for v in _THREAD_VARS})
+        return Client(cluster), cluster
+    return Client(address, timeout=30), None
+
+
+def _run_dask(todo: list[dict], address: str, workers: int, fn, on_record) -> None:
+    from dask.distributed import as_completed
+
+    client, cluster = dask_client(address, workers)
+    try:
+        futs = {}
+        for s in todo:
+            f = client.submit(fn, s, key=f"neuroadapt-sample-{s['index']}-{s['key']}", pure=False,
+                              retries=1)
+            futs[f] = s
+        for f in as_completed(list(futs)):
+            s = futs[f]
+            try:
+                rec = f.result()
+            except Exception as exc:             # the worker died, the task was lost, ...
+                rec = _error_record(s, f"{type(exc).__name__}: {exc}")
+            on_record(rec)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
+def execute(samples: Iterable[dict], journal: Journal, *, workers: int = 1,
+            scheduler: Optional[str] = None, progress: Optional[Progress] = None,
+            fn: Callable[[dict], dict] = run_sample) -> dict[int, dict]:
+    """Run the samples not yet in the journal; returns {index: record} of all samples."""
+    samples = list(samples)
+    todo = [s for s in samples if journal.finished(s) is None]
+    results = {s["index"]: journal.finished(s) for s in samples if journal.finished(s) is not None}
+
+    def on_record(rec):
+        if rec.get("status") == "interrupted":
+            raise KeyboardInterrupt
+        journal.write(rec)
+        results[rec["index"]] = rec
+        if progress is not None:
+            progress.update(rec)
+
+    if progress is not None:
+        progress.show(final=not todo)
+    if not todo:
+        return results
+    if scheduler:
+        _run_dask(todo, scheduler, workers, fn, on_record)
+    elif workers <= 1:
+        _worker_init()
+        for s in todo:
+            on_record(fn(s))
+    else:
+        _run_local(todo, workers, fn, on_record)
+    return results

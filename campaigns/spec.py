@@ -1,0 +1,251 @@
+"""Campaign files: the YAML schema (loaded strictly with Drake's ``yaml_load_typed``).
+
+A campaign file ``campaigns/<name>.yaml``::
+
+    description: "one line"
+    base: short-period                 # the scenario every sample starts from
+    set: [duration_s=200]              # fixed overrides (the CLI's --set form), every sample
+    controllers:                       # compared over the same draws (default: one, 'base')
+      - {name: abnc}                               # the base scenario as it is
+      - {name: ndi, scenario: short-period-ndi}    # another scenario of the same family
+      - {name: integral, set: [config.integral_gain=0.5]}
+    vary:                              # grid entries (values / choices) make a full product;
+      - name: failure_time_s           #   distribution entries are drawn num_samples times
+        keys: [config.failures[0].time_s, duration_s]
+        offset: [0.0, 100.0]           # key_i = scale_i * value + offset_i (numbers only)
+        values: [100, 200, 300, 400]
+      - {name: mode, keys: [config.failures[0].mode], choices: [hardover, stuck]}
+      - {name: wind_seed, keys: [config.wind.seed], distribution: !UniformDiscrete {values: [1, 2, 3]}}
+      - {name: tau_s, keys: [config.actuator.tau_s], distribution: !Uniform {min: 0.03, max: 0.08}}
+    num_samples: 1                     # draws per grid point (Monte Carlo)
+    random_seed: 0                     # the campaign seed; sample seeds derive from it
+    seed_samples: true                 # set each draw's scenario ``seed`` (same for every controller)
+    metrics: [alpha_nrmse_post_failure]          # summarised, plotted (ECDFs)
+    success: {metric: "", max: .inf}   # success = status ok (and metric <= max when a metric is named)
+    envelope:                          # failure-envelope maps over two varied names
+      - {x: failure_time_s, y: position_deg, metric: success}
+
+Distributions are Drake's stochastic schema (``pydrake.common.schema``): ``!Uniform
+{min, max}``, ``!Gaussian {mean, stddev}``, ``!UniformDiscrete {values}``,
+``!Deterministic {value}``.
+"""
+import difflib
+import math
+import typing
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Optional
+
+from pydrake.common.schema import Deterministic, Gaussian, Uniform, UniformDiscrete
+from pydrake.common.yaml import yaml_load_typed
+
+from neuroadapt.scenarios.loading import ScenarioError, read_yaml
+
+CAMPAIGN_DIR = Path(__file__).resolve().parent
+
+Distribution = typing.Union[Uniform, Gaussian, UniformDiscrete, Deterministic]
+
+
+@dataclass
+class Controller:
+    """One named override set compared over the campaign's draws."""
+
+    name: str = ""
+    scenario: str = ""                    # default: the campaign's base
+    set: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Varied:
+    """One varied quantity: a grid (``values`` or ``choices``) or a ``distribution``."""
+
+    name: str = ""                        # column name (default: the first key)
+    keys: list[str] = field(default_factory=list)
+    scale: list[float] = field(default_factory=list)     # per key (default 1)
+    offset: list[float] = field(default_factory=list)    # per key (default 0)
+    values: list[float] = field(default_factory=list)    # numeric grid
+    choices: list[str] = field(default_factory=list)     # grid of YAML texts: stuck, "[0.6, 0.3]"
+    distribution: Optional[Distribution] = None
+
+    @property
+    def is_grid(self) -> bool:
+        return bool(self.values or self.choices)
+
+
+@dataclass
+class Envelope:
+    """A failure-envelope map: ``metric`` (``success`` or a metric column) over x and y."""
+
+    x: str = ""
+    y: str = ""
+    metric: str = "success"
+
+
+@dataclass
+class Success:
+    """A sample succeeds when its status is ok and, if ``metric`` is named, metric <= max."""
+
+    metric: str = ""
+    max: float = math.inf
+
+
+@dataclass
+class CampaignSpec:
+    description: str = ""
+    base: str = ""
+    set: list[str] = field(default_factory=list)
+    controllers: list[Controller] = field(default_factory=list)
+    vary: list[Varied] = field(default_factory=list)
+    num_samples: int = 1
+    random_seed: int = 0
+    seed_samples: bool = True
+    metrics: list[str] = field(default_factory=list)
+    success: Success = field(default_factory=Success)
+    envelope: list[Envelope] = field(default_factory=list)
+
+
+@dataclass
+class Campaign:
+    name: str
+    path: Path
+    spec: CampaignSpec
+
+
+def list_campaigns() -> list[tuple[str, str]]:
+    rows = []
+    for p in sorted(CAMPAIGN_DIR.glob("*.yaml")):
+        raw = read_yaml(p)
+        rows.append((p.stem, str(raw.get("description", ""))))
+    return rows
+
+
+def campaign_path(name_or_path: str) -> Path:
+    p = Path(name_or_path)
+    if p.suffix in (".yaml", ".yml"):
+        if p.is_file():
+            return p
+        raise ScenarioError(f"{name_or_path}: no such campaign file")
+    cand = CAMPAIGN_DIR / f"{name_or_path}.yaml"
+    if cand.is_file():
+        return cand
+    names = [q.stem for q in sorted(CAMPAIGN_DIR.glob("*.yaml"))]
+    hint = difflib.get_close_matches(name_or_path, names, n=1)
+    raise ScenarioError(f"unknown campaign {name_or_path!r}"
+                        + (f" (did you mean {hint[0]!r}?)" if hint else "")
+                        + f"; shipped: {', '.join(names)}")
+
+
+def _distribution_check(d, where: str) -> None:
+    def bad(rule, got):
+        raise ScenarioError(f"{where}: must be {rule} (got {got})")
+
+    if isinstance(d, Uniform):
+        if not (math.isfinite(d.min) and math.isfinite(d.max)):
+            bad("finite min and max", f"min {d.min}, max {d.max}")
+        if d.min > d.max:
+            bad("!Uniform with min <= max", f"min {d.min}, max {d.max}")
+    elif isinstance(d, Gaussian):
+        if not math.isfinite(d.mean):
+            bad("a finite mean", d.mean)
+        if not (math.isfinite(d.stddev) and d.stddev >= 0):
+            bad("!Gaussian with stddev >= 0", d.stddev)
+    elif isinstance(d, UniformDiscrete):
+        if not d.values:
+            bad("!UniformDiscrete with at least one value", "values: []")
+        if not all(math.isfinite(v) for v in d.values):
+            bad("finite values", list(d.values))
+    elif isinstance(d, Deterministic):
+        if not math.isfinite(d.value):
+            bad("a finite value", d.value)
+
+
+def check_spec(spec: CampaignSpec, where: str) -> None:
+    """The campaign's own rules (the sample overrides are checked by loading them)."""
+    def bad(key, msg):
+        raise ScenarioError(f"{key}: {msg}")
+
+    if not spec.base:
+        bad("base", f"missing (the scenario every sample of {where} starts from)")
+    if spec.num_samples < 1:
+        bad("num_samples", f"must be >= 1 (got {spec.num_samples})")
+    if spec.random_seed < 0:
+        bad("random_seed", f"must be >= 0 (got {spec.random_seed})")
+    names = set()
+    for i, c in enumerate(spec.controllers):
+        if not c.name:
+            bad(f"controllers[{i}].name", "missing")
+        if c.name in names:
+            bad(f"controllers[{i}].name", f"duplicate controller {c.name!r}")
+        names.add(c.name)
+    vnames = []
+    for i, v in enumerate(spec.vary):
+        w = f"vary[{i}]"
+        if not v.keys:
+            bad(f"{w}.keys", "missing (the scenario keys this entry sets, as in --set)")
+        v.name = v.name or v.keys[0]
+        if v.name in vnames:
+            bad(f"{w}.name", f"duplicate varied name {v.name!r}")
+        if v.name in ("sample", "draw", "controller", "seed", "status", "reason"):
+            bad(f"{w}.name", f"{v.name!r} is a column of the results table; choose another")
+        vnames.append(v.name)
+        kinds = [k for k, on in (("values", bool(v.values)), ("choices", bool(v.choices)),
+                                 ("distribution", v.distribution is not None)) if on]
+        if len(kinds) != 1:
+            bad(w, "needs exactly one of values, choices, distribution"
+                + (f" (got {', '.join(kinds)})" if kinds else ""))
+        for key, lst in (("scale", v.scale), ("offset", v.offset)):
+            if lst and len(lst) != len(v.keys):
+                bad(f"{w}.{key}", f"must have one number per key ({len(v.keys)}), got {len(lst)}")
+            if not all(math.isfinite(x) for x in lst):
+                bad(f"{w}.{key}", f"must be finite (got {lst})")
+        if v.choices and (v.scale or v.offset):
+            bad(w, "scale and offset apply to numbers (values or a distribution), not to choices")
+        if not all(math.isfinite(x) for x in v.values):
+            bad(f"{w}.values", f"must be finite (got {v.values})")
+        if v.distribution is not None:
+            _distribution_check(v.distribution, f"{w}.distribution")
+    for i, e in enumerate(spec.envelope):
+        for ax in ("x", "y"):
+            n = getattr(e, ax)
+            if n not in vnames:
+                hint = difflib.get_close_matches(n, vnames, n=1)
+                bad(f"envelope[{i}].{ax}", f"unknown varied name {n!r}"
+                    + (f" (did you mean {hint[0]!r}?)" if hint else "") + f"; varied: {', '.join(vnames)}")
+        if e.x == e.y:
+            bad(f"envelope[{i}]", "x and y must be two different varied names")
+    if spec.success.metric and math.isnan(spec.success.max):
+        bad("success.max", "must be a number")
+
+
+def load_campaign(name_or_path: str) -> Campaign:
+    """Read and check a campaign file; errors are ScenarioError naming the field."""
+    path = campaign_path(name_or_path)
+    raw = read_yaml(path)
+    from neuroadapt.scenarios.loading import check_raw
+
+    # the distribution fields are pydrake classes: check the rest, leave tags to Drake
+    plain = {k: v for k, v in raw.items() if k != "vary"}
+    check_raw(plain, CampaignSpec, "")
+    vary = raw.get("vary", [])
+    if not isinstance(vary, list):
+        raise ScenarioError(f"vary: expected a list of varied entries, got {vary!r}")
+    for i, v in enumerate(vary):
+        if not isinstance(v, dict):
+            raise ScenarioError(f"vary[{i}]: expected a mapping (name, keys, values | choices | "
+                                f"distribution), got {v!r}")
+        check_raw({k: x for k, x in v.items() if k != "distribution"}, Varied, f"vary[{i}]")
+        d = v.get("distribution")
+        if d is not None:
+            tag = d.get("_tag") if isinstance(d, dict) else None
+            tags = ("!Uniform", "!Gaussian", "!UniformDiscrete", "!Deterministic")
+            if tag not in tags:
+                hint = difflib.get_close_matches(str(tag), tags, n=1)
+                raise ScenarioError(f"vary[{i}].distribution: expected one of {', '.join(tags)}, got "
+                                    + (f"tag {tag}" if tag else repr(d))
+                                    + (f" (did you mean {hint[0]}?)" if hint and tag else ""))
+    try:
+        spec = yaml_load_typed(schema=CampaignSpec, data=path.read_text())
+    except RuntimeError as exc:
+        raise ScenarioError(f"{path.name}: {str(exc).splitlines()[0]}") from None
+    check_spec(spec, path.stem)
+    return Campaign(path.stem, path, spec)
