@@ -36,8 +36,8 @@ from pydrake.systems.primitives import Adder, ConstantVectorSource, MatrixGain, 
 
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.diagrams.replay import Replay, ReplayParams
-from neuroadapt.plants.crane import (STATE_LABELS, CraneLagrangian, CraneParams, CranePlant,
-                                     payload_position)
+from neuroadapt.plants.crane import (PIVOT_HEIGHT_M, STATE_LABELS, CraneLagrangian, CraneParams,
+                                     CranePlant, payload_position)
 from neuroadapt.systems.crane_hji import TERM_LABELS, HjiParams, HjiSlidingController
 from neuroadapt.systems.crane_rbf import AxisRbfNetwork, AxisRbfParams
 from neuroadapt.systems.crane_reference import REFERENCE_LABELS, CraneReference, ReferenceParams
@@ -235,6 +235,9 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         if config.replay else None
     if replay is not None:
         systems["replay"] = replay
+        tgt = np.asarray(config.reference.target_m, dtype=float)
+        mid = np.array([0.5 * tgt[0], 0.5 * tgt[1], PIVOT_HEIGHT_M - 0.5 * max(tgt[2], 1.0)])
+        replay.look_at(mid + np.array([-3.0, -4.0, 1.5]), mid)
     x0 = initial_state(config)
 
     def set_initial_conditions(root_context):
@@ -258,6 +261,7 @@ def add_rope(replay: Replay, times: np.ndarray, states: np.ndarray) -> None:
     if len(times) == 0:
         return
     l_max = float(np.max(states[:, 2]))
+    lift = np.array([0.0, 0.0, PIVOT_HEIGHT_M])
     seg = l_max / ROPE_SEGMENTS
     for k in range(ROPE_SEGMENTS):
         frac = (k + 0.5) / ROPE_SEGMENTS
@@ -266,6 +270,6 @@ def add_rope(replay: Replay, times: np.ndarray, states: np.ndarray) -> None:
             q = states[i, :N_Q]
             pivot = np.array([q[0], q[1], 0.0])
             rot = RotationMatrix.MakeYRotation(-q[3]) @ RotationMatrix.MakeXRotation(q[4])
-            return RigidTransform(rot, pivot + frac * (payload_position(q) - pivot))
+            return RigidTransform(rot, pivot + frac * (payload_position(q) - pivot) + lift)
 
         replay.add_path(f"rope/segment_{k:02d}", Cylinder(0.008, seg), ROPE_RGBA, times, pose)

@@ -64,6 +64,11 @@ class Replay:
         self._recording = False
         self._extra: list[tuple[str, Callable]] = []
 
+    def look_at(self, camera_m: Sequence[float], target_m: Sequence[float]) -> None:
+        """Initial camera of the page: at ``camera_m`` looking at ``target_m`` (world, m)."""
+        self.meshcat.SetCameraPose(np.asarray(camera_m, dtype=float),
+                                   np.asarray(target_m, dtype=float))
+
     def start(self) -> None:
         """Start recording (call before the simulation, e.g. in set_initial_conditions)."""
         self.visualizer.DeleteRecording()

@@ -62,7 +62,8 @@ import numpy as np
 from pydrake.geometry import Box, SceneGraph, Sphere
 from pydrake.math import RigidTransform
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
-from pydrake.multibody.tree import (PrismaticJoint, RevoluteJoint, SpatialInertia, UnitInertia)
+from pydrake.multibody.tree import (FixedOffsetFrame, PrismaticJoint, RevoluteJoint, SpatialInertia,
+                                    UnitInertia)
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder, Gain, MatrixGain, Saturation
 
@@ -235,7 +236,8 @@ class CraneLagrangian:
 
 
 def payload_position(q) -> np.ndarray:
-    """Payload position in the world [m] (rope pivot at the trolley, z = 0)."""
+    """Payload position [m] relative to a frame whose origin is at the height of the rope
+    pivot (the MultibodyPlant puts the rails PIVOT_HEIGHT_M above the world origin)."""
     x, y, l, ph, th = q[:5]
     return np.array([x + l * np.sin(ph) * np.cos(th), y + l * np.sin(th),
                      -l * np.cos(ph) * np.cos(th)])
@@ -243,6 +245,7 @@ def payload_position(q) -> np.ndarray:
 
 # --------------------------------------------------------------------------- MultibodyPlant
 _RAIL_LENGTH_M = 4.0
+PIVOT_HEIGHT_M = 4.0   # height of the rails / rope pivot in the world (visual only: gravity is uniform)
 _BEAM_COLOR = np.array([0.85, 0.6, 0.1, 1.0])
 _TROLLEY_COLOR = np.array([0.2, 0.35, 0.8, 1.0])
 _PAYLOAD_COLOR = np.array([0.8, 0.15, 0.15, 1.0])
@@ -256,7 +259,9 @@ def _add_crane(plant: MultibodyPlant, p: CraneParams, visual: bool) -> None:
     swing_phi = plant.AddRigidBody("swing_phi", SpatialInertia(0.0, np.zeros(3), zero_inertia))
     swing_theta = plant.AddRigidBody("swing_theta", SpatialInertia(0.0, np.zeros(3), zero_inertia))
     payload = plant.AddRigidBody("payload", SpatialInertia(p.m_c_kg, np.zeros(3), zero_inertia))
-    jx = plant.AddJoint(PrismaticJoint("x", plant.world_frame(), bridge.body_frame(), [1, 0, 0]))
+    rails = plant.AddFrame(FixedOffsetFrame("rails", plant.world_frame(),
+                                            RigidTransform([0.0, 0.0, PIVOT_HEIGHT_M])))
+    jx = plant.AddJoint(PrismaticJoint("x", rails, bridge.body_frame(), [1, 0, 0]))
     jy = plant.AddJoint(PrismaticJoint("y", bridge.body_frame(), trolley.body_frame(), [0, 1, 0]))
     plant.AddJoint(RevoluteJoint("phi", trolley.body_frame(), swing_phi.body_frame(), [0, -1, 0]))
     plant.AddJoint(RevoluteJoint("theta", swing_phi.body_frame(), swing_theta.body_frame(),
@@ -273,7 +278,7 @@ def _add_crane(plant: MultibodyPlant, p: CraneParams, visual: bool) -> None:
         half = 0.5 * _RAIL_LENGTH_M
         for side, y0 in (("rail_a", -0.6), ("rail_b", 1.6)):
             plant.RegisterVisualGeometry(plant.world_body(),
-                                         RigidTransform([half - 0.5, y0, 0.15]),
+                                         RigidTransform([half - 0.5, y0, PIVOT_HEIGHT_M + 0.15]),
                                          Box(_RAIL_LENGTH_M, 0.06, 0.06), side, _RAIL_COLOR)
         plant.RegisterVisualGeometry(bridge, RigidTransform([0.0, 0.5, 0.1]),
                                      Box(0.12, 2.2, 0.08), "beam", _BEAM_COLOR)
