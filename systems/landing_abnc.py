@@ -199,6 +199,7 @@ class LandingAbncStage(LeafSystem):
         self._lo = np.asarray(P.command_min, float)
         self._hi = np.asarray(P.command_max, float)
         self._work = grbf.Workspace()
+        self._sig, self._neu, self._ebuf = np.empty(n_out), np.empty(n_out), np.empty(1)
         self._state = self.DeclareVectorInputPort("state", 13)
         self._wa = self.DeclareVectorInputPort("wind_axes", 6)
         self._fd = self.DeclareVectorInputPort("flight_data", 3)
@@ -257,7 +258,7 @@ class LandingAbncStage(LeafSystem):
                 push = -self._Lam_diag * e
                 hold = ((sig_old > self._hi) & (push > 0)) | ((sig_old < self._lo) & (push < 0))
                 de = np.where(hold, 0.0, de)
-            z_new = np.clip(z + de, -self._zmax, self._zmax)
+            z_new = np.minimum(np.maximum(z + de, -self._zmax), self._zmax)
             ds.get_mutable_vector(self._z).SetFromVector(z_new)
         v = -self._Gam * e_eff
         if self.kind == "nn1":
@@ -274,9 +275,9 @@ class LandingAbncStage(LeafSystem):
         lam_e = self._Lam @ e_eff
         Z = ds.get_mutable_value(self._nets)
         S = self._size
-        sig = np.empty(self.n_out)
-        neu = np.empty(self.n_out)
-        ebuf = np.empty(1)
+        sig = self._sig
+        neu = self._neu
+        ebuf = self._ebuf
         for j in range(self.n_out):
             zj = Z[j * S:(j + 1) * S]
             # an exactly zero Lambda_j . e would switch the kernel's own test off; outside
@@ -285,7 +286,8 @@ class LandingAbncStage(LeafSystem):
             grbf.step_inplace(zj, xn, ebuf, t_arg, self.net_params[j], self.layout, self._work)
             sig[j] = zj[-1]
             neu[j] = zj[0]
-        ds.get_mutable_vector(self._cmd).SetFromVector(np.clip(sig, self._lo, self._hi))
+        ds.get_mutable_vector(self._cmd).SetFromVector(
+            np.minimum(np.maximum(sig, self._lo), self._hi))
         ds.get_mutable_vector(self._diag).SetFromVector(
             np.concatenate([e_eff, v, sig, neu]))
 
