@@ -37,6 +37,24 @@ def default_workers() -> int:
         return max(1, os.cpu_count() or 1)
 
 
+def _families(samples) -> list[str]:
+    """The family modules of the samples' scenarios (preloaded by the worker pool)."""
+    from neuroadapt.scenarios.loading import read_yaml, scenario_path
+
+    fams = []
+    for name in dict.fromkeys(s.scenario for s in samples):
+        path = scenario_path(name)
+        seen = set()
+        while path is not None and path not in seen:
+            seen.add(path)
+            raw = read_yaml(path)
+            if raw.get("diagram"):
+                fams.append(f"neuroadapt.scenarios.families.{raw['diagram']}")
+                break
+            path = scenario_path(raw["base"]) if raw.get("base") else None
+    return list(dict.fromkeys(fams))
+
+
 def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int] = None,
                  scheduler: Optional[str] = None, samples: Optional[int] = None,
                  resume: bool = False, progress_stream=None, quiet: bool = False,
@@ -62,7 +80,7 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
     interrupted = False
     try:
         records = execute.execute(dicts, journal, workers=workers, scheduler=scheduler,
-                                  progress=prog, fn=fn)
+                                  progress=prog, fn=fn, preload=_families(todo))
     except KeyboardInterrupt:
         interrupted = True
         records = {d["index"]: journal.finished(d) for d in dicts if journal.finished(d) is not None}

@@ -11,8 +11,10 @@ point loses at most the samples in flight.  ``--resume`` reads it and skips the
 samples whose record is there with the same definition (scenario + overrides).
 A run interrupted by Ctrl-C is not journalled (it did not finish).
 
-Engines.  ``local``: ``concurrent.futures.ProcessPoolExecutor`` with spawned
-workers (one BLAS thread each).  ``dask``: ``dask.distributed.Client(address)``, or
+Engines.  ``local``: ``concurrent.futures.ProcessPoolExecutor`` whose workers are
+forked from a forkserver that imported the simulation modules and the
+campaign's families once (spawned where there is no forkserver); one BLAS
+thread each.  ``dask``: ``dask.distributed.Client(address)``, or
 a ``LocalCluster`` of single-threaded worker processes for ``--scheduler local``;
 Dask is imported only then (the optional extra ``neuroadapt[campaigns]``).  The
 records do not depend on the engine or on the number of workers: each sample is
@@ -24,7 +26,7 @@ import sys
 import time
 import traceback
 from pathlib import Path
-from typing import Callable, Iterable, Optional
+from typing import Callable, Iterable, Optional, Sequence
 
 # ---------------------------------------------------------------- the unit of work
 _THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
@@ -163,16 +165,29 @@ class Progress:
 
 
 # ---------------------------------------------------------------- engines
-def _run_local(todo: list[dict], workers: int, fn, on_record) -> None:
+def _pool_context(preload: Sequence[str]):
+    """Workers forked from a forkserver that has imported the simulation modules once
+    (where the platform has it), else spawned ones."""
     import multiprocessing as mp
+
+    if "forkserver" in mp.get_all_start_methods():
+        ctx = mp.get_context("forkserver")
+        ctx.set_forkserver_preload(["neuroadapt.campaigns.execute", "neuroadapt.scenarios.simulation",
+                                    "neuroadapt.scenarios.loading", "neuroadapt.scenarios.artifacts",
+                                    *preload])
+        return ctx
+    return mp.get_context("spawn")
+
+
+def _run_local(todo: list[dict], workers: int, fn, on_record, preload: Sequence[str] = ()) -> None:
     from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
     from concurrent.futures.process import BrokenProcessPool
 
     pending = list(todo)
     crashes = {}
     while pending:
-        ctx = mp.get_context("spawn")
-        ex = ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_worker_init)
+        ex = ProcessPoolExecutor(max_workers=workers, mp_context=_pool_context(preload),
+                                 initializer=_worker_init)
         broken = False
         try:
             futs = {ex.submit(fn, s): s for s in pending}
@@ -252,7 +267,7 @@ def _run_dask(todo: list[dict], address: str, workers: int, fn, on_record) -> No
 
 def execute(samples: Iterable[dict], journal: Journal, *, workers: int = 1,
             scheduler: Optional[str] = None, progress: Optional[Progress] = None,
-            fn: Callable[[dict], dict] = run_sample) -> dict[int, dict]:
+            fn: Callable[[dict], dict] = run_sample, preload: Sequence[str] = ()) -> dict[int, dict]:
     """Run the samples not yet in the journal; returns {index: record} of all samples."""
     samples = list(samples)
     todo = [s for s in samples if journal.finished(s) is None]
@@ -275,7 +290,11 @@ def execute(samples: Iterable[dict], journal: Journal, *, workers: int = 1,
     elif workers <= 1:
         _worker_init()
         for s in todo:
-            on_record(fn(s))
+            try:
+                rec = fn(s)
+            except Exception as exc:          # fn is run_sample (never raises) unless a test
+                rec = _error_record(s, f"{type(exc).__name__}: {exc}")
+            on_record(rec)
     else:
-        _run_local(todo, workers, fn, on_record)
+        _run_local(todo, workers, fn, on_record, preload)
     return results
