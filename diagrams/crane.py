@@ -40,7 +40,8 @@ from neuroadapt.plants.crane import (PIVOT_HEIGHT_M, STATE_LABELS, CraneLagrangi
                                      CranePlant, payload_position)
 from neuroadapt.systems.crane_hji import TERM_LABELS, HjiParams, HjiSlidingController
 from neuroadapt.systems.crane_rbf import AxisRbfNetwork, AxisRbfParams
-from neuroadapt.systems.crane_reference import REFERENCE_LABELS, CraneReference, ReferenceParams
+from neuroadapt.systems.crane_reference import (REFERENCE_LABELS, CraneReference, ReferenceParams,
+                                                reference)
 from neuroadapt.systems.crane_saturation import ForceSaturation, SaturationParams
 from neuroadapt.systems.crane_sliding import (N_A, N_Q, SLIDING_LABELS, CraneSlidingVariable,
                                               sliding_matrix)
@@ -162,7 +163,12 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     dt = config.controller.period_s
     lb = LoopBuilder("crane_hji")
     crane = lb.add(CranePlant(config.plant), "crane")
-    ref = lb.add(CraneReference(reference_params(config)), "reference")
+    rp = reference_params(config)
+    if rp.profile == "step":     # a constant: a C++ source instead of a Python output
+        rp.check()
+        ref = lb.add(ConstantVectorSource(reference(rp, 0.0)), "reference")
+    else:
+        ref = lb.add(CraneReference(rp), "reference")
     sliding = lb.add(CraneSlidingVariable(config.controller.sliding), "sliding_variable")
     ctl = lb.add(HjiSlidingController(config.controller, CraneLagrangian(config.model)),
                  "hji_controller")

@@ -67,7 +67,7 @@ def hji_command(model, p: HjiParams, x, ref, s, delta_hat, lam=None, alpha=None)
     acc = ref[2 * N_A:] - lam * eda - alpha @ qd[N_A:]
     ff = mbar @ acc
     bias = cbar + gbar
-    fb = -(1.0 + 1.0 / (p.gamma * p.gamma)) * s
+    fb = (-1.0 - 1.0 / (p.gamma * p.gamma)) * s
     v = ff + bias + fb + delta_hat
     return v, np.concatenate([ff, bias, fb])
 

@@ -58,19 +58,31 @@ def durations(p: ReferenceParams) -> np.ndarray:
                       p.min_duration_s)
 
 
+class _Profile:
+    """Precomputed arrays of a ReferenceParams (keeps the per-sample cost small)."""
+
+    def __init__(self, p: ReferenceParams):
+        self.step = p.profile == "step"
+        self.qf = np.asarray(p.target_m, dtype=float)
+        self.q0 = np.asarray(p.start_m, dtype=float)
+        self.d = self.qf - self.q0
+        self.T = durations(p)
+        self.const = np.concatenate([self.qf, np.zeros(2 * N_A)])
+
+    def __call__(self, t: float) -> np.ndarray:
+        if self.step:
+            return self.const
+        T = self.T
+        tau = np.clip(t / T, 0.0, 1.0)
+        s = tau ** 3 * (10 - 15 * tau + 6 * tau * tau)
+        ds = 30 * tau ** 2 * (1 - tau) ** 2 / T
+        dds = 60 * tau * (1 - tau) * (1 - 2 * tau) / (T * T)
+        return np.concatenate([self.q0 + self.d * s, self.d * ds, self.d * dds])
+
+
 def reference(p: ReferenceParams, t: float) -> np.ndarray:
     """[q_ad, qd_ad, qdd_ad] at t, shape (9,) [m, m/s, m/s^2]."""
-    qf = np.asarray(p.target_m, dtype=float)
-    if p.profile == "step":
-        return np.concatenate([qf, np.zeros(2 * N_A)])
-    q0 = np.asarray(p.start_m, dtype=float)
-    T = durations(p)
-    tau = np.clip(t / T, 0.0, 1.0)
-    d = qf - q0
-    s = tau ** 3 * (10 - 15 * tau + 6 * tau * tau)
-    ds = 30 * tau ** 2 * (1 - tau) ** 2 / T
-    dds = 60 * tau * (1 - tau) * (1 - 2 * tau) / (T * T)
-    return np.concatenate([q0 + d * s, d * ds, d * dds])
+    return _Profile(p)(t).copy()
 
 
 class CraneReference(LeafSystem):
@@ -83,7 +95,7 @@ class CraneReference(LeafSystem):
     def __init__(self, params: ReferenceParams = ReferenceParams()):
         super().__init__()
         self.params = validated(params)
-        p = self.params
+        prof = _Profile(self.params)
         self.DeclareVectorOutputPort(
             "reference", BasicVector(3 * N_A),
-            lambda ctx, out: out.SetFromVector(reference(p, ctx.get_time())))
+            lambda ctx, out: out.SetFromVector(prof(ctx.get_time())))
