@@ -47,7 +47,7 @@ coordinate order is the tree order; ``COORDINATES`` and ``joint_order`` map it t
     output ``state``  (10) [x, y, l, phi, theta, xd, yd, ld, phid, thetad]
                       [m, m, m, rad, rad, m/s, m/s, m/s, rad/s, rad/s]
     output ``friction`` (3) D_1..3 [N]
-    output ``query``  the SceneGraph query object (for visualisers)
+    output ``query``  (abstract) the SceneGraph query object [-] (for visualisers)
 
 The plant sees U - D on its actuators.  Geometry is visual only (no contact): rails,
 bridge beam, trolley, payload sphere; the rope is drawn by the replay (its length
@@ -378,7 +378,7 @@ class CranePlant(Diagram):
     Input ports: ``force`` (3) U = [u_x, u_y, u_l] [N].
     Output ports: ``state`` (10) [x, y, l, phi, theta, xd, yd, ld, phid, thetad]
     [m, m, m, rad, rad, m/s, m/s, m/s, rad/s, rad/s]; ``friction`` (3) D [N];
-    ``query`` (abstract) the SceneGraph query object.
+    ``query`` (abstract) the SceneGraph query object [-].
     The MultibodyPlant (subsystem ``crane``) is driven by U - D (eq. 1).
     """
 

@@ -91,8 +91,8 @@ class RbfBank:
 class AxisRbfNetwork(LeafSystem):
     """n_axes adaptive RBF networks, discrete at ``period_s``.
 
-    Input ports: ``features`` (n_axes * n_inputs) z, axis-major, in the units of
-    ``input_scale``; ``sliding`` (n_axes) s [m/s].
+    Input ports: ``features`` (n_axes * n_inputs) z, axis-major [units of the
+    inputs, e.g. N or m/s; divided by input_scale inside]; ``sliding`` (n_axes) s [m/s].
     Output ports: ``estimate`` (n_axes) delta_hat [N]; ``weights``
     (n_axes * n_nodes) W_hat [N], row i = axis i; ``weight_norm`` (1) ||W_hat||_F [N].
     """
