@@ -34,6 +34,7 @@ from neuroadapt.systems.allocation import SURFACES, Allocation, output_names
 from neuroadapt.systems.guidance import (COMMAND_LABELS, PATH_LABELS, LandingGuidance,
                                          LandingPath, OuterLoopParams, TrajectoryParams)
 from neuroadapt.systems.landing_abnc import LandingAbncStage, LandingStageParams
+from neuroadapt.systems.landing_ndi import LandingNdiParams, LandingNdiStage
 from neuroadapt.systems.validation import (check_choice, check_int, check_positive,
                                            check_range, check_size, validate)
 from neuroadapt.systems.winds import LandingWind, WindParams
@@ -159,6 +160,40 @@ def _nn3_default():
 
 
 @dataclass
+class NdiGains:
+    """NDI baseline (spec section 7, calibrated bandwidths) [1/s]; gamma_rate_limit
+    [rad/s]; Newton iterations per sample."""
+
+    Gamma_nn1: list[float] = field(default_factory=lambda: [4.0, 4.0, 3.0])
+    Gamma_nn2: list[float] = field(default_factory=lambda: [2.0, 2.0, 1.5])
+    Gamma_nn3: list[float] = field(default_factory=lambda: [0.5, 0.8, 0.3])
+    gamma_rate_limit: float = 0.06
+    newton_iterations: int = 3
+
+    def check(self) -> None:
+        for k in ("Gamma_nn1", "Gamma_nn2", "Gamma_nn3"):
+            check_size(k, getattr(self, k), 3)
+        check_positive("gamma_rate_limit", self.gamma_rate_limit)
+        check_int("newton_iterations", self.newton_iterations, lo=1, hi=50)
+
+
+class ControllerModel:
+    """The NDI's copy of the healthy plant model: zero wind, same F16Params."""
+
+    def __init__(self, params: f16m.F16Params):
+        from neuroadapt.plants.f16 import data as d
+        self.params = params
+        self.mass, self.g, self.S = d.MASS_KG, d.G_MPS2, d.S_M2
+
+    def evaluate(self, x, u):
+        return f16m.evaluate(list(map(float, x)), list(map(float, u)), [0.0, 0.0, 0.0],
+                             self.params)
+
+    def thrust(self, throttle, h, mach):
+        return f16m.thrust_command(throttle, h, mach)
+
+
+@dataclass
 class Config:
     """The landing closed loop (YAML ``config:``; spec section 8 base file)."""
 
@@ -177,13 +212,14 @@ class Config:
     nn1: NetGains = field(default_factory=_nn1_default)
     nn2: NetGains = field(default_factory=_nn2_default)
     nn3: NetGains = field(default_factory=_nn3_default)
+    ndi: NdiGains = field(default_factory=NdiGains)
     wind: WindParams = field(default_factory=WindParams)
     failures: list[FailureSpec] = field(default_factory=list)
     log_period_s: float = 0.02
     parameter_log_period_s: float = 1.0
 
     def check(self) -> None:
-        check_choice("controller", self.controller, ("abnc",))
+        check_choice("controller", self.controller, ("abnc", "ndi"))
         check_choice("allocation", self.allocation, ("ssrc", "msrc"))
         check_positive("period_s", self.period_s)
         if self.actuator.size != 5:
@@ -319,6 +355,26 @@ def stage_params(config: Config, tr, dv=None) -> dict:
     return out
 
 
+def ndi_params(config: Config, tr, sp: dict) -> dict:
+    """The three LandingNdiParams (spec section 7): the ABNC stages' limits and
+    integral gains (z0 = 0), the calibrated NDI bandwidths."""
+    g = config.ndi
+    out = {}
+    T0 = float(tr.state[12])
+    init = {"nn3": [0.0, float(tr.state[1]), T0], "nn2": [0.0, 0.0, 0.0],
+            "nn1": list(sp["nn1"].output_bias)}
+    gam = {"nn1": g.Gamma_nn1, "nn2": g.Gamma_nn2, "nn3": g.Gamma_nn3}
+    for k in ("nn1", "nn2", "nn3"):
+        s = sp[k]
+        out[k] = LandingNdiParams(
+            kind=k, allocation=config.allocation, Gamma=list(gam[k]),
+            integral_gain=list(s.integral_gain), integral_limit=list(s.integral_limit),
+            command_min=list(s.command_min), command_max=list(s.command_max),
+            initial_solution=init[k], gamma_rate_limit=g.gamma_rate_limit,
+            newton_iterations=g.newton_iterations, period_s=config.period_s)
+    return out
+
+
 # ---------------------------------------------------------------------------
 def build(config: Config, seed: int = 0) -> ClosedLoop:
     validate(config, "config")
@@ -337,9 +393,16 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
                               ground_altitude_m=config.plant.ground_altitude_m), "wind")
     guid = lb.add(LandingGuidance(config.trajectory, config.outer, dt), "guidance")
     sp = stage_params(config, tr)
-    nn3 = lb.add(LandingAbncStage(sp["nn3"]), "NN3_stage")
-    nn2 = lb.add(LandingAbncStage(sp["nn2"]), "NN2_stage")
-    nn1 = lb.add(LandingAbncStage(sp["nn1"]), "NN1_stage")
+    if config.controller == "abnc":
+        nn3 = lb.add(LandingAbncStage(sp["nn3"]), "NN3_stage")
+        nn2 = lb.add(LandingAbncStage(sp["nn2"]), "NN2_stage")
+        nn1 = lb.add(LandingAbncStage(sp["nn1"]), "NN1_stage")
+    else:
+        np_ = ndi_params(config, tr, sp)
+        cm = ControllerModel(f16p)
+        nn3 = lb.add(LandingNdiStage(np_["nn3"], cm), "NDI_K3_stage")
+        nn2 = lb.add(LandingNdiStage(np_["nn2"], cm), "NDI_K2_stage")
+        nn1 = lb.add(LandingNdiStage(np_["nn1"], cm), "NDI_K1_stage")
     alloc = lb.add(Allocation(config.allocation), f"{config.allocation.upper()}_allocation")
     act = lb.add(Actuator(config.actuator, name="actuators"), "actuators")
     fail = lb.add(SurfaceFailure(5, list(config.failures), name="surface_failures"),

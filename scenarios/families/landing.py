@@ -234,7 +234,7 @@ def metrics(data: RunData, config: dg.Config) -> dict:
         n = len(labels)
         for j, lab in enumerate(labels):
             neurons[lab] = int(round(last[6 + n + j]))
-    out["neurons"] = neurons
+    out["neurons"] = neurons if config.controller == "abnc" else {}
     wc = data.values["wind_components"]
     st = data.values["wind_steps"][-1] if data.values["wind_steps"].size else []
     step_names = ([f"north_{a:g}" for a, _ in config.wind.north_steps_mps]

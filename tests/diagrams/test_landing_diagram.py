@@ -69,3 +69,18 @@ def test_config_checks_name_the_field():
     cfg = L.Config(controller="pid")
     with pytest.raises(ValueError, match="controller"):
         L.build(cfg)
+
+
+def test_ndi_loop_holds_the_start():
+    cfg = L.Config(controller="ndi")
+    cfg.wind.turbulence.enabled = False
+    cfg.wind.east_steps_mps = []
+    cfg.wind.down_steps_mps = []
+    cl = L.build(cfg, seed=0)
+    sim = Simulator(cl.diagram)
+    ctx = sim.get_mutable_context()
+    cl.set_initial_conditions(ctx)
+    sim.AdvanceTo(3.0)
+    plant = cl.systems["plant"]
+    x = plant.GetOutputPort("state").Eval(plant.GetMyContextFromRoot(ctx))
+    assert abs(x[11] - 600.0) < 1.0 and abs(x[0] - 83.0) < 1.0 and abs(x[3]) < 0.01

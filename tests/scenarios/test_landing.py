@@ -15,7 +15,8 @@ from neuroadapt.systems.actuators import FailureSpec
 
 NAMES = ["landing-calm", "landing-ssrc-nominal", "landing-ssrc-el-ail", "landing-msrc-nominal",
          "landing-msrc-el-ail", "landing-msrc-ail-ail", "landing-ssrc-ail-ail",
-         "landing-msrc-ail-ail-k017"]
+         "landing-msrc-ail-ail-k017", "landing-ndi-calm", "landing-ndi-nominal",
+         "landing-ndi-el-ail", "landing-ndi-msrc-ail-ail"]
 
 
 @pytest.mark.parametrize("name", NAMES)
@@ -25,6 +26,11 @@ def test_scenarios_load(name):
     if "msrc" in name:
         assert sc.config.allocation == "msrc" and len(sc.config.nn1.Omega) == 5
         assert sc.config.nn3.Lambda[2][2] == 1.5 and sc.config.nn3.Omega == [7.5, 16.0, 5.0]
+    if "ndi" in name:
+        assert sc.config.controller == "ndi" and sc.config.trajectory.flare_lead_s == 0.0
+    else:
+        assert sc.config.controller == "abnc" and sc.config.trajectory.flare_lead_s == 1.85
+    assert sc.config.trajectory.touchdown_sink_mps == 0.65
     if name.endswith("k017"):
         assert sc.config.plant.diff_elevator_roll_fraction == 0.17
 

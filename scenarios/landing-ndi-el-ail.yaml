@@ -1,0 +1,7 @@
+# Baseline with the Fig. 6 failures (SSRC).
+diagram: landing
+base: landing-ssrc-el-ail
+description: "NDI baseline landing, SSRC, left elevator -8 deg at 10 s + left aileron +8 deg at 8 s"
+config:
+  controller: ndi
+  trajectory: {flare_lead_s: 0.0}

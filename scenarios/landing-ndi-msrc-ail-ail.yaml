@@ -1,0 +1,7 @@
+# Baseline with the Fig. 8 failures (MSRC, minimum-norm K1 over five surfaces).
+diagram: landing
+base: landing-msrc-ail-ail
+description: "NDI baseline landing, MSRC, left aileron +8 deg + right aileron -10 deg at 8 s"
+config:
+  controller: ndi
+  trajectory: {flare_lead_s: 0.0}
