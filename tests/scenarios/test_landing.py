@@ -26,7 +26,7 @@ def test_scenarios_load(name):
     if "msrc" in name:
         assert sc.config.allocation == "msrc" and len(sc.config.nn1.Omega) == 5
         assert sc.config.nn3.Lambda[2][2] == 1.5 and sc.config.nn3.Omega == [7.5, 16.0, 5.0]
-    if "ndi" in name:
+    if name.startswith("landing-ndi"):
         assert sc.config.controller == "ndi" and sc.config.trajectory.flare_lead_s == 0.0
     else:
         assert sc.config.controller == "abnc" and sc.config.trajectory.flare_lead_s == 1.85
