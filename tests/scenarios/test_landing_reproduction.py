@@ -4,8 +4,8 @@ Each landing takes 5-15 s of wall time (more on a loaded machine), so these are
 marked ``reproduction``; ``tests/scenarios/test_landing.py`` has the short CI form.
 The thresholds are the paper's Table 1 pill box, not fitted to these runs.
 
-The calm-air landing is the calibration case of the flare (docs/landing.md) and must
-pass.  The five paper cases fly moderate turbulence and the +-5 / +-3 m/s shears of
+The calm-air landings are the calibration cases of the flare (docs/landing.md) and
+must pass.  The five paper cases fly moderate turbulence and the +-5 / +-3 m/s shears of
 the spec. With this project's readings they land, but outside the pill box (short or
 long, hard): they are marked ``xfail`` with the measured reason (docs/landing.md,
 "What does not reproduce").  If a change makes them pass, the xfail turns into an
@@ -25,12 +25,14 @@ def _run(name):
     return runner.run(name, progress=None, with_analysis=False).metrics
 
 
-def test_calm_landing_inside_the_pill_box():
+def test_calm_landings_inside_the_pill_box():
+    """The two calibration cases: NDI (sink target, x = 200 +- 20 m) and ABNC (lead)."""
+    m = _run("landing-ndi-calm")
+    assert m["status"] == "ok" and m["pill_box"]["pass"], m["pill_box"]
+    assert 180.0 <= m["pill_box"]["x"]["value"] <= 220.0
     m = _run("landing-calm")
     assert m["status"] == "ok" and m["touchdown"]["occurred"]
-    pb = m["pill_box"]
-    assert pb["pass"], pb
-    assert 180.0 <= pb["x"]["value"] <= 220.0          # the calibration target 200 +- 20 m
+    assert m["pill_box"]["pass"], m["pill_box"]
 
 
 @pytest.mark.xfail(reason="blocked: moderate turbulence + shears, touchdown outside the pill box "
