@@ -323,8 +323,8 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
     fig.suptitle(f"{data.scenario}: winds (cf. paper Fig. 5)", fontsize=10)
     for ax, xv, xl in ((axes[0], X[:, 11], "altitude h [m]"), (axes[1], t, "time [s]")):
         ax.plot(xv, ug, lw=0.8, label="u_g Dryden (body x)")
-        ax.plot(xv, W[:, 1], lw=1.2, label="v_w east")
-        ax.plot(xv, W[:, 2], lw=1.2, label="w_w down")
+        ax.plot(xv, W[:, 1], lw=1.2, label="east wind (v_w step + u_g share)")
+        ax.plot(xv, W[:, 2], lw=1.2, label="down wind (w_w step + u_g share)")
         ax.set_xlabel(xl)
         ax.set_ylabel("wind [m/s]")
         ax.grid(True, alpha=0.3)
