@@ -1,7 +1,8 @@
 """Paper 000, Sec. III-IV, Figs. 6-8: the landing scenarios at full length.
 
 Each landing takes 5-15 s of wall time (more on a loaded machine), so these are
-marked ``reproduction``; ``tests/scenarios/test_landing.py`` has the short CI form.
+marked ``reproduction`` and run with NEUROADAPT_FULL=1; ``tests/scenarios/test_landing.py``
+has the short CI form.
 The thresholds are the paper's Table 1 pill box, not fitted to these runs.
 
 The calm-air landings are the calibration cases of the flare (docs/landing.md) and
@@ -11,11 +12,15 @@ long, hard): they are marked ``xfail`` with the measured reason (docs/landing.md
 "What does not reproduce").  If a change makes them pass, the xfail turns into an
 XPASS and is reported.
 """
+import os
+
 import pytest
 
 from neuroadapt.scenarios import runner
 
-pytestmark = pytest.mark.reproduction
+FULL = os.environ.get("NEUROADAPT_FULL") == "1"
+pytestmark = [pytest.mark.reproduction,
+              pytest.mark.skipif(not FULL, reason="full landings: set NEUROADAPT_FULL=1")]
 
 PAPER = ["landing-ssrc-nominal", "landing-ssrc-el-ail", "landing-msrc-nominal",
          "landing-msrc-el-ail", "landing-msrc-ail-ail"]
