@@ -139,7 +139,7 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
         _line(ax, umax, f"+/- {umax:g} N limit")
         _line(ax, -umax)
         lo, hi = (np.min(v[:, j]), np.max(v[:, j])) if v.size else (-umax, umax)
-        ax.set_ylim(max(lo, -3 * umax) - 1.0, min(hi, 3 * umax) + 1.0)
+        ax.set_ylim(max(min(lo, -umax), -3 * umax) - 1.0, min(max(hi, umax), 3 * umax) + 1.0)
         ax.set_ylabel(f"force on {AXES[j]} [N]")
     axes[-1].set_xlabel("time [s]")
     finish(fig, axes, data)
