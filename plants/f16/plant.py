@@ -44,6 +44,12 @@ FLIGHT_DATA_UNITS = ("Pa", "-", "-")
 class F16Plant(LeafSystem):
     """F-16 six-degree-of-freedom plant (S&L Appendix A model, split surfaces).
 
+    Input ports: ``controls`` (6) [-, rad, rad, rad, rad, rad] throttle, el_l, el_r,
+    ail_l, ail_r, rudder; ``wind_ned`` (3) [m/s] wind north, east, down.
+    Output ports: ``state`` (13) [m/s, rad x5, rad/s x3, m x3, N] (``model.STATE_NAMES``);
+    ``wind_axes`` (6) [rad, rad, rad, m/s, rad, rad] mu, gamma, chi, V_a, alpha_a, beta_a;
+    ``flight_data`` (3) [Pa, -, -] qbar, Mach, n_z.  Details in the module docstring.
+
     Parameters
     ----------
     params : F16Params
