@@ -65,3 +65,16 @@ def test_smooth_reference_keeps_swing_below_2deg_and_networks_beat_baseline():
     _, base, _ = _run("crane-baseline", ["config.replay=false"])
     _, nets, _ = _run("crane", ["config.replay=false"])
     assert max(nets["final_error_m"]) < max(base["final_error_m"])
+
+
+@pytest.mark.parametrize("override, field", [
+    ("config.initial_position_m=[0.0, 0.0, -1.0]", "initial_position_m"),
+    ("config.controller.gamma=0.0", "gamma"),
+    ("config.plant.friction_reading=viscous", "friction_reading"),
+    ("config.reference.profile=cubic", "profile"),
+    ("config.disturbance_network.width=-1.0", "width"),
+])
+def test_bad_config_names_the_field(override, field):
+    with pytest.raises(Exception, match=field):
+        sc = loading.load_scenario("crane", [override, "config.replay=false"])
+        simulation.build(sc)
