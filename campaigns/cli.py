@@ -58,7 +58,7 @@ def _families(samples) -> list[str]:
 def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int] = None,
                  scheduler: Optional[str] = None, samples: Optional[int] = None,
                  resume: bool = False, progress_stream=None, quiet: bool = False,
-                 fn=execute.run_sample) -> CampaignRun:
+                 fn=execute.run_sample, pool: bool = False) -> CampaignRun:
     """Expand, check, run and write a campaign; see the module docstring."""
     campaign = load_campaign(name)
     if samples is not None and samples < 1:
@@ -80,13 +80,13 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
     interrupted = False
     try:
         records = execute.execute(dicts, journal, workers=workers, scheduler=scheduler,
-                                  progress=prog, fn=fn, preload=_families(todo))
+                                  progress=prog, fn=fn, preload=_families(todo), pool=pool)
     except KeyboardInterrupt:
         interrupted = True
         records = {d["index"]: journal.finished(d) for d in dicts if journal.finished(d) is not None}
     finally:
         journal.close()
-    info = {"engine": f"dask ({scheduler})" if scheduler else ("in-process" if workers == 1 else "process pool"),
+    info = {"engine": f"dask ({scheduler})" if scheduler else ("in-process" if workers == 1 and not pool else "process pool"),
             "workers": workers, "samples_total": total, "draws": n_draws,
             "samples_requested": samples, "resumed": skipped,
             "elapsed_s": round(time.perf_counter() - t0, 2), "interrupted": interrupted}

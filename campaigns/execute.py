@@ -267,8 +267,11 @@ def _run_dask(todo: list[dict], address: str, workers: int, fn, on_record) -> No
 
 def execute(samples: Iterable[dict], journal: Journal, *, workers: int = 1,
             scheduler: Optional[str] = None, progress: Optional[Progress] = None,
-            fn: Callable[[dict], dict] = run_sample, preload: Sequence[str] = ()) -> dict[int, dict]:
-    """Run the samples not yet in the journal; returns {index: record} of all samples."""
+            fn: Callable[[dict], dict] = run_sample, preload: Sequence[str] = (),
+            pool: bool = False) -> dict[int, dict]:
+    """Run the samples not yet in the journal; returns {index: record} of all samples.
+
+    One worker runs in this process unless ``pool`` (a one-process pool, for benchmarks)."""
     samples = list(samples)
     todo = [s for s in samples if journal.finished(s) is None]
     results = {s["index"]: journal.finished(s) for s in samples if journal.finished(s) is not None}
@@ -287,7 +290,7 @@ def execute(samples: Iterable[dict], journal: Journal, *, workers: int = 1,
         return results
     if scheduler:
         _run_dask(todo, scheduler, workers, fn, on_record)
-    elif workers <= 1:
+    elif workers <= 1 and not pool:
         _worker_init()
         for s in todo:
             try:

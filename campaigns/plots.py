@@ -1,16 +1,19 @@
 """Campaign figures: failure envelopes over two varied names, ECDFs of metrics.
 
-Envelope.  One panel per controller.  When both axes are grid entries the panel is
+Envelope.  One panel per controller (and one row of panels per level of ``by``
+when the entry names one).  When both axes are grid entries the panel is
 a heat map over the grid cells: for ``metric: success`` the cell is the success
 rate over the samples in it (the other varied names), otherwise the median of the
-metric over its successful samples; a cell with no such sample is grey and marked
-"x" (no successful sample).  When either axis is drawn from a distribution the
-panel is a scatter: successful samples coloured by the metric (or green for
-``success``), failed samples as black crosses.
+metric over its runs with status ok (stable, whether or not they pass a success
+threshold on a metric); a cell with no such run is grey and marked "x".  When
+either axis is drawn from a distribution the panel is a scatter: successful
+samples in green (``success``) or runs with status ok coloured by the metric, the
+others as black crosses.
 
 ECDF.  One panel per metric in the campaign's ``metrics``: the empirical CDF of the
-metric over the successful samples of each controller; the legend says how many
-samples of that controller have no value (diverged, error, or a null metric).
+metric over the runs with status ok of each controller, as a fraction of all its
+samples; the legend says how many samples of that controller have no value
+(diverged, error, or a null metric).
 """
 import math
 from pathlib import Path
@@ -41,83 +44,109 @@ def _cell(v):
     return f"{v:.3g}" if isinstance(v, float) else str(v)
 
 
+def _grid_values(table, ctrl, env, xs, ys, success):
+    Z = np.full((len(ys), len(xs)), np.nan)
+    for iy, yv in enumerate(ys):
+        for ix, xv in enumerate(xs):
+            rs = [r for r in table if r["controller"] == ctrl and r.get(env.x) == xv and r.get(env.y) == yv]
+            if not rs:
+                continue
+            if success:
+                Z[iy, ix] = np.mean([bool(r["success"]) for r in rs])
+            else:
+                vals = [numeric(r.get(env.metric)) for r in rs if r["status"] == "ok"]
+                vals = [v for v in vals if v is not None]
+                if vals:
+                    Z[iy, ix] = float(np.median(vals))
+    return Z
+
+
 def envelope(campaign: Campaign, table: list[dict], env, path: Path) -> Path:
     ctrls = list(dict.fromkeys(r["controller"] for r in table))
     n = max(1, len(ctrls))
-    fig, axes = plt.subplots(1, n, figsize=(4.3 * n + 1.2, 4.2), squeeze=False, sharey=True)
-    axes = axes[0]
+    by_levels = [None]
+    if env.by:
+        present = {r.get(env.by) for r in table}
+        by_levels = [v for v in (_levels(campaign, env.by) or []) if v in present] or [None]
+    nr = len(by_levels)
+    fig, axes = plt.subplots(nr, n, figsize=(4.3 * n + 1.2, 0.8 + 3.6 * nr), squeeze=False,
+                             sharey=True, sharex=True)
     xs, ys = _levels(campaign, env.x), _levels(campaign, env.y)
     success = env.metric == "success"
-    what = "success rate" if success else f"median {env.metric} (successful samples)"
-    fig.suptitle(f"campaign {campaign.name}: {what} over {env.x} x {env.y}", fontsize=10)
+    what = "success rate" if success else f"median {env.metric} over the runs with status ok"
+    others = [v.name for v in campaign.spec.vary if v.name not in (env.x, env.y, env.by)]
+    fig.suptitle(f"campaign {campaign.name}: {what}"
+                 + (f"\n(each cell pools {', '.join(others)})" if others else ""), fontsize=10)
+
+    def label(ax, c, lev):
+        ax.set_title(c + (f", {env.by} = {_cell(lev)}" if lev is not None else ""), fontsize=9)
+
+    def rows_of(lev):
+        return table if lev is None else [r for r in table if r.get(env.by) == lev]
+
     if xs is not None and ys is not None:
-        grids = []
-        for c in ctrls:
-            Z = np.full((len(ys), len(xs)), np.nan)
-            for iy, yv in enumerate(ys):
-                for ix, xv in enumerate(xs):
-                    rs = [r for r in table if r["controller"] == c and r.get(env.x) == xv
-                          and r.get(env.y) == yv]
-                    if not rs:
-                        continue
-                    if success:
-                        Z[iy, ix] = np.mean([bool(r["success"]) for r in rs])
-                    else:
-                        vals = [numeric(r.get(env.metric)) for r in rs if r["success"]]
-                        vals = [v for v in vals if v is not None]
-                        if vals:
-                            Z[iy, ix] = float(np.median(vals))
-            grids.append(Z)
-        finite = np.concatenate([g[np.isfinite(g)] for g in grids]) if grids else np.array([])
+        grids = {(k, c): _grid_values(rows_of(lev), c, env, xs, ys, success)
+                 for k, lev in enumerate(by_levels) for c in ctrls}
+        finite = np.concatenate([g[np.isfinite(g)] for g in grids.values()])
         vmin, vmax = (0.0, 1.0) if success or finite.size == 0 else (float(finite.min()), float(finite.max()))
         if vmax <= vmin:
             vmax = vmin + 1e-12
         cmap = plt.get_cmap("RdYlGn" if success else "viridis_r").copy()
         cmap.set_bad("0.75")
         im = None
-        for ax, c, Z in zip(axes, ctrls, grids):
-            im = ax.imshow(np.ma.masked_invalid(Z), origin="lower", aspect="auto", cmap=cmap,
-                           vmin=vmin, vmax=vmax)
-            for iy in range(len(ys)):
-                for ix in range(len(xs)):
-                    z = Z[iy, ix]
-                    ax.text(ix, iy, "x" if not np.isfinite(z) else (f"{100 * z:.0f}%" if success else f"{z:.3g}"),
-                            ha="center", va="center", fontsize=7, color="k")
-            ax.set_xticks(range(len(xs)), [_cell(v) for v in xs], fontsize=8)
-            ax.set_yticks(range(len(ys)), [_cell(v) for v in ys], fontsize=8)
-            ax.set_title(c, fontsize=9)
+        for k, lev in enumerate(by_levels):
+            for ax, c in zip(axes[k], ctrls):
+                Z = grids[(k, c)]
+                im = ax.imshow(np.ma.masked_invalid(Z), origin="lower", aspect="auto", cmap=cmap,
+                               vmin=vmin, vmax=vmax)
+                frac = (Z - vmin) / (vmax - vmin)
+                for iy in range(len(ys)):
+                    for ix in range(len(xs)):
+                        z = Z[iy, ix]
+                        txt = "x" if not np.isfinite(z) else (f"{100 * z:.0f}%" if success else f"{z:.3g}")
+                        white = not success and np.isfinite(z) and frac[iy, ix] > 0.6
+                        ax.text(ix, iy, txt, ha="center", va="center", fontsize=7,
+                                color="w" if white else "k")
+                ax.set_xticks(range(len(xs)), [_cell(v) for v in xs], fontsize=8)
+                ax.set_yticks(range(len(ys)), [_cell(v) for v in ys], fontsize=8)
+                label(ax, c, lev)
+            axes[k][0].set_ylabel(env.y)
+        for ax in axes[-1]:
             ax.set_xlabel(env.x)
-        axes[0].set_ylabel(env.y)
         if im is not None:
-            cb = fig.colorbar(im, ax=list(axes), fraction=0.03, pad=0.02)
-            cb.set_label(what + ("" if success else "; grey/x: no successful sample"), fontsize=8)
+            cb = fig.colorbar(im, ax=list(axes.ravel()), fraction=0.03, pad=0.02)
+            cb.set_label("success rate" if success else f"{env.metric} (grey, x: no run with status ok)",
+                         fontsize=8)
     else:
-        allv = [numeric(r.get(env.metric)) for r in table if r["success"]] if not success else []
+        allv = [numeric(r.get(env.metric)) for r in table if r["status"] == "ok"] if not success else []
         allv = [v for v in allv if v is not None]
         vmin, vmax = (min(allv), max(allv)) if allv else (0.0, 1.0)
         sc = None
-        for ax, c in zip(axes, ctrls):
-            rs = [r for r in table if r["controller"] == c]
-            ok = [r for r in rs if r["success"]]
-            bad = [r for r in rs if not r["success"]]
-            xo = [numeric(r.get(env.x)) for r in ok]
-            yo = [numeric(r.get(env.y)) for r in ok]
-            if success:
-                ax.scatter(xo, yo, s=14, c="tab:green", label=f"success ({len(ok)})")
-            else:
-                cv = [numeric(r.get(env.metric)) for r in ok]
-                cv = [np.nan if v is None else v for v in cv]
-                sc = ax.scatter(xo, yo, s=14, c=cv, cmap="viridis_r", vmin=vmin, vmax=vmax,
-                                label=f"success ({len(ok)})")
-            ax.scatter([numeric(r.get(env.x)) for r in bad], [numeric(r.get(env.y)) for r in bad],
-                       s=22, marker="x", c="k", label=f"failed ({len(bad)})")
-            ax.set_title(c, fontsize=9)
+        for k, lev in enumerate(by_levels):
+            for ax, c in zip(axes[k], ctrls):
+                rs = [r for r in rows_of(lev) if r["controller"] == c]
+                ok = [r for r in rs if (r["success"] if success else r["status"] == "ok")]
+                bad = [r for r in rs if r not in ok]
+                xo = [numeric(r.get(env.x)) for r in ok]
+                yo = [numeric(r.get(env.y)) for r in ok]
+                if success:
+                    ax.scatter(xo, yo, s=14, c="tab:green", label=f"success ({len(ok)})")
+                else:
+                    cv = [numeric(r.get(env.metric)) for r in ok]
+                    cv = [np.nan if v is None else v for v in cv]
+                    sc = ax.scatter(xo, yo, s=14, c=cv, cmap="viridis_r", vmin=vmin, vmax=vmax,
+                                    label=f"status ok ({len(ok)})")
+                ax.scatter([numeric(r.get(env.x)) for r in bad], [numeric(r.get(env.y)) for r in bad],
+                           s=22, marker="x", c="k", label=f"{'failed' if success else 'diverged / error'} ({len(bad)})")
+                label(ax, c, lev)
+                ax.grid(True, alpha=0.3)
+                ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=7,
+                          frameon=False)
+            axes[k][0].set_ylabel(env.y)
+        for ax in axes[-1]:
             ax.set_xlabel(env.x)
-            ax.grid(True, alpha=0.3)
-            ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2, fontsize=7, frameon=False)
-        axes[0].set_ylabel(env.y)
         if sc is not None:
-            cb = fig.colorbar(sc, ax=list(axes), fraction=0.03, pad=0.02)
+            cb = fig.colorbar(sc, ax=list(axes.ravel()), fraction=0.03, pad=0.02)
             cb.set_label(env.metric, fontsize=8)
     fig.savefig(path, dpi=110, bbox_inches="tight")
     plt.close(fig)
@@ -128,11 +157,12 @@ def ecdfs(campaign: Campaign, table: list[dict], metrics: list[str], path: Path)
     ctrls = list(dict.fromkeys(r["controller"] for r in table))
     n = max(1, len(metrics))
     fig, axes = plt.subplots(n, 1, figsize=(8.5, 1.0 + 2.8 * n), squeeze=False)
-    fig.suptitle(f"campaign {campaign.name}: empirical CDFs over the successful samples", fontsize=10)
+    fig.suptitle(f"campaign {campaign.name}: empirical CDFs over the runs with status ok "
+                 "(a curve tops out at its share of such runs)", fontsize=10)
     for ax, m in zip(axes[:, 0], metrics):
         for c in ctrls:
             rs = [r for r in table if r["controller"] == c]
-            vals = sorted(v for v in (numeric(r.get(m)) for r in rs if r["success"]) if v is not None)
+            vals = sorted(v for v in (numeric(r.get(m)) for r in rs if r["status"] == "ok") if v is not None)
             missing = len(rs) - len(vals)
             lab = f"{c} (n = {len(vals)}" + (f", {missing} without a value" if missing else "") + ")"
             if vals:
@@ -154,7 +184,8 @@ def all_plots(campaign: Campaign, table: list[dict], out_dir: Path) -> list[Path
     if not table:
         return files
     for i, env in enumerate(campaign.spec.envelope):
-        name = f"envelope_{env.metric.replace('.', '_').replace('[', '_').replace(']', '')}_{env.x}_{env.y}.png"
+        metric = env.metric.replace('.', '_').replace('[', '_').replace(']', '')
+        name = f"envelope_{metric}_{env.x}_{env.y}" + (f"_by_{env.by}" if env.by else "") + ".png"
         files.append(envelope(campaign, table, env, out_dir / name))
     if campaign.spec.metrics:
         files.append(ecdfs(campaign, table, campaign.spec.metrics, out_dir / "ecdf.png"))

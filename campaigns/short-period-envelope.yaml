@@ -15,14 +15,16 @@ controllers:
   - {name: ndi, scenario: short-period-ndi}
 vary:
   - name: failure_time_s
-    keys: [config.failures[0].time_s, duration_s]
+    keys: ["config.failures[0].time_s", duration_s]
     offset: [0.0, 100.0]
     values: [100, 200, 300, 400]
-  - {name: position_deg, keys: [config.failures[0].position_deg], values: [-20, -10, 0, 10, 20]}
-  - {name: mode, keys: [config.failures[0].mode], choices: [hardover, stuck]}
-seed_samples: false
+  - {name: position_deg, keys: ["config.failures[0].position_deg"], values: [-20, -10, 0, 10, 20]}
+  - {name: mode, keys: ["config.failures[0].mode"], choices: [hardover, stuck]}
+seed_samples: false                # the short-period loop has no random element
 metrics: [alpha_nrmse_post_failure, alpha_nrmse_pre_failure]
+# Success = stable (status ok: alpha stays within +-90 deg) AND tracking after the
+# failure: alpha_nrmse_post_failure <= 0.5 (the error's rms at most half the command's).
+success: {metric: alpha_nrmse_post_failure, max: 0.5}
 envelope:
-  - {x: failure_time_s, y: position_deg, metric: success}
-  - {x: failure_time_s, y: position_deg, metric: alpha_nrmse_post_failure}
-  - {x: position_deg, y: mode, metric: alpha_nrmse_post_failure}
+  - {x: failure_time_s, y: position_deg, metric: success, by: mode}
+  - {x: failure_time_s, y: position_deg, metric: alpha_nrmse_post_failure, by: mode}

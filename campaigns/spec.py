@@ -23,7 +23,7 @@ A campaign file ``campaigns/<name>.yaml``::
     metrics: [alpha_nrmse_post_failure]          # summarised, plotted (ECDFs)
     success: {metric: "", max: .inf}   # success = status ok (and metric <= max when a metric is named)
     envelope:                          # failure-envelope maps over two varied names
-      - {x: failure_time_s, y: position_deg, metric: success}
+      - {x: failure_time_s, y: position_deg, metric: success, by: mode}   # a row per mode
 
 Distributions are Drake's stochastic schema (``pydrake.common.schema``): ``!Uniform
 {min, max}``, ``!Gaussian {mean, stddev}``, ``!UniformDiscrete {values}``,
@@ -79,6 +79,7 @@ class Envelope:
     x: str = ""
     y: str = ""
     metric: str = "success"
+    by: str = ""          # optional third varied name (grid): one row of panels per level
 
 
 @dataclass
@@ -213,6 +214,15 @@ def check_spec(spec: CampaignSpec, where: str) -> None:
                     + (f" (did you mean {hint[0]!r}?)" if hint else "") + f"; varied: {', '.join(vnames)}")
         if e.x == e.y:
             bad(f"envelope[{i}]", "x and y must be two different varied names")
+        if e.by:
+            if e.by not in vnames:
+                hint = difflib.get_close_matches(e.by, vnames, n=1)
+                bad(f"envelope[{i}].by", f"unknown varied name {e.by!r}"
+                    + (f" (did you mean {hint[0]!r}?)" if hint else "") + f"; varied: {', '.join(vnames)}")
+            if e.by in (e.x, e.y):
+                bad(f"envelope[{i}].by", "must differ from x and y")
+            if not next(v for v in spec.vary if v.name == e.by).is_grid:
+                bad(f"envelope[{i}].by", f"{e.by!r} is drawn from a distribution; by needs a grid entry")
     if spec.success.metric and math.isnan(spec.success.max):
         bad("success.max", "must be a number")
 
