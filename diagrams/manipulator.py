@@ -26,6 +26,7 @@ import numpy as np
 from pydrake.systems.primitives import Saturation, ZeroOrderHold
 
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
+from neuroadapt.diagrams.replay import Replay, ReplayParams
 from neuroadapt.plants.manipulator import STATE_LABELS, ArmModel, ArmParams, ManipulatorPlant
 from neuroadapt.systems.joint_controller import NOMINAL_DIAG_LABELS, NominalModelController, NominalParams
 from neuroadapt.systems.joint_disturbance import DisturbanceGenerator, DisturbanceParams
@@ -68,6 +69,8 @@ class Config:
         masses and inertias times model_scale (paper: 0.4, M0 = M - 0.6 M).
     torque_limit_Nm : actuator saturation (0 = none).
     log_period_s : a multiple of the controller period.
+    replay : record a Meshcat replay of the arm (``replay.html``); campaigns turn
+        it off.
     """
 
     controller: Controller = field(default_factory=lambda: RbfParams(period_s=2e-3))
@@ -82,6 +85,10 @@ class Config:
     model_scale: float = 0.4
     torque_limit_Nm: float = 0.0
     log_period_s: float = 0.01
+    replay: bool = True
+    # 25 frames/s: every frame falls on a 2 ms integrator step, so recording does not
+    # change the steps (and the numbers) of the run
+    replay_params: ReplayParams = field(default_factory=lambda: ReplayParams(fps=25.0))
 
     def check(self) -> None:
         check_size("q0_rad", self.q0_rad, 2)
@@ -102,7 +109,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     c = config
     name = controller_name(c)
     lb = LoopBuilder(f"manipulator_{name}")
-    plant = lb.add(ManipulatorPlant(c.arm), "arm")
+    plant = lb.add(ManipulatorPlant(c.arm, geometry=c.replay), "arm")
     cmd = lb.add(CommandGenerator(c.reference), "command")
     cmd_port = cmd.GetOutputPort("command")
     prefilter = None
@@ -164,13 +171,19 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         lb.envelope(state, i, -JOINT_SPEED_LIMIT_RAD_S, JOINT_SPEED_LIMIT_RAD_S,
                     f"joint {i - 1} speed qd{i - 1} [rad/s]")
     x0 = np.concatenate([np.asarray(c.q0_rad, float), np.asarray(c.qd0_rad_s, float)])
+    systems = {"arm": plant, "controller": ctrl, "command": cmd, "disturbance": dist,
+               "sliding_variable": sliding, "robust_sign_term": robust}
+    replay = None
+    if c.replay:
+        replay = systems["replay"] = Replay(lb.builder, plant.GetOutputPort("query"),
+                                            c.replay_params)
+        replay.look_at([0.7, 0.3, 3.4], [0.7, 0.8, 0.0])   # above the x-y plane of motion
 
     def set_ic(ctx):
         plant.set_state(ctx, x0)
         if prefilter is not None:
             prefilter.set_initial_state(ctx)
+        if replay is not None:
+            replay.start()
 
-    return lb.build(systems={"arm": plant, "controller": ctrl, "command": cmd,
-                             "disturbance": dist, "sliding_variable": sliding,
-                             "robust_sign_term": robust},
-                    set_initial_conditions=set_ic)
+    return lb.build(systems=systems, set_initial_conditions=set_ic)

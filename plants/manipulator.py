@@ -37,7 +37,8 @@ from dataclasses import dataclass
 
 import numpy as np
 from pydrake.math import RigidTransform
-from pydrake.multibody.plant import MultibodyPlant
+from pydrake.geometry import Box, Sphere
+from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
 from pydrake.multibody.tree import (FixedOffsetFrame, RevoluteJoint, RotationalInertia,
                                     SpatialInertia)
 from pydrake.systems.framework import Diagram, DiagramBuilder
@@ -90,7 +91,12 @@ class ArmParams:
         ])
 
 
-def build_arm_plant(params: ArmParams, scale: float = 1.0) -> MultibodyPlant:
+LINK_RGBA = ((0.25, 0.45, 0.75, 1.0), (0.85, 0.45, 0.15, 1.0))
+JOINT_RGBA = (0.2, 0.2, 0.2, 1.0)
+
+
+def build_arm_plant(params: ArmParams, scale: float = 1.0,
+                    builder: DiagramBuilder | None = None) -> MultibodyPlant:
     """A finalized continuous-time MultibodyPlant of the arm.
 
     Parameters
@@ -98,6 +104,9 @@ def build_arm_plant(params: ArmParams, scale: float = 1.0) -> MultibodyPlant:
     params : the arm.
     scale : factor on every mass and rotational inertia (1 = true arm; 0.4 = the
         paper's nominal model M0 = 0.4 M).  Lengths are unchanged.
+    builder : if given, the plant is added to it with a SceneGraph
+        (``AddMultibodyPlantSceneGraph``) and each link gets visual geometry (a
+        box along the link, a sphere at each joint) for a replay.
 
     Returns
     -------
@@ -105,7 +114,10 @@ def build_arm_plant(params: ArmParams, scale: float = 1.0) -> MultibodyPlant:
     (about z) and actuators ``motor1``, ``motor2`` (actuation order = joint order).
     """
     check_positive("scale", scale)
-    plant = MultibodyPlant(time_step=0.0)
+    if builder is None:
+        plant = MultibodyPlant(time_step=0.0)
+    else:
+        plant, _ = AddMultibodyPlantSceneGraph(builder, 0.0)
     links = []
     for i, (m, lc, inertia) in enumerate(((params.m1, params.lc1, params.I1),
                                           (params.m2, params.lc2, params.I2)), start=1):
@@ -121,6 +133,13 @@ def build_arm_plant(params: ArmParams, scale: float = 1.0) -> MultibodyPlant:
     plant.AddJointActuator("motor1", j1)
     plant.AddJointActuator("motor2", j2)
     plant.mutable_gravity_field().set_gravity_vector([0.0, -params.g, 0.0])
+    if builder is not None:
+        for link, length, rgba in zip(links, (params.l1, params.l2), LINK_RGBA):
+            plant.RegisterVisualGeometry(link, RigidTransform([0.5 * length, 0.0, 0.0]),
+                                         Box(length, 0.06, 0.06), f"{link.name()}_beam",
+                                         np.array(rgba))
+            plant.RegisterVisualGeometry(link, RigidTransform(), Sphere(0.06),
+                                         f"{link.name()}_joint", np.array(JOINT_RGBA))
     plant.Finalize()
     return plant
 
@@ -129,18 +148,26 @@ class ManipulatorPlant(Diagram):
     """The two-link arm as a MultibodyPlant with named ports.
 
     Input ports: ``torque`` (2) [N m], ``disturbance`` (2) [N m].
-    Output ports: ``state`` (4) [rad, rad, rad/s, rad/s] = [q1, q2, qd1, qd2].
+    Output ports: ``state`` (4) [rad, rad, rad/s, rad/s] = [q1, q2, qd1, qd2]; with
+    ``geometry``, also ``query`` (abstract) [SceneGraph query object, for a
+    visualiser].
 
     The MultibodyPlant (subsystem ``arm``) is driven by ``torque - disturbance``
     (paper 002: M qdd + C qd + G = tau - d).  ``plant()`` gives the
     MultibodyPlant, e.g. to set the initial state with ``set_state``.
+    ``geometry=True`` adds a SceneGraph and the links' visual geometry (for the
+    Meshcat replay); it is evaluated only when a visualiser publishes.
     """
 
-    def __init__(self, params: ArmParams | None = None):
+    def __init__(self, params: ArmParams | None = None, geometry: bool = False):
         super().__init__()
         self.params = params = validated(params or ArmParams())
         builder = DiagramBuilder()
-        plant = builder.AddNamedSystem("arm", build_arm_plant(params))
+        if geometry:
+            plant = build_arm_plant(params, builder=builder)
+            plant.set_name("arm")
+        else:
+            plant = builder.AddNamedSystem("arm", build_arm_plant(params))
         neg = builder.AddNamedSystem("minus_disturbance", Gain(-1.0, N_JOINTS))
         net = builder.AddNamedSystem("net_torque", Adder(2, N_JOINTS))
         builder.Connect(neg.get_output_port(), net.get_input_port(1))
@@ -148,6 +175,9 @@ class ManipulatorPlant(Diagram):
         builder.ExportInput(net.get_input_port(0), "torque")
         builder.ExportInput(neg.get_input_port(), "disturbance")
         builder.ExportOutput(plant.get_state_output_port(), "state")
+        if geometry:
+            builder.ExportOutput(
+                builder.GetSubsystemByName("scene_graph").get_query_output_port(), "query")
         builder.BuildInto(self)
         self._plant = plant
 

@@ -210,6 +210,14 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
     return files
 
 
+def after_run(closed_loop, context, data: RunData, config: dg.Config) -> None:
+    """The Meshcat recording of the arm as ``replay.html`` (when ``config.replay``)."""
+    replay = closed_loop.systems.get("replay")
+    if replay is not None:
+        data.files["replay.html"] = replay.html()
+
+
 FAMILY = Family(config_type=dg.Config, build=dg.build, metrics=metrics, plots=plots,
+                after_run=after_run,
                 description="Two-link arm (MultibodyPlant): nominal-model, adaptive-RBF and "
                             "Elman controllers (paper 002)")

@@ -60,6 +60,18 @@ def test_cli_run_writes_artifacts(tmp_path):
         assert (tmp_path / f).exists(), f
     m = json.loads((tmp_path / "metrics.json").read_text())
     assert len(m["joint_rms_error_rad"]) == 2
+    # the Meshcat replay: a self-contained page whose animation moves both links
+    from neuroadapt.diagrams.replay import embedded_commands
+    html = (tmp_path / "replay.html").read_text()
+    animation = [c for c in embedded_commands(html) if b"set_animation" in c]
+    assert len(animation) == 1 and b"link1" in animation[0] and b"link2" in animation[0]
+
+
+def test_replay_does_not_change_the_run():
+    on = runner.run("manipulator-rbf", ["duration_s=1.0"], progress=None)
+    off = runner.run("manipulator-rbf", ["duration_s=1.0", "config.replay=false"], progress=None)
+    np.testing.assert_array_equal(on.data.values["state"], off.data.values["state"])
+    assert "replay.html" in on.data.files and "replay.html" not in off.data.files
 
 
 def test_acceptance_adaptive_controllers_settle_and_beat_baseline():
