@@ -205,9 +205,9 @@ class RateStage(LeafSystem):
 
     Input ports: ``rates`` (3) [rad/s] Omega; ``attitude`` (3) [rad] Theta;
     ``virtual_rate`` (3) [rad/s] Omega*; ``virtual_rate_derivative`` (3) [rad/s^2];
-    ``transformed_error`` (3) [-] z_Theta; ``nn_output`` (3) eta^-1 W^T S and
-    ``disturbance_estimate`` (3) chi_hat [N m under the printed law, rad/s^2 under the
-    consistent one].
+    ``transformed_error`` (3) [-] z_Theta; ``nn_output`` (3) [as the disturbance
+    estimate] eta^-1 W^T S; ``disturbance_estimate`` (3) [N m under the printed law,
+    rad/s^2 under the consistent one] chi_hat.
     Output ports: ``v_c`` (3) [rad, rad, N] = [a, b, T_T]; ``rate_error`` (3) [rad/s]
     z_Omega = Omega - Omega* at the sample.
     """
