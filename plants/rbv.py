@@ -183,7 +183,8 @@ class RbvNominalModel:
     NDI blocks as a parameter (blocks import no plants).
 
     ``forces(x)`` -> (L, D, Y, g) [N, N, N, m/s^2]; ``moments(x)`` -> (Mx, My, Mz) [N m];
-    ``mass_kg``, ``inertia_kg_m2``, ``thrust_N``.
+    ``slow_loop_terms(x, L, Y, g)`` -> (f_s, g_s); ``mass_kg``, ``inertia_kg_m2``,
+    ``thrust_N``.
     """
 
     def __init__(self, params: RbvParams):
@@ -199,6 +200,11 @@ class RbvNominalModel:
 
     def moments(self, x):
         return aero_forces_moments(x, self.params)[3:6]
+
+    def slow_loop_terms(self, x, L, Y, g):
+        """f_s (3) and g_s (3x3) of the slow loop at x (``slow_loop_terms`` with this
+        model's mass and thrust)."""
+        return slow_loop_terms(x, L, Y, g, self.mass_kg, self.thrust_N)
 
     def forces_and_moments(self, x):
         """(L, D, Y, g, Mx, My, Mz) from one evaluation of the fits (the last state is

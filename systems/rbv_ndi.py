@@ -42,26 +42,6 @@ def wrap_angle(a):
 
 
 # ---------------------------------------------------------------- pure functions
-def slow_loop_fg(x, L, Y, g, mass_kg, thrust_N=0.0):
-    """f_s (3) and g_s (3x3) of Omega_dot = f_s + g_s omega (paper (63), spec 3.3)."""
-    V, gam, alpha, beta, mu = x[3], x[4], x[6], x[7], x[8]
-    sa, ca = math.sin(alpha), math.cos(alpha)
-    sb, cb, tb = math.sin(beta), math.cos(beta), math.tan(beta)
-    sm, cm = math.sin(mu), math.cos(mu)
-    cg, tg = math.cos(gam), math.tan(gam)
-    LT = L + thrust_N * sa
-    YT = Y - thrust_N * ca * sb
-    mV = mass_kg * V
-    mg = mass_kg * g
-    fs = np.array([(-LT + mg * cg * cm) / (mV * cb),
-                   (YT + mg * cg * sm) / mV,
-                   (LT * (tg * sm + tb) + YT * tg * cm - mg * cg * cm * tb) / mV])
-    gs = np.array([[-tb * ca, 1.0, -tb * sa],
-                   [sa, 0.0, -ca],
-                   [ca / cb, 0.0, sa / cb]])
-    return fs, gs
-
-
 def solve_gs(alpha, beta, b):
     """omega with g_s(alpha, beta) omega = b, in closed form (det g_s = -1/cos(beta))."""
     sa, ca = math.sin(alpha), math.cos(alpha)
@@ -76,7 +56,7 @@ def solve_gs(alpha, beta, b):
 def rate_command(x, Omega_d, Omega_d_dot, K_Omega, model):
     """omega_c of (64), first line."""
     L, D, Y, g, *_ = model.forces_and_moments(x)
-    fs, _ = slow_loop_fg(x, L, Y, g, model.mass_kg, model.thrust_N)
+    fs, _ = model.slow_loop_terms(x, L, Y, g)
     e = np.array([Omega_d[0] - x[ALPHA], Omega_d[1] - x[BETA], wrap_angle(Omega_d[2] - x[MU])])
     return solve_gs(x[ALPHA], x[BETA], np.asarray(Omega_d_dot) + K_Omega * e - fs)
 

@@ -8,7 +8,8 @@ from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource
 
-from neuroadapt.plants.rbv import RbvInitialState, RbvNominalModel, RbvParams, derivatives
+from neuroadapt.plants.rbv import (RbvInitialState, RbvNominalModel, RbvParams, derivatives,
+                                   slow_loop_terms)
 from neuroadapt.systems import rbv_ndi as ndi
 from neuroadapt.systems.rcs import RcsActuator, RcsParams
 
@@ -22,7 +23,8 @@ def _state():
 
 def test_solve_gs_inverts_gs():
     x = _state()
-    _, gs = ndi.slow_loop_fg(x, 1e5, 2e3, 9.7, 63500.0)
+    _, gs = slow_loop_terms(x, 1e5, 2e3, 9.7, 63500.0)
+    gs = np.asarray(gs)
     b = np.array([0.1, -0.05, 0.3])
     assert np.allclose(gs @ ndi.solve_gs(x[6], x[7], b), b, rtol=1e-12)
 
