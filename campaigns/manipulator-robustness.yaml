@@ -32,4 +32,4 @@ metrics: [settle_time_s, "joint_rms_error_rad[0]", "joint_rms_error_rad[1]"]
 success: {metric: settle_time_s, max: 15.0}
 envelope:
   - {x: model_error, y: disturbance_scale, metric: success}
-  - {x: model_error, y: disturbance_scale, metric: "joint_rms_error_rad[0]"}
+  - {x: model_error, y: disturbance_scale, metric: "joint_rms_error_rad[0]", by: initial_state_rad}

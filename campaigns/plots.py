@@ -24,7 +24,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from neuroadapt.campaigns.results import numeric  # noqa: E402
+from neuroadapt.campaigns.results import is_categorical, numeric  # noqa: E402
 from neuroadapt.campaigns.spec import Campaign  # noqa: E402
 from neuroadapt.scenarios.plotting import save  # noqa: E402
 
@@ -42,6 +42,15 @@ def _levels(campaign: Campaign, name: str):
 
 def _cell(v):
     return f"{v:.3g}" if isinstance(v, float) else str(v)
+
+
+def _norm(vmin: float, vmax: float, success: bool):
+    """Linear colours, or logarithmic ones when a positive metric spans more than a decade."""
+    from matplotlib.colors import LogNorm, Normalize
+
+    if not success and vmin > 0 and vmax / vmin > 10.0:
+        return LogNorm(vmin, vmax)
+    return Normalize(vmin, vmax)
 
 
 def _grid_values(table, ctrl, env, xs, ys, success):
@@ -69,22 +78,27 @@ def envelope(campaign: Campaign, table: list[dict], env, path: Path) -> Path:
         present = {r.get(env.by) for r in table}
         by_levels = [v for v in (_levels(campaign, env.by) or []) if v in present] or [None]
     nr = len(by_levels)
-    fig, axes = plt.subplots(nr, n, figsize=(4.3 * n + 1.2, 0.8 + 3.6 * nr), squeeze=False,
-                             sharey=True, sharex=True)
+    fig, axes = plt.subplots(nr, n, figsize=(4.3 * n + 1.2, 0.9 + 3.4 * nr), squeeze=False,
+                             sharey=True, sharex=True, layout="constrained")
     xs, ys = _levels(campaign, env.x), _levels(campaign, env.y)
     success = env.metric == "success"
-    what = "success rate" if success else f"median {env.metric} over the runs with status ok"
-    others = [v.name for v in campaign.spec.vary if v.name not in (env.x, env.y, env.by)]
-    fig.suptitle(f"campaign {campaign.name}: {what}"
-                 + (f"\n(each cell pools {', '.join(others)})" if others else ""), fontsize=10)
+    is_map = xs is not None and ys is not None
+    if is_map:
+        what = "success rate" if success else f"median {env.metric} over the runs with status ok"
+        others = [v.name for v in campaign.spec.vary if v.name not in (env.x, env.y, env.by)]
+        what += f"\n(each cell pools {', '.join(others)})" if others else ""
+    else:
+        what = ("successful samples (green dots; black x: not successful)" if success
+                else f"{env.metric} of each run with status ok (black x: diverged or error)")
+    fig.suptitle(f"campaign {campaign.name}: {what}", fontsize=10)
 
-    def label(ax, c, lev):
-        ax.set_title(c + (f", {env.by} = {_cell(lev)}" if lev is not None else ""), fontsize=9)
+    def label(ax, c, lev, note=""):
+        ax.set_title(c + (f", {env.by} = {_cell(lev)}" if lev is not None else "") + note, fontsize=9)
 
     def rows_of(lev):
         return table if lev is None else [r for r in table if r.get(env.by) == lev]
 
-    if xs is not None and ys is not None:
+    if is_map:
         grids = {(k, c): _grid_values(rows_of(lev), c, env, xs, ys, success)
                  for k, lev in enumerate(by_levels) for c in ctrls}
         finite = np.concatenate([g[np.isfinite(g)] for g in grids.values()])
@@ -93,13 +107,14 @@ def envelope(campaign: Campaign, table: list[dict], env, path: Path) -> Path:
             vmax = vmin + 1e-12
         cmap = plt.get_cmap("RdYlGn" if success else "viridis_r").copy()
         cmap.set_bad("0.75")
+        norm = _norm(vmin, vmax, success)
         im = None
         for k, lev in enumerate(by_levels):
             for ax, c in zip(axes[k], ctrls):
                 Z = grids[(k, c)]
                 im = ax.imshow(np.ma.masked_invalid(Z), origin="lower", aspect="auto", cmap=cmap,
-                               vmin=vmin, vmax=vmax)
-                frac = (Z - vmin) / (vmax - vmin)
+                               norm=norm)
+                frac = np.asarray(norm(np.where(np.isfinite(Z), Z, vmin)))
                 for iy in range(len(ys)):
                     for ix in range(len(xs)):
                         z = Z[iy, ix]
@@ -114,7 +129,7 @@ def envelope(campaign: Campaign, table: list[dict], env, path: Path) -> Path:
         for ax in axes[-1]:
             ax.set_xlabel(env.x)
         if im is not None:
-            cb = fig.colorbar(im, ax=list(axes.ravel()), fraction=0.03, pad=0.02)
+            cb = fig.colorbar(im, ax=axes, fraction=0.03, pad=0.02)
             cb.set_label("success rate" if success else f"{env.metric} (grey, x: no run with status ok)",
                          fontsize=8)
     else:
@@ -134,21 +149,19 @@ def envelope(campaign: Campaign, table: list[dict], env, path: Path) -> Path:
                 else:
                     cv = [numeric(r.get(env.metric)) for r in ok]
                     cv = [np.nan if v is None else v for v in cv]
-                    sc = ax.scatter(xo, yo, s=14, c=cv, cmap="viridis_r", vmin=vmin, vmax=vmax,
+                    sc = ax.scatter(xo, yo, s=14, c=cv, cmap="viridis_r", norm=_norm(vmin, vmax, False),
                                     label=f"status ok ({len(ok)})")
                 ax.scatter([numeric(r.get(env.x)) for r in bad], [numeric(r.get(env.y)) for r in bad],
-                           s=22, marker="x", c="k", label=f"{'failed' if success else 'diverged / error'} ({len(bad)})")
-                label(ax, c, lev)
+                           s=22, marker="x", c="k")
+                label(ax, c, lev, f"\n{len(ok)} {'successful' if success else 'ok'}, {len(bad)} x")
                 ax.grid(True, alpha=0.3)
-                ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.14), ncol=2, fontsize=7,
-                          frameon=False)
             axes[k][0].set_ylabel(env.y)
         for ax in axes[-1]:
             ax.set_xlabel(env.x)
         if sc is not None:
-            cb = fig.colorbar(sc, ax=list(axes.ravel()), fraction=0.03, pad=0.02)
+            cb = fig.colorbar(sc, ax=axes, fraction=0.03, pad=0.02)
             cb.set_label(env.metric, fontsize=8)
-    fig.savefig(path, dpi=110, bbox_inches="tight")
+    fig.savefig(path, dpi=100)
     plt.close(fig)
     return Path(path)
 
@@ -178,6 +191,26 @@ def ecdfs(campaign: Campaign, table: list[dict], metrics: list[str], path: Path)
     return save(fig, path)
 
 
+def counts(campaign: Campaign, table: list[dict], metric: str, path: Path) -> Path:
+    """Grouped bars: how often each value of a categorical metric occurs, per controller."""
+    ctrls = list(dict.fromkeys(r["controller"] for r in table))
+    levels = sorted({str(r.get(metric)) for r in table if r.get(metric) is not None}) + ["(none)"]
+    fig, ax = plt.subplots(figsize=(1.2 + 1.1 * len(levels) * max(1, len(ctrls)) / 2, 3.6))
+    w = 0.8 / max(1, len(ctrls))
+    for k, c in enumerate(ctrls):
+        rs = [r for r in table if r["controller"] == c]
+        cnt = [sum((str(r.get(metric)) if r.get(metric) is not None else "(none)") == lev for r in rs)
+               for lev in levels]
+        ax.bar(np.arange(len(levels)) + (k - (len(ctrls) - 1) / 2) * w, cnt, w, label=f"{c} (n = {len(rs)})")
+    ax.set_xticks(range(len(levels)), levels)
+    ax.set_xlabel(metric)
+    ax.set_ylabel("samples")
+    ax.set_title(f"campaign {campaign.name}: {metric} per controller", fontsize=10)
+    ax.grid(True, axis="y", alpha=0.3)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+    return save(fig, path)
+
+
 def all_plots(campaign: Campaign, table: list[dict], out_dir: Path) -> list[Path]:
     out_dir = Path(out_dir)
     files = []
@@ -187,6 +220,11 @@ def all_plots(campaign: Campaign, table: list[dict], out_dir: Path) -> list[Path
         metric = env.metric.replace('.', '_').replace('[', '_').replace(']', '')
         name = f"envelope_{metric}_{env.x}_{env.y}" + (f"_by_{env.by}" if env.by else "") + ".png"
         files.append(envelope(campaign, table, env, out_dir / name))
-    if campaign.spec.metrics:
-        files.append(ecdfs(campaign, table, campaign.spec.metrics, out_dir / "ecdf.png"))
+    cats = [m for m in campaign.spec.metrics if is_categorical(table, m)]
+    nums = [m for m in campaign.spec.metrics if m not in cats]
+    if nums:
+        files.append(ecdfs(campaign, table, nums, out_dir / "ecdf.png"))
+    for m in cats:
+        safe = m.replace(".", "_").replace("[", "_").replace("]", "")
+        files.append(counts(campaign, table, m, out_dir / f"counts_{safe}.png"))
     return files

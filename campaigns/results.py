@@ -42,6 +42,8 @@ def is_success(campaign: Campaign, rec: dict) -> bool:
     if not s.metric:
         return True
     v = flatten(rec.get("metrics", {})).get(s.metric)
+    if isinstance(v, bool):            # a pass/fail metric (pill_box.pass)
+        return v
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v <= s.max
 
 
@@ -154,7 +156,7 @@ def summary(campaign: Campaign, samples: list[Sample], table: list[dict], info: 
              f"- engine: {info.get('engine')}, {info.get('workers')} workers; "
              f"{_fmt(info.get('elapsed_s'))} s wall"
              + (f" ({info['resumed']} samples resumed from the journal)" if info.get("resumed") else ""),
-             "- success: status ok" + (f" and `{spec.success.metric}` <= {spec.success.max:g}"
+             "- success: status ok" + (f" and `{spec.success.metric}` (true, or <= {spec.success.max:g})"
                                        if spec.success.metric else ""),
              "", "## Outcomes per controller", "",
              "| controller | samples | ok | diverged | error | success rate |", "|---|---|---|---|---|---|"]
@@ -167,7 +169,10 @@ def summary(campaign: Campaign, samples: list[Sample], table: list[dict], info: 
     if spec.metrics:
         lines += ["", "## Metrics per controller (percentiles over the samples with a finite value)", "",
                   "| metric | controller | n | p5 | p50 | p95 |", "|---|---|---|---|---|---|"]
+        cats = [m for m in spec.metrics if is_categorical(table, m)]
         for m in spec.metrics:
+            if m in cats:
+                continue
             for c in ctrls:
                 vals = [r.get(m) for r in table if r["controller"] == c]
                 vals = [v for v in vals if isinstance(v, (int, float)) and not isinstance(v, bool)
@@ -175,6 +180,16 @@ def summary(campaign: Campaign, samples: list[Sample], table: list[dict], info: 
                 p = percentiles(vals)
                 lines.append(f"| `{m}` | {c} | {len(vals)} | {_fmt(p['p5'])} | {_fmt(p['p50'])} | "
                              f"{_fmt(p['p95'])} |")
+        for m in cats:
+            levels = sorted({str(r.get(m)) for r in table if r.get(m) is not None})
+            lines += ["", f"`{m}` (counts per controller; `-`: no value)", "",
+                      "| controller | " + " | ".join(levels) + " | - |",
+                      "|---|" + "---|" * (len(levels) + 1)]
+            for c in ctrls:
+                rs = [r for r in table if r["controller"] == c]
+                cnt = [sum(str(r.get(m)) == lev for r in rs if r.get(m) is not None) for lev in levels]
+                lines.append(f"| {c} | " + " | ".join(str(k) for k in cnt)
+                             + f" | {sum(r.get(m) is None for r in rs)} |")
     bad = [r for r in table if r["status"] != "ok"]
     if bad:
         lines += ["", f"## Samples that did not finish ok ({len(bad)})", "",
@@ -192,6 +207,12 @@ def summary(campaign: Campaign, samples: list[Sample], table: list[dict], info: 
     lines += ["", "Files: `results.csv`, `results.json`, `scenarios/sample-NNNNN.yaml` (the resolved "
               "scenario of each sample), `journal.jsonl` (for `--resume`).", ""]
     return "\n".join(lines)
+
+
+def is_categorical(table: list[dict], metric: str) -> bool:
+    """A metric whose values are strings or true/false (counted, not summarised by percentiles)."""
+    vals = [r.get(metric) for r in table if r.get(metric) is not None]
+    return bool(vals) and all(isinstance(v, (str, bool)) for v in vals)
 
 
 def numeric(v) -> Optional[float]:
