@@ -51,7 +51,10 @@ _CHUNK = 4096
 class TurbulenceParams:
     """Dryden turbulence (MIL-F-8785C).  ``w20_kt``: wind at 20 ft [kt] (15 light,
     30 moderate, 45 severe); ``poe``: probability of exceedance of the chart row used
-    above 1000 ft (1e-2, 1e-3, 1e-5); ``axis``: only ``body_x`` (paper Sec. III)."""
+    above 1000 ft (1e-2, 1e-3, 1e-5), or 0 for "follow W20": the chart sigma is then
+    interpolated linearly in W20 between the rows of 15, 30 and 45 kt (clamped outside),
+    so that a campaign varying W20 keeps the two altitude bands consistent;
+    ``axis``: only ``body_x`` (paper Sec. III)."""
 
     enabled: bool = True
     model: str = "mil_f_8785c"
@@ -65,7 +68,7 @@ class TurbulenceParams:
         check_choice("model", self.model, ("mil_f_8785c",))
         check_choice("axis", self.axis, ("body_x",))
         check_range("w20_kt", self.w20_kt, 0.0, 100.0)
-        check_choice("poe", self.poe, sorted(POE_SIGMA_FT_S))
+        check_choice("poe", self.poe, [0.0] + sorted(POE_SIGMA_FT_S))
 
 
 def _steps_default_east():
@@ -102,6 +105,10 @@ def turbulence_scales(h_m: float, p: TurbulenceParams) -> tuple:
         c = 0.177 + 0.000823 * hh
         return hh / c ** 1.2, sig_w_low / c ** 0.4
     def high(hh):
+        if p.poe == 0.0:
+            rows = [float(np.interp(hh, POE_TABLE_FT, POE_SIGMA_FT_S[q]))
+                    for q in (1.0e-2, 1.0e-3, 1.0e-5)]
+            return 1750.0, float(np.interp(p.w20_kt, (15.0, 30.0, 45.0), rows))
         return 1750.0, float(np.interp(hh, POE_TABLE_FT, POE_SIGMA_FT_S[p.poe]))
     if h <= 1000.0:
         L, s = low(h)

@@ -112,3 +112,18 @@ def test_bad_parameters_name_the_field():
         LandingWind(WindParams(turbulence=TurbulenceParams(poe=0.5)))
     with pytest.raises(ValueError, match=r"east_steps_mps\[0\]"):
         LandingWind(WindParams(east_steps_mps=[[470.0]]))
+
+
+def test_poe_follows_w20():
+    """poe = 0: the chart row follows W20 (15 kt -> 1e-2, 30 -> 1e-3, 45 -> 1e-5)."""
+    for w20, poe in ((15.0, 1e-2), (30.0, 1e-3), (45.0, 1e-5)):
+        auto = turbulence_scales(900.0, TurbulenceParams(w20_kt=w20, poe=0.0))
+        fixed = turbulence_scales(900.0, TurbulenceParams(w20_kt=w20, poe=poe))
+        assert auto == pytest.approx(fixed, rel=1e-12)
+    mid = turbulence_scales(900.0, TurbulenceParams(w20_kt=37.5, poe=0.0))[1]
+    lo = turbulence_scales(900.0, TurbulenceParams(w20_kt=37.5, poe=1e-3))[1]
+    hi = turbulence_scales(900.0, TurbulenceParams(w20_kt=37.5, poe=1e-5))[1]
+    assert lo < mid < hi
+    # below 1000 ft nothing changes
+    assert (turbulence_scales(100.0, TurbulenceParams(w20_kt=37.5, poe=0.0))
+            == turbulence_scales(100.0, TurbulenceParams(w20_kt=37.5, poe=1e-3)))
