@@ -226,3 +226,25 @@ def test_resume_after_a_kill(reference, tmp_path):
     # resuming a finished campaign runs nothing
     again = run_campaign(TINY, out, workers=1, quiet=True, resume=True)
     assert again.info["resumed"] == 8
+
+
+@pytest.mark.parametrize("name, n", [("short-period-envelope", 120), ("manipulator-robustness", 90),
+                                     ("landing-monte-carlo", 36)])
+def test_shipped_campaigns_expand_and_load(name, n):
+    c = load_campaign(name)
+    samples = ex.expand(c)
+    assert len(samples) == n
+    ex.check_samples(c, samples[: 3 * len(ex.controllers(c))])   # every controller, a few draws
+
+
+def test_samples_option_and_progress_line(tmp_path):
+    import io
+
+    stream = io.StringIO()
+    run = run_campaign(TINY, tmp_path, workers=1, samples=3, progress_stream=stream)
+    assert [r["sample"] for r in run.table] == [0, 1, 2]
+    assert "3 of 8" in (tmp_path / "summary.md").read_text()
+    last = stream.getvalue().strip().splitlines()[-1]
+    assert "[########################] 3/3 done, 0 failed" in last and "ETA 0s" in last
+    with pytest.raises(ScenarioError, match="--samples: must be >= 1"):
+        run_campaign(TINY, tmp_path, samples=0)
