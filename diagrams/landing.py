@@ -162,18 +162,23 @@ def _nn3_default():
 @dataclass
 class NdiGains:
     """NDI baseline (spec section 7, calibrated bandwidths) [1/s]; gamma_rate_limit
-    [rad/s]; Newton iterations per sample."""
+    [rad/s]; bank-command rate limit and p_d limit of spec section 10 item 1 (roll-in of
+    the turn); Newton iterations per sample."""
 
     Gamma_nn1: list[float] = field(default_factory=lambda: [4.0, 4.0, 3.0])
     Gamma_nn2: list[float] = field(default_factory=lambda: [2.0, 2.0, 1.5])
     Gamma_nn3: list[float] = field(default_factory=lambda: [0.5, 0.8, 0.3])
     gamma_rate_limit: float = 0.06
+    mu_rate_limit_deg_s: float = 10.0
+    p_limit_rad_s: float = 0.6
     newton_iterations: int = 3
 
     def check(self) -> None:
         for k in ("Gamma_nn1", "Gamma_nn2", "Gamma_nn3"):
             check_size(k, getattr(self, k), 3)
         check_positive("gamma_rate_limit", self.gamma_rate_limit)
+        check_positive("mu_rate_limit_deg_s", self.mu_rate_limit_deg_s)
+        check_positive("p_limit_rad_s", self.p_limit_rad_s)
         check_int("newton_iterations", self.newton_iterations, lo=1, hi=50)
 
 
@@ -366,11 +371,15 @@ def ndi_params(config: Config, tr, sp: dict) -> dict:
     gam = {"nn1": g.Gamma_nn1, "nn2": g.Gamma_nn2, "nn3": g.Gamma_nn3}
     for k in ("nn1", "nn2", "nn3"):
         s = sp[k]
+        lo, hi = list(s.command_min), list(s.command_max)
+        if k == "nn2":
+            lo[0], hi[0] = max(lo[0], -g.p_limit_rad_s), min(hi[0], g.p_limit_rad_s)
         out[k] = LandingNdiParams(
             kind=k, allocation=config.allocation, Gamma=list(gam[k]),
             integral_gain=list(s.integral_gain), integral_limit=list(s.integral_limit),
-            command_min=list(s.command_min), command_max=list(s.command_max),
+            command_min=lo, command_max=hi,
             initial_solution=init[k], gamma_rate_limit=g.gamma_rate_limit,
+            mu_rate_limit=math.radians(g.mu_rate_limit_deg_s),
             newton_iterations=g.newton_iterations, period_s=config.period_s)
     return out
 

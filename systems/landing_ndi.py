@@ -53,6 +53,8 @@ KINDS = ("nn1", "nn2", "nn3")
 class LandingNdiParams:
     """One NDI stage.  Gamma [1/s]; integral_gain, integral_limit as the ABNC stage;
     command_min/max per output; allocation (nn1 only); gamma_rate_limit [rad/s] (nn3);
+    mu_rate_limit [rad/s]: rate limit of the published bank command (nn3; spec section 10
+    item 1, the roll-in and roll-out of the turn);
     newton_iterations; jacobian_step (relative central-difference step)."""
 
     kind: str = "nn3"
@@ -64,6 +66,7 @@ class LandingNdiParams:
     command_max: list[float] = field(default_factory=lambda: [1e9, 1e9, 1e9])
     initial_solution: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
     gamma_rate_limit: float = 0.06
+    mu_rate_limit: float = 1.0e9
     feedforward: bool = True
     newton_iterations: int = 3
     jacobian_step: float = 1e-5
@@ -86,6 +89,7 @@ class LandingNdiParams:
         check_size("command_max", self.command_max, n)
         check_size("initial_solution", self.initial_solution, n)
         check_positive("gamma_rate_limit", self.gamma_rate_limit)
+        check_positive("mu_rate_limit", self.mu_rate_limit)
         check_int("newton_iterations", self.newton_iterations, lo=1, hi=50)
         check_range("jacobian_step", self.jacobian_step, 1e-9, 1e-2)
         check_positive("period_s", self.period_s)
@@ -285,6 +289,10 @@ class LandingNdiStage(LeafSystem):
             out[2] = self.throttle_for(sol[2], x[11], float(fd[1]))
             sol = np.array([sol[0], sol[1], sol[2]])
         cmd = np.minimum(np.maximum(out, self._lo), self._hi)
+        if self.kind == "nn3":
+            mu_prev = float(context.get_discrete_state(self._cmd).get_value()[0])
+            step = P.mu_rate_limit * P.period_s
+            cmd[0] = min(max(cmd[0], mu_prev - step), mu_prev + step)
         if self.kind == "nn3":
             # keep the thrust unknown inside what the throttle range can give
             sol[0], sol[1] = cmd[0], cmd[1]
