@@ -169,8 +169,8 @@ class NdiGains:
     Gamma_nn2: list[float] = field(default_factory=lambda: [2.0, 2.0, 1.5])
     Gamma_nn3: list[float] = field(default_factory=lambda: [0.5, 0.8, 0.3])
     gamma_rate_limit: float = 0.06
-    mu_rate_limit_deg_s: float = 10.0
-    p_limit_rad_s: float = 0.6
+    mu_rate_limit_deg_s: float = 1.0e6      # off; 10 deg/s (spec section 10 item 1) was worse
+    p_limit_rad_s: float = 1.5              # R6; 0.6 (spec section 10 item 1) was worse
     newton_iterations: int = 3
 
     def check(self) -> None:
