@@ -1,0 +1,94 @@
+"""Two commits side by side in one run: CPU time of each scenario, old against new.
+
+    .venv/bin/python benchmarks/compare_commits.py OLD_REV [--new NEW_REV] [--repeat 3] [NAME ...]
+
+OLD_REV (and NEW_REV, default: this working tree) are checked out with
+``git worktree`` into a temporary folder.  Each is imported through a small shim
+package so that ``neuroadapt.<folder>`` resolves to that checkout's folders,
+whatever its packaging.  The scenarios run alternately (old, new, old, new, ...) in
+fresh subprocesses, so a change of machine load hits both sides alike; the table
+shows the best CPU time of each side (process time of the whole run: build,
+simulation, metrics; no artifacts) and the ratio new / old.
+"""
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+_ONE = r'''
+import json, sys, time
+from neuroadapt.scenarios import runner
+name = sys.argv[1]
+t0 = time.process_time()
+try:
+    r = runner.run(name, [], None, progress=None, with_analysis=False)
+except TypeError:                       # the runner before the spine's second pass
+    r = runner.run(name, [], None, progress=False)
+print(json.dumps({"cpu_s": time.process_time() - t0, "status": r.metrics["status"],
+                  "sim_time_s": r.metrics["sim_time_s"]}))
+'''
+
+
+def _shim(tree: Path, where: Path) -> Path:
+    """A folder whose ``neuroadapt`` package maps onto the checkout ``tree``."""
+    pkg = where / "neuroadapt"
+    pkg.mkdir(parents=True)
+    paths = [str(tree / "neuroadapt"), str(tree)] if (tree / "neuroadapt").is_dir() else [str(tree)]
+    (pkg / "__init__.py").write_text(
+        f'__version__ = "bench"\n__path__[:] = {paths!r}\n')
+    return where
+
+
+def _checkout(rev: str, where: Path) -> Path:
+    subprocess.run(["git", "-C", str(ROOT), "worktree", "add", "--detach", "-q", str(where), rev],
+                   check=True)
+    return where
+
+
+def _run(shim: Path, name: str, cwd: Path) -> dict:
+    env = {"PYTHONPATH": str(shim), "MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin"}
+    p = subprocess.run([sys.executable, "-c", _ONE, name], capture_output=True, text=True,
+                       env=env, cwd=str(cwd), timeout=3600)
+    if p.returncode != 0:
+        raise RuntimeError(f"{name}: {p.stderr.strip().splitlines()[-1] if p.stderr else p.returncode}")
+    return json.loads(p.stdout.strip().splitlines()[-1])
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("old", help="the old revision (a commit, tag or branch)")
+    ap.add_argument("--new", default=None, help="the new revision (default: this working tree)")
+    ap.add_argument("--repeat", type=int, default=3, help="runs per side and scenario (best is kept)")
+    ap.add_argument("names", nargs="*", help="scenarios (default: those both sides have)")
+    a = ap.parse_intermixed_args()
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        trees = {"old": _checkout(a.old, tmp / "old")}
+        trees["new"] = _checkout(a.new, tmp / "new") if a.new else ROOT
+        shims = {k: _shim(t, tmp / f"shim_{k}") for k, t in trees.items()}
+        try:
+            names = a.names or sorted({p.stem for p in (trees["old"] / "scenarios").glob("*.yaml")}
+                                      & {p.stem for p in (trees["new"] / "scenarios").glob("*.yaml")})
+            print("| scenario | old CPU best [s] | new CPU best [s] | new / old |")
+            print("|---|---|---|---|")
+            for name in names:
+                best = {"old": None, "new": None}
+                for _ in range(a.repeat):
+                    for side in ("old", "new"):
+                        c = _run(shims[side], name, tmp)["cpu_s"]
+                        best[side] = c if best[side] is None else min(best[side], c)
+                print(f"| {name} | {best['old']:.3f} | {best['new']:.3f} | "
+                      f"{best['new'] / best['old']:.2f} |", flush=True)
+        finally:
+            for side in ("old", "new"):
+                if trees[side] != ROOT:
+                    subprocess.run(["git", "-C", str(ROOT), "worktree", "remove", "--force",
+                                    str(trees[side])], check=False)
+
+
+if __name__ == "__main__":
+    main()
