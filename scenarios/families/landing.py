@@ -361,7 +361,9 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
     axes[5].set_xlabel("time [s]")
     finish(fig, axes, data)
     files.append(save(fig, out_dir / "fig6b_surfaces_throttle.png"))
-    # ---- neuron counts
+    # ---- neuron counts (ABNC only)
+    if config.controller != "abnc":
+        return files
     fig, axes = figure(1, f"{data.scenario}: neurons per MISO network")
     for key in ("nn3", "nn2", "nn1"):
         labels = data.signals[key]
