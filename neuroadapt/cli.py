@@ -61,11 +61,13 @@ class _Progress:
 def _cmd_run(args) -> int:
     out = Path(args.out) if args.out else _default_out(args.name)
     progress = None if args.quiet else _Progress(Path(args.name).stem)
-    with warnings.catch_warnings(record=True) as caught:
+    def show(message, *args, **kwargs):     # at once, before the run's output
+        print(f"neuroadapt: warning: {message}", file=sys.stderr, flush=True)
+
+    with warnings.catch_warnings():
         warnings.simplefilter("always")
+        warnings.showwarning = show
         result = runner.run(args.name, args.set or [], out, progress=progress)
-    for w in caught:
-        print(f"neuroadapt: warning: {w.message}", file=sys.stderr)
     m = result.metrics
     if result.analysis:
         print(result.analysis)
