@@ -222,6 +222,9 @@ class Config:
     failures: list[FailureSpec] = field(default_factory=list)
     log_period_s: float = 0.02
     parameter_log_period_s: float = 1.0
+    # robustness variants: start displaced from the path start by (cross-track, + right
+    # of the westbound first segment = north, and height) [m]; the trim is unchanged
+    initial_offset_m: list[float] = field(default_factory=lambda: [0.0, 0.0])
 
     def check(self) -> None:
         check_choice("controller", self.controller, ("abnc", "ndi"))
@@ -243,6 +246,9 @@ class Config:
                 raise ValueError(f"failures[{i}].surface: must be < 5 (got {f.surface})")
         check_positive("log_period_s", self.log_period_s)
         check_positive("parameter_log_period_s", self.parameter_log_period_s)
+        check_size("initial_offset_m", self.initial_offset_m, 2)
+        for i, d in enumerate(self.initial_offset_m):
+            check_range(f"initial_offset_m[{i}]", d, -200.0, 200.0)
 
 
 # ---------------------------------------------------------------------------
@@ -393,6 +399,10 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     n0, e0, h0, chi0 = path.initial_position()
     x0 = np.array(tr.state, float)
     x0[5], x0[9], x0[10], x0[11] = chi0, n0, e0, h0
+    # the first segment heads west (-90 deg): right of the path is north
+    x0[9] += math.cos(chi0 + math.pi / 2) * config.initial_offset_m[0]
+    x0[10] += math.sin(chi0 + math.pi / 2) * config.initial_offset_m[0]
+    x0[11] += config.initial_offset_m[1]
     u0 = np.array(tr.controls, float)
     dt = config.period_s
 

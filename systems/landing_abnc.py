@@ -199,6 +199,9 @@ class LandingAbncStage(LeafSystem):
         self._lo = np.asarray(P.command_min, float)
         self._hi = np.asarray(P.command_max, float)
         self._work = grbf.Workspace()
+        self._swork = grbf.StackedWorkspace()
+        self._omega = np.asarray(P.Omega, float)
+        self._min_width = self.net_params[0].min_width
         self._sig, self._neu, self._ebuf = np.empty(n_out), np.empty(n_out), np.empty(1)
         self._state = self.DeclareVectorInputPort("state", 13)
         self._wa = self.DeclareVectorInputPort("wind_axes", 6)
@@ -278,6 +281,22 @@ class LandingAbncStage(LeafSystem):
         sig = self._sig
         neu = self._neu
         ebuf = self._ebuf
+        if grbf.stacked_full(Z, self.n_out, self.layout):
+            # every net full (no growth any more): one vectorised pass over the stage's
+            # networks, operation by operation the same arithmetic as the loop below
+            ee = np.where((lam_e == 0.0) & learn, 1e-150, lam_e)
+            if not learn or bool((ee * ee > 0.0).all()):
+                grbf.step_stacked_full_inplace(Z, self.n_out, xn, ee, learn, self._omega,
+                                               P.period_s, self._min_width, self.layout,
+                                               self._swork)
+                Zr = Z.reshape(self.n_out, S)
+                sig[:] = Zr[:, -1]
+                neu[:] = Zr[:, 0]
+                ds.get_mutable_vector(self._cmd).SetFromVector(
+                    np.minimum(np.maximum(sig, self._lo), self._hi))
+                ds.get_mutable_vector(self._diag).SetFromVector(
+                    np.concatenate([e_eff, v, sig, neu]))
+                return
         for j in range(self.n_out):
             zj = Z[j * S:(j + 1) * S]
             # an exactly zero Lambda_j . e would switch the kernel's own test off; outside

@@ -421,3 +421,111 @@ def evaluate_many(state: np.ndarray, X: np.ndarray, lay: Layout) -> np.ndarray:
         return np.tile(W0, (X.shape[0], 1))
     d2 = ((X[:, None, :] - mu[None, :, :]) ** 2).sum(-1)
     return W0[None, :] + np.exp(-d2 / (s * s)[None, :]) @ W
+
+
+class StackedWorkspace:
+    """Scratch arrays of ``step_stacked_full_inplace`` (K networks of N neurons, n inputs)."""
+
+    def __init__(self):
+        self._sets = {}
+
+    def arrays(self, K: int, N: int, n: int):
+        try:
+            return self._sets[K, N, n]
+        except KeyError:
+            pass
+        d2, ss, q, v, h = (np.empty((K, N)) for _ in range(5))
+        g_col = np.empty((K, N, 1))
+        R = np.empty((K, N, n + 2))                     # [phi, d (n), d2 / s]
+        U = np.empty((K, N, n + 2))
+        ones = np.ones((K, N))
+        ones.flags.writeable = False
+        k1 = [np.empty(K) for _ in range(6)]
+        w = (ones, d2, ss, q, v, h, g_col[:, :, 0], g_col, R, R[:, :, 0], R[:, :, 1:1 + n],
+             R[:, :, 1 + n], U, U[:, :, 0], *k1)
+        self._sets[K, N, n] = w
+        return w
+
+
+def stacked_full(Z: np.ndarray, K: int, lay: Layout) -> bool:
+    """True when the K single-output networks stacked in ``Z`` (each ``lay.size`` long)
+    all hold ``lay.N`` neurons, the case ``step_stacked_full_inplace`` handles."""
+    return lay.p == 1 and lay.N > 0 and bool(
+        (Z.reshape(K, lay.size)[:, 0] == lay.N).all())
+
+
+def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarray,
+                              learn: bool, omega: np.ndarray, period_s: float,
+                              min_width: float, lay: Layout,
+                              work: "StackedWorkspace") -> None:
+    """``step_inplace`` for K single-output networks at once, in place.
+
+    ``Z`` holds K state vectors of layout ``lay`` (p = 1) one after the other, every
+    network full (m = N, so no growth; check with ``stacked_full``), all with the
+    same input ``x`` (n); ``e`` (K) their scalar errors with a unit Lambda (the
+    caller forms Lambda_j . e; sigma_dot_j = -e_j - omega_j sigma_j, (14)),
+    ``omega`` (K) their leaks, ``learn`` the dead-zone
+    decision (made by the caller).  The arithmetic is that of ``step_inplace``
+    operation by operation (row dots through ``np.vecdot``), so the result equals K
+    separate calls; it costs about as many numpy calls as one.
+    """
+    N, n, row = lay.N, lay.n, lay.row
+    Zr = Z.reshape(K, lay.size)
+    a = lay.neurons.start
+    P = Zr[:, a:a + N * row].reshape(K, N, row)
+    (ones, d2, ss, q, v, h, g, g_col, R, phi, D, d2_s, U, U_w,
+     b0, sd, t1, t2, lam, out) = work.arrays(K, N, n)
+    Zr[:, 1] += 1.0
+    b0[:] = Zr[:, 2]
+    W, mu, s = P[:, :, 0], P[:, :, 1:1 + n], P[:, :, 1 + n]
+    np.subtract(x, mu, out=D)
+    np.vecdot(D, D, out=d2)
+    np.multiply(s, s, out=ss)
+    np.divide(d2, ss, out=q)
+    if not learn:
+        np.negative(q, out=q)
+        np.exp(q, out=q)
+        np.vecdot(q, W, out=out)
+        out += b0
+        Zr[:, -1] = out
+        return
+    np.negative(q, out=phi)
+    np.exp(phi, out=phi)
+    np.vecdot(phi, W, out=t1)
+    t1 += b0
+    t1 *= omega
+    np.negative(e, out=sd)
+    sd -= t1                                           # sigma_dot = -e - omega (b0 + phi.W)
+    np.multiply(phi, W, out=g)
+    g /= ss
+    np.multiply(g, d2, out=v)
+    v *= g
+    q += ones
+    np.vecdot(phi, phi, out=t1)
+    np.vecdot(v, q, out=t2)
+    t1 += 1.0
+    t2 *= 4.0
+    t1 += t2
+    np.multiply(sd, period_s, out=lam)
+    lam /= t1
+    b0 += lam
+    Zr[:, 2] = b0
+    np.multiply(lam, 2.0, out=t2)
+    g *= t2[:, None]
+    np.divide(d2, s, out=d2_s)
+    np.multiply(R, g_col, out=U)
+    np.multiply(phi, lam[:, None], out=U_w)
+    P += U
+    np.subtract(ones, g, out=h)
+    h *= h
+    h *= d2
+    np.multiply(s, s, out=ss)
+    if ss.min() <= min_width * min_width:
+        np.copysign(np.maximum(np.abs(s), min_width), s, out=s)
+        np.multiply(s, s, out=ss)
+    h /= ss
+    np.negative(h, out=h)
+    np.exp(h, out=h)
+    np.vecdot(h, W, out=out)
+    out += b0
+    Zr[:, -1] = out

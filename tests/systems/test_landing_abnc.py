@@ -149,3 +149,38 @@ def test_bad_parameters_name_the_field():
         LandingAbncStage(_params("nn4"))
     with pytest.raises(ValueError, match=r"input_scale\[0\]"):
         LandingAbncStage(_params("nn1", input_scale=[0.0] + [0.1] * 8))
+
+
+@pytest.mark.parametrize("learn, K", [(True, 3), (False, 3), (True, 5)])
+def test_stacked_full_kernel_equals_separate_calls(learn, K):
+    """The vectorised pass over full networks (speed, issue 8) gives the same bits as
+    K separate single-output kernel calls, and acts on the state in place."""
+    from neuroadapt.systems.networks import growing_rbf as grbf
+    rng = np.random.default_rng(3)
+    n, N = 13, 20
+    omega = np.array([60.0, 37.8, 5.0, 13.5, 7.0])[:K]
+    ps = [grbf.GrowingRbfParams(n_inputs=n, n_outputs=1, n_max=N, Lambda=(1.0,), Omega=(w,),
+                                eps_max=1e-300, eps_min=1e-300, period_s=0.02, freeze_at_s=0.0)
+          for w in omega]
+    lay = grbf.layout_of(ps[0])
+    Z = np.concatenate([grbf.initial_state(p, [0.1 * j]) for j, p in enumerate(ps)])
+    S = lay.size
+    for j in range(K):                       # fill every net with random neurons
+        zj = Z[j * S:(j + 1) * S]
+        for _ in range(N):
+            grbf.add_neuron(zj, rng.normal(size=n), 0.5 + rng.random(), lay)
+        P = grbf.neuron_block(zj, lay)
+        P[:, 0] = rng.normal(size=N)
+    assert grbf.stacked_full(Z, K, lay)
+    Zs = Z.copy()
+    work, swork = grbf.Workspace(), grbf.StackedWorkspace()
+    for step in range(5):
+        x = rng.normal(size=n) * 0.5
+        e = rng.normal(size=K)
+        for j in range(K):
+            grbf.step_inplace(Z[j * S:(j + 1) * S], x, e[j:j + 1], -1.0 if learn else 1.0,
+                              ps[j], lay, work)
+        grbf.step_stacked_full_inplace(Zs, K, x, e, learn, omega, 0.02, ps[0].min_width,
+                                       lay, swork)
+        assert np.array_equal(Z, Zs)
+    assert not np.array_equal(Zs[S - 1::S], np.arange(K) * 0.1)   # the outputs moved
