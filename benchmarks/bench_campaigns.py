@@ -15,8 +15,12 @@ temporary folders, and prints for each:
   *total* = (workers x wall - sum of simulation times) / N (everything that is not
   integration, start-up and idle workers included).
 
+- CPU/sample: the worker's CPU time per sample, and CPU share = CPU time / wall
+  time of a sample (1.0: the worker had a core to itself; 0.5: it got half a core,
+  i.e. the machine was shared).
+
 The machine is shared: measure the engines back to back and read the numbers as
-noisy.  It also checks that every engine gave the same table (timings excluded).
+noisy; the CPU share says how much of a core each worker actually got.  It also checks that every engine gave the same table (timings excluded).
 """
 import argparse
 import sys
@@ -47,20 +51,22 @@ def main(argv=None) -> int:
             wall = run.info["elapsed_s"]
             sims = [r["wall_time_s"] for r in run.table if r["wall_time_s"] is not None]
             samp = [r["sample_time_s"] for r in run.table if r["sample_time_s"] is not None]
+            cpu = [r["cpu_time_s"] for r in run.table if r["cpu_time_s"] is not None]
             n = len(run.table)
             in_worker = (sum(samp) - sum(sims)) / n
             overall = (kw["workers"] * wall - sum(sims)) / n
-            rows.append((name, kw["workers"], n, wall, total, 60.0 * n / wall, sum(sims) / n, in_worker, overall))
+            rows.append((name, kw["workers"], n, wall, total, 60.0 * n / wall, sum(sims) / n, in_worker, overall,
+                         sum(cpu) / n, sum(samp) / n))
             tables[name] = results.read_csv(run.out / "results.csv")
             print(f"  {name}: {n} samples in {wall:.1f} s", file=sys.stderr, flush=True)
     base = rows[0][5]
     print(f"campaign {args.campaign}, first {args.samples} samples")
     print(f"{'engine':10s} {'workers':>7s} {'samples':>7s} {'wall [s]':>8s} {'total [s]':>10s} "
           f"{'samples/min':>11s} {'speed-up':>8s} {'sim/sample [s]':>14s} {'overhead in worker [s]':>22s} "
-          f"{'overhead total [s]':>18s}")
-    for name, w, n, wall, total, spm, sim, ow, ot in rows:
+          f"{'overhead total [s]':>18s} {'CPU/sample [s]':>14s} {'CPU share':>9s}")
+    for name, w, n, wall, total, spm, sim, ow, ot, cpu, samp in rows:
         print(f"{name:10s} {w:7d} {n:7d} {wall:8.1f} {total:10.1f} {spm:11.1f} {spm / base:8.2f} {sim:14.3f} "
-              f"{ow:22.3f} {ot:18.3f}")
+              f"{ow:22.3f} {ot:18.3f} {cpu:14.3f} {cpu / samp:9.2f}")
     names = list(tables)
     same = all(tables[k] == tables[names[0]] for k in names)
     print(f"identical tables (timings excluded) across {', '.join(names)}: {same}")

@@ -40,9 +40,10 @@ def _worker_init() -> None:
 
 def run_sample(sample: dict) -> dict:
     """Simulate one sample (a ``Sample.to_dict()``); returns its record, never raises."""
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     rec = {"index": sample["index"], "key": sample["key"], "status": "error", "reason": None,
-           "metrics": {}, "scenario_yaml": None, "wall_time_s": None, "sample_time_s": None}
+           "metrics": {}, "scenario_yaml": None, "wall_time_s": None, "sample_time_s": None,
+           "cpu_time_s": None}
     try:
         from neuroadapt.scenarios.artifacts import run_metrics
         from neuroadapt.scenarios.loading import load_scenario
@@ -66,6 +67,7 @@ def run_sample(sample: dict) -> dict:
         rec["status"] = "error"
         rec["reason"] = f"{type(exc).__name__}: {str(exc).splitlines()[0] if str(exc) else ''}{where}"
     rec["sample_time_s"] = round(time.perf_counter() - t0, 4)
+    rec["cpu_time_s"] = round(time.process_time() - c0, 4)
     return rec
 
 
@@ -170,6 +172,11 @@ def _pool_context(preload: Sequence[str]):
     (where the platform has it), else spawned ones."""
     import multiprocessing as mp
 
+    # The forkserver (and a spawned worker) is a new interpreter that loads numpy and
+    # drake itself: one BLAS / OpenMP thread each, or two workers on two cores fight
+    # with four spinning threads (measured: 2.8 times slower per sample).
+    for v in _THREAD_VARS:
+        os.environ.setdefault(v, "1")
     if "forkserver" in mp.get_all_start_methods():
         ctx = mp.get_context("forkserver")
         ctx.set_forkserver_preload(["neuroadapt.campaigns.execute", "neuroadapt.scenarios.simulation",
@@ -224,7 +231,8 @@ def _run_local(todo: list[dict], workers: int, fn, on_record, preload: Sequence[
 
 def _error_record(s: dict, reason: str) -> dict:
     return {"index": s["index"], "key": s["key"], "status": "error", "reason": reason,
-            "metrics": {}, "scenario_yaml": None, "wall_time_s": None, "sample_time_s": None}
+            "metrics": {}, "scenario_yaml": None, "wall_time_s": None, "sample_time_s": None,
+            "cpu_time_s": None}
 
 
 def dask_client(address: str, workers: int):

@@ -3,8 +3,9 @@
 One row per sample: ``sample``, ``draw``, ``controller``, the drawn values (one
 column per varied name), ``seed``, ``status``, ``reason``, ``success``, every scalar
 metric (nested mappings flatten to ``a.b``, lists to ``key[i]``), and last the
-timings ``wall_time_s``, ``sample_time_s`` (the only columns that differ between
-two runs of the same campaign).  Rows are sorted by sample index, so the table
+timings ``wall_time_s`` (the simulation), ``sample_time_s`` (the whole sample:
+load, build, simulate, metrics) and ``cpu_time_s`` (its CPU time), the only columns
+that differ between two runs of the same campaign.  Rows are sorted by sample index, so the table
 does not depend on the order in which the samples finished.
 """
 import csv
@@ -18,7 +19,7 @@ from neuroadapt.campaigns.spec import Campaign
 from neuroadapt.scenarios.artifacts import json_safe
 from neuroadapt.scenarios.metrics import percentiles, success_rate
 
-TIMING_COLUMNS = ("wall_time_s", "sample_time_s")
+TIMING_COLUMNS = ("wall_time_s", "sample_time_s", "cpu_time_s")
 
 
 def flatten(obj, prefix: str = "") -> dict:
@@ -119,6 +120,7 @@ def write_json(campaign: Campaign, samples: list[Sample], records: dict[int, dic
         items.append({**s.to_dict(), "status": rec.get("status"), "reason": rec.get("reason"),
                       "success": is_success(campaign, rec), "metrics": rec.get("metrics", {}),
                       "wall_time_s": rec.get("wall_time_s"), "sample_time_s": rec.get("sample_time_s"),
+                      "cpu_time_s": rec.get("cpu_time_s"),
                       "scenario_file": f"scenarios/sample-{s.index:05d}.yaml"})
     doc = {"campaign": campaign.name, "description": campaign.spec.description,
            "base": campaign.spec.base, **info, "samples": items}
@@ -156,7 +158,8 @@ def summary(campaign: Campaign, samples: list[Sample], table: list[dict], info: 
              f"- engine: {info.get('engine')}, {info.get('workers')} workers; "
              f"{_fmt(info.get('elapsed_s'))} s wall"
              + (f" ({info['resumed']} samples resumed from the journal)" if info.get("resumed") else ""),
-             "- success: status ok" + (f" and `{spec.success.metric}` (true, or <= {spec.success.max:g})"
+             "- success: status ok" + ((f" and `{spec.success.metric}` true" if is_categorical(table, spec.success.metric)
+                                        else f" and `{spec.success.metric}` <= {spec.success.max:g}")
                                        if spec.success.metric else ""),
              "", "## Outcomes per controller", "",
              "| controller | samples | ok | diverged | error | success rate |", "|---|---|---|---|---|---|"]
