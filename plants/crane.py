@@ -9,7 +9,7 @@ swing in the x-z plane ("tangential pendulation") and theta the swing out of it
     p = [x + l sin(phi) cos(theta),  y + l sin(theta),  -l cos(phi) cos(theta)]
 
 below the trolley's rope pivot (z up, gravity -g z).  Readings
-(/work/shared/papers/README.md, "004 Crane"): m_c = 0.8 kg is the payload, m_b = 5 kg
+(docs/crane.md, readings): m_c = 0.8 kg is the payload, m_b = 5 kg
 the bridge, m_t = 3 kg the trolley and m_l = 2 kg the hoist's equivalent mass that
 acts on l only (the rotating parts of the hoist).  Then the kinetic energy
 T = 1/2 (m_b + m_t) xd^2 + 1/2 m_t yd^2 + 1/2 m_l ld^2 + 1/2 m_c |pd|^2 and the

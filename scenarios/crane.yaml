@@ -1,7 +1,7 @@
 # Paper 004, Sec. 4, Figs. 3-6: 3-D overhead crane, adaptive HJI sliding mode (13) with the
 # saturation-error and disturbance RBF networks, |u| <= 15 N, step targets as printed
 # (results' targets x 1.0 m, y 0.5 m, l 1.5 m), Coulomb friction 3 sgn(velocity).
-# Readings and choices (gamma, networks): docs/crane.md and ../shared/papers/README.md "004 Crane".
+# Readings and choices (gamma, networks): docs/crane.md.
 diagram: crane
 description: "3-D crane, adaptive HJI sliding mode + 2 RBF nets, step targets (1, 0.5, 1.5) m, 15 N (paper 004 Figs. 3-6)"
 duration_s: 20.0

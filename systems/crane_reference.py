@@ -2,7 +2,7 @@
 
 ``profile = "step"`` (as printed): q_ad = target for t >= 0 (qd_ad = qdd_ad = 0), so
 the whole initial error is seen at t = 0.  ``profile = "min_jerk"`` (the documented
-remedy for the swing, /work/shared/papers/README.md "004 Crane"): per axis the
+remedy for the swing, docs/crane.md): per axis the
 quintic minimum-jerk path from the start q0 to the target,
 
     q_ad = q0 + (q_f - q0) (10 tau^3 - 15 tau^4 + 6 tau^5),  tau = clip(t / T, 0, 1),
