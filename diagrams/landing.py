@@ -225,6 +225,9 @@ class Config:
     # robustness variants: start displaced from the path start by (cross-track, + right
     # of the westbound first segment = north, and height) [m]; the trim is unchanged
     initial_offset_m: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    # the V of the ABNC's stage 3 (X3 = chi, gamma, V): airspeed (spec R5) or inertial
+    # (docs/landing.md reading I)
+    speed_signal: str = "airspeed"
 
     def check(self) -> None:
         check_choice("controller", self.controller, ("abnc", "ndi"))
@@ -246,6 +249,7 @@ class Config:
                 raise ValueError(f"failures[{i}].surface: must be < 5 (got {f.surface})")
         check_positive("log_period_s", self.log_period_s)
         check_positive("parameter_log_period_s", self.parameter_log_period_s)
+        check_choice("speed_signal", self.speed_signal, ("airspeed", "inertial"))
         check_size("initial_offset_m", self.initial_offset_m, 2)
         for i, d in enumerate(self.initial_offset_m):
             check_range(f"initial_offset_m[{i}]", d, -200.0, 200.0)
@@ -336,7 +340,7 @@ def stage_params(config: Config, tr, dv=None) -> dict:
         command_max=[lim.mu_deg * D2R, lim.alpha_deg[1] * D2R, config.throttle_limits[1]],
         input_offset=[0, 0, 0, 0, 0, 0, 0, 0, config.trajectory.speed_mps, 0] + dd0,
         input_scale=[0.1, 0.1, 0.1, 0.1, 0.05, 0.05, 1.0, 0.1, 10.0, 300.0, 0.1, 0.1, 0.1],
-        **common)
+        speed_signal=config.speed_signal, **common)
     c2 = config.nn2
     kI2 = list(config.integral_gain.nn2)
     out["nn2"] = LandingStageParams(

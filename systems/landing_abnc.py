@@ -23,9 +23,10 @@ sigma itself is not clamped.
 
 Inputs per stage (R2, R5; ``kind``):
 
-* ``nn3``: tracked (chi_k, gamma_k, V_a) (inertial course and flight path, airspeed),
-  network input [p, q, r, beta_a, v7, v8, v9, gamma_k, V_a, h, delta^Delta (3)], outputs
-  (mu_d, alpha_d, delta_p).
+* ``nn3``: tracked (chi_k, gamma_k, V) (inertial course and flight path; V the airspeed
+  V_a, or with ``speed_signal: inertial`` the inertial speed V_k of the same flight-path
+  triple as F4, docs/landing.md reading I), network input [p, q, r, beta_a, v7, v8, v9,
+  gamma_k, V, h, delta^Delta (3)], outputs (mu_d, alpha_d, delta_p).
 * ``nn2``: tracked (mu_a, alpha_a, beta_a) (air-relative wind axes), network input
   [v4, v5, v6, mu_a, alpha_a, beta_a, gamma_k, V_a, h, delta^Delta (3), delta_p], outputs
   (p_d, q_d, r_d).
@@ -73,7 +74,8 @@ class LandingStageParams:
     command_min, command_max : limits of the published command (R6);
     input_offset, input_scale : x_net = (raw - offset)/scale (R2);
     nn1_terms : 9 fixed linear-inversion factors (nn1 only, see ``nn1_features``);
-    period_s : controller period [s].
+    period_s : controller period [s]; speed_signal : nn3's V, ``airspeed`` (R5) or
+    ``inertial`` (reading I).
     """
 
     kind: str = "nn3"
@@ -96,6 +98,7 @@ class LandingStageParams:
     input_scale: list[float] = field(default_factory=lambda: [1.0] * 13)
     nn1_terms: list[float] = field(default_factory=lambda: [1.0] * 9)
     period_s: float = 0.02
+    speed_signal: str = "airspeed"
 
     @property
     def n_outputs(self) -> int:
@@ -141,6 +144,7 @@ class LandingStageParams:
             check_positive(f"input_scale[{i}]", s)
         check_size("nn1_terms", self.nn1_terms, 9)
         check_positive("period_s", self.period_s)
+        check_choice("speed_signal", self.speed_signal, ("airspeed", "inertial"))
 
 
 def nn1_features(p, q, r, alpha, beta, qbar, V, v, terms) -> list:
@@ -198,9 +202,17 @@ class LandingAbncStage(LeafSystem):
         self._scale_inv = 1.0 / np.asarray(P.input_scale, float)
         self._lo = np.asarray(P.command_min, float)
         self._hi = np.asarray(P.command_max, float)
+        self._lo_l, self._hi_l = self._lo.tolist(), self._hi.tolist()
         self._work = grbf.Workspace()
         self._swork = grbf.StackedWorkspace()
         self._omega = np.asarray(P.Omega, float)
+        self._N = float(P.n_max)
+        self._zmax_l = self._zmax.tolist()
+        self._kI_l = [float(k) for k in P.integral_gain]
+        self._has_integral = any(k != 0.0 for k in self._kI_l)
+        self._Gam_l = self._Gam.tolist()
+        self._Lam_l = self._Lam.tolist()
+        self._Lam_diag_l = self._Lam_diag.tolist()
         self._min_width = self.net_params[0].min_width
         self._sig, self._neu, self._ebuf = np.empty(n_out), np.empty(n_out), np.empty(1)
         self._state = self.DeclareVectorInputPort("state", 13)
@@ -228,8 +240,9 @@ class LandingAbncStage(LeafSystem):
         if self.kind == "nn3":
             _nd, _ed, _hd, _vg, chi, gam = kinematics(x)
             dd = (EQUIVALENT @ surf).tolist()
-            tracked = [chi, gam, wa[3]]
-            raw = [x[6], x[7], x[8], wa[5], 0.0, 0.0, 0.0, gam, wa[3], x[11]] + dd
+            V = wa[3] if P.speed_signal == "airspeed" else x[0]
+            tracked = [chi, gam, V]
+            raw = [x[6], x[7], x[8], wa[5], 0.0, 0.0, 0.0, gam, V, x[11]] + dd
             return tracked, raw, 4
         if self.kind == "nn2":
             gam = kinematics(x)[5]
@@ -240,75 +253,80 @@ class LandingAbncStage(LeafSystem):
         return [x[6], x[7], x[8]], None, 0
 
     def _update(self, context, ds):
+        # plain float arithmetic on the 3-vectors (each numpy call on a tiny array
+        # costs about a microsecond); operation by operation the arithmetic of the
+        # numpy form, so the numbers are unchanged
         P = self.params
         x = self._state.Eval(context).tolist()
         wa = self._wa.Eval(context).tolist()
-        des = self._des.Eval(context)
+        des = self._des.Eval(context).tolist()
         surf = self._surf.Eval(context)
         thr = self._thr.Eval(context).tolist()
         tracked, raw, iv = self.tracked_and_raw(x, wa, None, surf, thr)
-        e = np.array(tracked) - des
-        if self.kind in ("nn3", "nn2"):
+        e = [tracked[0] - des[0], tracked[1] - des[1], tracked[2] - des[2]]
+        if self.kind != "nn1":
             e[0] = wrap(e[0])
-        z = context.get_discrete_state(self._z).get_value()
-        e_eff = e + self._kI * z
-        if self._kI.any():
+        kI = self._kI_l
+        if self._has_integral:
+            z = context.get_discrete_state(self._z).get_value().tolist()
+            e_eff = [e[i] + kI[i] * z[i] for i in range(3)]
             # conditional integration (anti-windup): no integration of e_j while output j
             # is beyond its limit and the integral would push it further out
-            de = P.period_s * e
-            if self.n_out == 3:
-                sig_old = context.get_discrete_state(self._diag).get_value()[6:9]
-                push = -self._Lam_diag * e
-                hold = ((sig_old > self._hi) & (push > 0)) | ((sig_old < self._lo) & (push < 0))
-                de = np.where(hold, 0.0, de)
-            z_new = np.minimum(np.maximum(z + de, -self._zmax), self._zmax)
+            dt = P.period_s
+            zmax, hi, lo = self._zmax_l, self._hi_l, self._lo_l
+            hold3 = self.n_out == 3
+            if hold3:
+                sig_old = context.get_discrete_state(self._diag).get_value()[6:9].tolist()
+            z_new = []
+            for i in range(3):
+                de = dt * e[i]
+                if hold3:
+                    push = -self._Lam_diag_l[i] * e[i]
+                    if (sig_old[i] > hi[i] and push > 0) or (sig_old[i] < lo[i] and push < 0):
+                        de = 0.0
+                z_new.append(min(max(z[i] + de, -zmax[i]), zmax[i]))
             ds.get_mutable_vector(self._z).SetFromVector(z_new)
-        v = -self._Gam * e_eff
+        else:
+            e_eff = [e[0] + 0.0, e[1] + 0.0, e[2] + 0.0]
+        G = self._Gam_l
+        v = [-G[0] * e_eff[0], -G[1] * e_eff[1], -G[2] * e_eff[2]]
         if self.kind == "nn1":
             fd = self._fd.Eval(context)
             raw = nn1_features(x[6], x[7], x[8], wa[4], wa[5], max(float(fd[0]), 1.0),
                                max(wa[3], 1.0), v, P.nn1_terms)
         else:
-            raw[iv:iv + 3] = v.tolist()
+            raw[iv:iv + 3] = v
         xn = (np.array(raw) - self._off) * self._scale_inv
-        k = int(context.get_discrete_state(self._nets).get_value()[1])
-        eps = max(P.eps_max * P.r ** k, P.eps_min)
-        learn = float(e_eff @ e_eff) > eps * eps
-        t_arg = -1.0 if learn else 1.0
-        lam_e = self._Lam @ e_eff
         Z = ds.get_mutable_value(self._nets)
         S = self._size
-        sig = self._sig
-        neu = self._neu
-        ebuf = self._ebuf
-        if grbf.stacked_full(Z, self.n_out, self.layout):
+        k = int(Z[1])
+        eps = max(P.eps_max * P.r ** k, P.eps_min)
+        ea = np.array(e_eff)
+        # the two products through numpy (BLAS, possibly fused multiply-adds) as before
+        learn = float(ea @ ea) > eps * eps
+        lam_e = (self._Lam @ ea).tolist()
+        n_out = self.n_out
+        ebuf_l = [le if (le != 0.0 or not learn) else 1e-150 for le in lam_e]
+        full = self._N > 0 and min(Z[0::S].tolist()) == self._N
+        if full and (not learn or all(q * q > 0.0 for q in ebuf_l)):
             # every net full (no growth any more): one vectorised pass over the stage's
             # networks, operation by operation the same arithmetic as the loop below
-            ee = np.where((lam_e == 0.0) & learn, 1e-150, lam_e)
-            if not learn or bool((ee * ee > 0.0).all()):
-                grbf.step_stacked_full_inplace(Z, self.n_out, xn, ee, learn, self._omega,
-                                               P.period_s, self._min_width, self.layout,
-                                               self._swork)
-                Zr = Z.reshape(self.n_out, S)
-                sig[:] = Zr[:, -1]
-                neu[:] = Zr[:, 0]
-                ds.get_mutable_vector(self._cmd).SetFromVector(
-                    np.minimum(np.maximum(sig, self._lo), self._hi))
-                ds.get_mutable_vector(self._diag).SetFromVector(
-                    np.concatenate([e_eff, v, sig, neu]))
-                return
-        for j in range(self.n_out):
-            zj = Z[j * S:(j + 1) * S]
-            # an exactly zero Lambda_j . e would switch the kernel's own test off; outside
-            # the dead zone the leak and growth of (14) still apply, so pass 1e-150
-            ebuf[0] = lam_e[j] if (lam_e[j] != 0.0 or not learn) else 1e-150
-            grbf.step_inplace(zj, xn, ebuf, t_arg, self.net_params[j], self.layout, self._work)
-            sig[j] = zj[-1]
-            neu[j] = zj[0]
+            grbf.step_stacked_full_inplace(Z, n_out, xn, np.array(ebuf_l), learn,
+                                           self._omega, P.period_s, self._min_width,
+                                           self.layout, self._swork)
+        else:
+            t_arg = -1.0 if learn else 1.0
+            ebuf = self._ebuf
+            for j in range(n_out):
+                ebuf[0] = ebuf_l[j]
+                grbf.step_inplace(Z[j * S:(j + 1) * S], xn, ebuf, t_arg, self.net_params[j],
+                                  self.layout, self._work)
+        sig = Z[S - 1::S].tolist()
+        neu = Z[0::S].tolist()
+        lo, hi = self._lo_l, self._hi_l
         ds.get_mutable_vector(self._cmd).SetFromVector(
-            np.minimum(np.maximum(sig, self._lo), self._hi))
-        ds.get_mutable_vector(self._diag).SetFromVector(
-            np.concatenate([e_eff, v, sig, neu]))
+            [min(max(sig[j], lo[j]), hi[j]) for j in range(n_out)])
+        ds.get_mutable_vector(self._diag).SetFromVector(e_eff + v + sig + neu)
 
     def neuron_counts(self, context) -> list:
         Z = context.get_discrete_state(self._nets).get_value()
