@@ -17,7 +17,9 @@ temporary folders, and prints for each:
 
 - CPU/sample: the worker's CPU time per sample, and CPU share = CPU time / wall
   time of a sample (1.0: the worker had a core to itself; 0.5: it got half a core,
-  i.e. the machine was shared).
+  i.e. the machine was shared); CPU-bound samples/min = 60 x workers / CPU per
+  sample: the throughput if every worker had a core to itself (an estimate, not a
+  measurement of wall time).
 
 The machine is shared: measure the engines back to back and read the numbers as
 noisy; the CPU share says how much of a core each worker actually got.  It also checks that every engine gave the same table (timings excluded).
@@ -63,10 +65,10 @@ def main(argv=None) -> int:
     print(f"campaign {args.campaign}, first {args.samples} samples")
     print(f"{'engine':10s} {'workers':>7s} {'samples':>7s} {'wall [s]':>8s} {'total [s]':>10s} "
           f"{'samples/min':>11s} {'speed-up':>8s} {'sim/sample [s]':>14s} {'overhead in worker [s]':>22s} "
-          f"{'overhead total [s]':>18s} {'CPU/sample [s]':>14s} {'CPU share':>9s}")
+          f"{'overhead total [s]':>18s} {'CPU/sample [s]':>14s} {'CPU share':>9s} {'CPU-bound samples/min':>21s}")
     for name, w, n, wall, total, spm, sim, ow, ot, cpu, samp in rows:
         print(f"{name:10s} {w:7d} {n:7d} {wall:8.1f} {total:10.1f} {spm:11.1f} {spm / base:8.2f} {sim:14.3f} "
-              f"{ow:22.3f} {ot:18.3f} {cpu:14.3f} {cpu / samp:9.2f}")
+              f"{ow:22.3f} {ot:18.3f} {cpu:14.3f} {cpu / samp:9.2f} {60.0 * w / cpu:21.1f}")
     names = list(tables)
     same = all(tables[k] == tables[names[0]] for k in names)
     print(f"identical tables (timings excluded) across {', '.join(names)}: {same}")
