@@ -161,6 +161,8 @@ def summary(campaign: Campaign, samples: list[Sample], table: list[dict], info: 
              "- success: status ok" + ((f" and `{spec.success.metric}` true" if is_categorical(table, spec.success.metric)
                                         else f" and `{spec.success.metric}` <= {spec.success.max:g}")
                                        if spec.success.metric else ""),
+             ] + ([f"- **interrupted**: {len(table)} samples finished; `--resume` runs the rest"]
+                  if info.get("interrupted") else []) + [
              "", "## Outcomes per controller", "",
              "| controller | samples | ok | diverged | error | success rate |", "|---|---|---|---|---|---|"]
     for c in ctrls:
