@@ -23,11 +23,12 @@ PAPER = ["landing-ssrc-nominal", "landing-ssrc-el-ail", "landing-msrc-nominal",
 
 def bench(name: str, seed: int) -> dict:
     sc = load_scenario(name, [f"seed={seed}"])
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     data = simulation.simulate(sc)
-    wall = time.perf_counter() - t0
+    wall, cpu = time.perf_counter() - t0, time.process_time() - c0
     return {"name": name, "status": data.status, "sim_s": data.sim_time_s, "wall_s": wall,
-            "rtf": data.sim_time_s / wall if wall > 0 else float("nan")}
+            "rtf": data.sim_time_s / wall if wall > 0 else float("nan"),
+            "cpu_s": cpu, "rtf_cpu": data.sim_time_s / cpu if cpu > 0 else float("nan")}
 
 
 def main():
@@ -45,10 +46,12 @@ def main():
         print(r)
         pstats.Stats(prof).sort_stats("tottime").print_stats(20)
         return
-    print(f"{'scenario':28s} {'status':9s} {'sim [s]':>8s} {'wall [s]':>9s} {'RTF':>6s}")
+    print(f"{'scenario':28s} {'status':9s} {'sim [s]':>8s} {'wall [s]':>9s} {'RTF':>6s} "
+          f"{'CPU [s]':>8s} {'RTF(CPU)':>8s}")
     for n in a.names:
         r = bench(n, a.seed)
-        print(f"{r['name']:28s} {r['status']:9s} {r['sim_s']:8.1f} {r['wall_s']:9.2f} {r['rtf']:6.1f}")
+        print(f"{r['name']:28s} {r['status']:9s} {r['sim_s']:8.1f} {r['wall_s']:9.2f} {r['rtf']:6.1f} "
+              f"{r['cpu_s']:8.2f} {r['rtf_cpu']:8.1f}", flush=True)
     print(f"load average {os.getloadavg()[0]:.2f}")
 
 

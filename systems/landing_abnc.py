@@ -260,8 +260,9 @@ class LandingAbncStage(LeafSystem):
         x = self._state.Eval(context).tolist()
         wa = self._wa.Eval(context).tolist()
         des = self._des.Eval(context).tolist()
-        surf = self._surf.Eval(context)
-        thr = self._thr.Eval(context).tolist()
+        # NN1 reads neither delta^Delta nor the throttle, NN3 not the throttle
+        surf = self._surf.Eval(context) if self.kind != "nn1" else None
+        thr = self._thr.Eval(context).tolist() if self.kind == "nn2" else None
         tracked, raw, iv = self.tracked_and_raw(x, wa, None, surf, thr)
         e = [tracked[0] - des[0], tracked[1] - des[1], tracked[2] - des[2]]
         if self.kind != "nn1":

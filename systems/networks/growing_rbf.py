@@ -428,6 +428,7 @@ class StackedWorkspace:
 
     def __init__(self):
         self._sets = {}
+        self._views = None
 
     def arrays(self, K: int, N: int, n: int):
         try:
@@ -445,6 +446,24 @@ class StackedWorkspace:
              R[:, :, 1 + n], U, U[:, :, 0], *k1)
         self._sets[K, N, n] = w
         return w
+
+    def views(self, Z: np.ndarray, K: int, lay: Layout):
+        """Views (Zr, P, W, mu, s, count, bias, output) into ``Z``, reused while ``Z``
+        is the same buffer (address, length and strides)."""
+        key = (Z.__array_interface__["data"][0], Z.shape, Z.strides, K, lay)
+        cached = self._views
+        if cached is not None and cached[0] == key:
+            return cached[1]
+        N, n, row = lay.N, lay.n, lay.row
+        Zr = Z.reshape(K, lay.size)
+        a = lay.neurons.start
+        P = Zr[:, a:a + N * row].reshape(K, N, row)
+        if not (np.shares_memory(P, Z) and np.shares_memory(Zr, Z)):
+            raise ValueError("Z: must be one contiguous buffer of K network states")
+        v = (Zr, P, P[:, :, 0], P[:, :, 1:1 + n], P[:, :, 1 + n], Zr[:, 1], Zr[:, 2],
+             Zr[:, -1])
+        self._views = (key, v)
+        return v
 
 
 def stacked_full(Z: np.ndarray, K: int, lay: Layout) -> bool:
@@ -469,15 +488,11 @@ def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarra
     operation by operation (row dots through ``np.vecdot``), so the result equals K
     separate calls; it costs about as many numpy calls as one.
     """
-    N, n, row = lay.N, lay.n, lay.row
-    Zr = Z.reshape(K, lay.size)
-    a = lay.neurons.start
-    P = Zr[:, a:a + N * row].reshape(K, N, row)
     (ones, d2, ss, q, v, h, g, g_col, R, phi, D, d2_s, U, U_w,
-     b0, sd, t1, t2, lam, out) = work.arrays(K, N, n)
-    Zr[:, 1] += 1.0
-    b0[:] = Zr[:, 2]
-    W, mu, s = P[:, :, 0], P[:, :, 1:1 + n], P[:, :, 1 + n]
+     b0, sd, t1, t2, lam, out) = work.arrays(K, lay.N, lay.n)
+    Zr, P, W, mu, s, cnt, bias, outp = work.views(Z, K, lay)
+    cnt += 1.0
+    b0[:] = bias
     np.subtract(x, mu, out=D)
     np.vecdot(D, D, out=d2)
     np.multiply(s, s, out=ss)
@@ -487,7 +502,7 @@ def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarra
         np.exp(q, out=q)
         np.vecdot(q, W, out=out)
         out += b0
-        Zr[:, -1] = out
+        outp[:] = out
         return
     np.negative(q, out=phi)
     np.exp(phi, out=phi)
@@ -509,7 +524,7 @@ def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarra
     np.multiply(sd, period_s, out=lam)
     lam /= t1
     b0 += lam
-    Zr[:, 2] = b0
+    bias[:] = b0
     np.multiply(lam, 2.0, out=t2)
     g *= t2[:, None]
     np.divide(d2, s, out=d2_s)
@@ -528,4 +543,4 @@ def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarra
     np.exp(h, out=h)
     np.vecdot(h, W, out=out)
     out += b0
-    Zr[:, -1] = out
+    outp[:] = out
