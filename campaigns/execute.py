@@ -173,8 +173,8 @@ def _pool_context(preload: Sequence[str]):
     import multiprocessing as mp
 
     # The forkserver (and a spawned worker) is a new interpreter that loads numpy and
-    # drake itself: one BLAS / OpenMP thread each, or two workers on two cores fight
-    # with four spinning threads (measured: 2.8 times slower per sample).
+    # drake itself: give it one BLAS / OpenMP thread from the environment before it
+    # does (the workers are the parallelism; the initialiser would be too late).
     for v in _THREAD_VARS:
         os.environ.setdefault(v, "1")
     if "forkserver" in mp.get_all_start_methods():
