@@ -247,7 +247,13 @@ def dask_client(address: str, workers: int):
                                dashboard_address=None, silence_logs=40,
                                env={v: "1" for v in _THREAD_VARS})
         return Client(cluster), cluster
-    return Client(address, timeout=30), None
+    try:
+        return Client(address, timeout="10s"), None
+    except (OSError, TimeoutError, ValueError) as exc:
+        from neuroadapt.scenarios.loading import ScenarioError
+        msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+        raise ScenarioError(f"--scheduler {address}: cannot connect to a Dask scheduler there "
+                            f"({msg})") from None
 
 
 def _run_dask(todo: list[dict], address: str, workers: int, fn, on_record) -> None:
