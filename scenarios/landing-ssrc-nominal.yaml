@@ -17,9 +17,10 @@ config:
   trajectory: {speed_mps: 83.0, flare_speed_mps: 79.0, altitude_m: 600.0, initial_heading_deg: -90.0, segment1_s: 10.0,
                turn_bank_deg: 40.0, segment3_length_m: 4900.0, glide1_deg: -6.0, glide_break_altitude_m: 300.0,
                glide2_deg: -3.0, flare_altitude_m: 12.0, flare_start_x_m: -280.0, touchdown_cg_height_m: 1.5,
-               # flare calibration (docs/landing.md, reading A): sink target on the NDI in
-               # calm air (x = 199 m), the ABNC's feed-forward lead on the ABNC in calm air
-               touchdown_sink_mps: 0.65, beta_d_deg: 0.0, flare_lead_s: 1.85}
+               # flare (docs/landing.md, reading A): sink target calibrated on the NDI in
+               # calm air (x = 200 m); the ABNC's feed-forward lead = 1/Gamma_gamma = 1/0.5 s,
+               # the time constant of Table 2's flight-path loop (not calibrated)
+               touchdown_sink_mps: 0.65, beta_d_deg: 0.0, flare_lead_s: 2.0}
   outer: {Gamma_y: 0.08, Gamma_h: 0.2, max_course_correction_deg: 30.0, max_gamma_deg: 15.0}
   integral_gain: {nn1: [0.0, 0.0, 0.0], nn2: [0.0, 0.0, 0.0], nn3: [0.05, 0.10, 0.05]}
   integral_limit: {nn1: [1.0, 1.0, 1.0], nn2: [1.0, 1.0, 1.0], nn3: [0.6, 0.6, 10.0]}

@@ -428,7 +428,6 @@ class StackedWorkspace:
 
     def __init__(self):
         self._sets = {}
-        self._views = None
 
     def arrays(self, K: int, N: int, n: int):
         try:
@@ -447,23 +446,16 @@ class StackedWorkspace:
         self._sets[K, N, n] = w
         return w
 
-    def views(self, Z: np.ndarray, K: int, lay: Layout):
-        """Views (Zr, P, W, mu, s, count, bias, output) into ``Z``, reused while ``Z``
-        is the same buffer (address, length and strides)."""
-        key = (Z.__array_interface__["data"][0], Z.shape, Z.strides, K, lay)
-        cached = self._views
-        if cached is not None and cached[0] == key:
-            return cached[1]
+    @staticmethod
+    def views(Z: np.ndarray, K: int, lay: Layout):
+        """Views (Zr, P, W, mu, s, count, bias, output) into ``Z`` (plain slicing: a
+        few hundred nanoseconds each, cheaper than any cache key)."""
         N, n, row = lay.N, lay.n, lay.row
         Zr = Z.reshape(K, lay.size)
         a = lay.neurons.start
         P = Zr[:, a:a + N * row].reshape(K, N, row)
-        if not (np.shares_memory(P, Z) and np.shares_memory(Zr, Z)):
-            raise ValueError("Z: must be one contiguous buffer of K network states")
-        v = (Zr, P, P[:, :, 0], P[:, :, 1:1 + n], P[:, :, 1 + n], Zr[:, 1], Zr[:, 2],
-             Zr[:, -1])
-        self._views = (key, v)
-        return v
+        return (Zr, P, P[:, :, 0], P[:, :, 1:1 + n], P[:, :, 1 + n], Zr[:, 1], Zr[:, 2],
+                Zr[:, -1])
 
 
 def stacked_full(Z: np.ndarray, K: int, lay: Layout) -> bool:

@@ -29,7 +29,7 @@ def test_scenarios_load(name):
     if name.startswith("landing-ndi"):
         assert sc.config.controller == "ndi" and sc.config.trajectory.flare_lead_s == 0.0
     else:
-        assert sc.config.controller == "abnc" and sc.config.trajectory.flare_lead_s == 1.85
+        assert sc.config.controller == "abnc" and sc.config.trajectory.flare_lead_s == pytest.approx(1.0 / sc.config.nn3.Gamma[1])
     assert sc.config.trajectory.touchdown_sink_mps == 0.65
     if name.endswith("k017"):
         assert sc.config.plant.diff_elevator_roll_fraction == 0.17
