@@ -84,3 +84,30 @@ def test_ndi_loop_holds_the_start():
     plant = cl.systems["plant"]
     x = plant.GetOutputPort("state").Eval(plant.GetMyContextFromRoot(ctx))
     assert abs(x[11] - 600.0) < 1.0 and abs(x[0] - 83.0) < 1.0 and abs(x[3]) < 0.01
+
+
+def test_initial_offset_and_speed_signal():
+    """The robustness variant moves the start (north = right of the westbound first
+    segment, and up); the guidance sees the cross-track; bad values name the field."""
+    cfg = L.Config(initial_offset_m=[30.0, -20.0], speed_signal="inertial")
+    cl = L.build(cfg, seed=0)
+    ctx = cl.diagram.CreateDefaultContext()
+    cl.set_initial_conditions(ctx)
+    plant = cl.systems["plant"]
+    x = plant.GetOutputPort("state").Eval(plant.GetMyContextFromRoot(ctx))
+    x_ref = L.build(L.Config(), seed=0)
+    ctx0 = x_ref.diagram.CreateDefaultContext()
+    x_ref.set_initial_conditions(ctx0)
+    x0 = x_ref.systems["plant"].GetOutputPort("state").Eval(
+        x_ref.systems["plant"].GetMyContextFromRoot(ctx0))
+    assert x[9] - x0[9] == pytest.approx(30.0, abs=1e-9)     # north
+    assert x[10] - x0[10] == pytest.approx(0.0, abs=1e-9)
+    assert x[11] - x0[11] == pytest.approx(-20.0, abs=1e-9)
+    g = cl.systems["guidance"]
+    y = g.evaluate(list(map(float, x)), 1, -1.0, 0.0)[3][1]
+    assert y == pytest.approx(30.0, abs=1e-6)                 # + right of the path
+    assert cl.systems["nn3"].params.speed_signal == "inertial"
+    with pytest.raises(ValueError, match="speed_signal"):
+        L.build(L.Config(speed_signal="ground"))
+    with pytest.raises(ValueError, match="initial_offset_m"):
+        L.build(L.Config(initial_offset_m=[0.0]))

@@ -184,3 +184,19 @@ def test_stacked_full_kernel_equals_separate_calls(learn, K):
                                        lay, swork)
         assert np.array_equal(Z, Zs)
     assert not np.array_equal(Zs[S - 1::S], np.arange(K) * 0.1)   # the outputs moved
+
+
+@pytest.mark.parametrize("signal, expect", [("airspeed", 88.0 - 80.0), ("inertial", 83.0 - 80.0)])
+def test_nn3_speed_signal(signal, expect):
+    """Stage 3 tracks the airspeed V_a (R5) or the plant's inertial V (reading I)."""
+    s = LandingAbncStage(_params("nn3", Lambda=[[12, 0, 0], [0, 15, 0], [0, 0, 1]],
+                                 Omega=[7.5, 16.0, 5.0], Gamma=[5.0, 0.5, 5.0],
+                                 speed_signal=signal))
+    ctx = s.CreateDefaultContext()
+    x = np.zeros(13)
+    x[0], x[1], x[4], x[11] = 83.0, 0.2, 0.2, 600.0      # level flight, course north
+    _fix(s, ctx, x, desired=(0.0, 0.0, 80.0))
+    s.GetInputPort("wind_axes").FixValue(ctx, [0.0, 0.0, 0.0, 88.0, 0.2, 0.0])
+    Simulator(s, ctx).AdvanceTo(0.02)
+    e_V = s.GetOutputPort("diagnostics").Eval(ctx)[2]
+    assert e_V == pytest.approx(expect, abs=1e-9)
