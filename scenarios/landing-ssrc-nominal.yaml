@@ -1,6 +1,6 @@
 # Paper 000 (ABNC), Sec. III-IV, Fig. 6 normal case: F-16 landing with the full
 # ABNC cascade, SSRC, moderate Dryden turbulence along body x and the shear steps.
-# Gains: Table 2.  Readings: docs/landing.md (spec ../shared/specs/landing.md).
+# Gains: Table 2.  Readings: docs/landing.md and docs/landing-spec.md.
 diagram: landing
 description: "ABNC SSRC landing, winds, no failure (paper 000 Fig. 6, normal case)"
 duration_s: 215.0
