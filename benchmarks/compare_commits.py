@@ -7,8 +7,9 @@ OLD_REV (and NEW_REV, default: this working tree) are checked out with
 package so that ``neuroadapt.<folder>`` resolves to that checkout's folders,
 whatever its packaging.  The scenarios run alternately (old, new, old, new, ...) in
 fresh subprocesses, so a change of machine load hits both sides alike; the table
-shows the best CPU time of each side (process time of the whole run: build,
-simulation, metrics; no artifacts) and the ratio new / old.
+shows, for each side, the best wall time of the simulation itself (the runner's
+``wall_time_s``) and the best CPU time of the whole run (loading, imports of the
+family, build, simulation, metrics; no artifacts), with the ratios new / old.
 """
 import argparse
 import json
@@ -29,7 +30,7 @@ try:
 except TypeError:                       # the runner before the spine's second pass
     r = runner.run(name, [], None, progress=False)
 print(json.dumps({"cpu_s": time.process_time() - t0, "status": r.metrics["status"],
-                  "sim_time_s": r.metrics["sim_time_s"]}))
+                  "sim_wall_s": r.metrics["wall_time_s"], "sim_time_s": r.metrics["sim_time_s"]}))
 '''
 
 
@@ -73,16 +74,21 @@ def main() -> None:
         try:
             names = a.names or sorted({p.stem for p in (trees["old"] / "scenarios").glob("*.yaml")}
                                       & {p.stem for p in (trees["new"] / "scenarios").glob("*.yaml")})
-            print("| scenario | old CPU best [s] | new CPU best [s] | new / old |")
-            print("|---|---|---|---|")
+            print("| scenario | simulation old [s] | simulation new [s] | new / old "
+                  "| whole run CPU old [s] | new [s] | new / old |")
+            print("|---|---|---|---|---|---|---|")
             for name in names:
-                best = {"old": None, "new": None}
+                best = {(side, k): float("inf") for side in ("old", "new")
+                        for k in ("cpu_s", "sim_wall_s")}
                 for _ in range(a.repeat):
                     for side in ("old", "new"):
-                        c = _run(shims[side], name, tmp)["cpu_s"]
-                        best[side] = c if best[side] is None else min(best[side], c)
-                print(f"| {name} | {best['old']:.3f} | {best['new']:.3f} | "
-                      f"{best['new'] / best['old']:.2f} |", flush=True)
+                        r = _run(shims[side], name, tmp)
+                        for k in ("cpu_s", "sim_wall_s"):
+                            best[side, k] = min(best[side, k], r[k])
+                so, sn = best["old", "sim_wall_s"], best["new", "sim_wall_s"]
+                co, cn = best["old", "cpu_s"], best["new", "cpu_s"]
+                print(f"| {name} | {so:.3f} | {sn:.3f} | {sn / so:.2f} | {co:.3f} | {cn:.3f} | "
+                      f"{cn / co:.2f} |", flush=True)
         finally:
             for side in ("old", "new"):
                 if trees[side] != ROOT:
