@@ -39,7 +39,7 @@ from typing import Optional
 from pydrake.common.schema import Deterministic, Gaussian, Uniform, UniformDiscrete
 from pydrake.common.yaml import yaml_load_typed
 
-from neuroadapt.scenarios.loading import ScenarioError, read_yaml
+from neuroadapt.scenarios.loading import ScenarioError, find_yaml, read_yaml
 
 CAMPAIGN_DIR = Path(__file__).resolve().parent
 
@@ -121,19 +121,8 @@ def list_campaigns() -> list[tuple[str, str]]:
 
 
 def campaign_path(name_or_path: str) -> Path:
-    p = Path(name_or_path)
-    if p.suffix in (".yaml", ".yml"):
-        if p.is_file():
-            return p
-        raise ScenarioError(f"{name_or_path}: no such campaign file")
-    cand = CAMPAIGN_DIR / f"{name_or_path}.yaml"
-    if cand.is_file():
-        return cand
     names = [q.stem for q in sorted(CAMPAIGN_DIR.glob("*.yaml"))]
-    hint = difflib.get_close_matches(name_or_path, names, n=1)
-    raise ScenarioError(f"unknown campaign {name_or_path!r}"
-                        + (f" (did you mean {hint[0]!r}?)" if hint else "")
-                        + f"; shipped: {', '.join(names)}")
+    return find_yaml(name_or_path, CAMPAIGN_DIR, "campaign", f"shipped: {', '.join(names)}")
 
 
 def _distribution_check(d, where: str) -> None:

@@ -93,20 +93,25 @@ def list_scenarios() -> list[tuple[str, str, str]]:
     return rows
 
 
-def scenario_path(name_or_path: str) -> Path:
+def find_yaml(name_or_path: str, folder: Path, what: str, listing: str) -> Path:
+    """A YAML file given by path, or by name in ``folder``; an unknown name is a
+    ScenarioError with the closest name and ``listing`` (where to see them all)."""
     p = Path(name_or_path)
     if p.suffix in (".yaml", ".yml"):
         if p.is_file():
             return p
-        raise ScenarioError(f"{name_or_path}: no such scenario file")
-    cand = SCENARIO_DIR / f"{name_or_path}.yaml"
+        raise ScenarioError(f"{name_or_path}: no such {what} file")
+    cand = folder / f"{name_or_path}.yaml"
     if cand.is_file():
         return cand
-    names = [q.stem for q in sorted(SCENARIO_DIR.glob("*.yaml"))]
+    names = [q.stem for q in sorted(folder.glob("*.yaml"))]
     hint = difflib.get_close_matches(name_or_path, names, n=1)
-    raise ScenarioError(f"unknown scenario {name_or_path!r}"
-                        + (f" (did you mean {hint[0]!r}?)" if hint else "")
-                        + "; 'neuroadapt list' shows them all")
+    raise ScenarioError(f"unknown {what} {name_or_path!r}"
+                        + (f" (did you mean {hint[0]!r}?)" if hint else "") + f"; {listing}")
+
+
+def scenario_path(name_or_path: str) -> Path:
+    return find_yaml(name_or_path, SCENARIO_DIR, "scenario", "'neuroadapt list' shows them all")
 
 
 def _duplicate_keys(text: str, where: str) -> None:
