@@ -194,7 +194,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     if config.use_disturbance_network:
         p2 = dataclasses.replace(config.disturbance_network, n_axes=N_A, period_s=dt)
         net2 = lb.add(AxisRbfNetwork(p2), "disturbance_network")
-        stack = lb.add(Multiplexer([3 * N_A, 2 * N_Q]), "disturbance_features_stack")
+        stack = lb.add(Multiplexer([3 * N_A, 2 * N_Q]), "disturbance_features_stack",
+                       inputs=["reference", "state"], outputs=["stacked"])
         feat = lb.add(MatrixGain(disturbance_feature_matrix(config)), "disturbance_features")
         lb.connect(ref.get_output_port(), stack.get_input_port(0))
         lb.connect(state, stack.get_input_port(1))

@@ -142,17 +142,19 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         "rate_history_delay")
     # the buffer samples at 5 ms: feed it from the C++ state port through a C++ demux
     # rather than the Python ``rates`` output (a Python call per buffer sample)
-    split = lb.add(Demultiplexer([3, 3]), "state_split")
+    split = lb.add(Demultiplexer([3, 3]), "state_split", inputs=["state"],
+                   outputs=["attitude", "rates"])
     lb.connect(plant.GetOutputPort("state"), split.get_input_port())
     lb.connect(split.get_output_port(1), delay.GetInputPort("signal"))
     lb.connect(delay.GetOutputPort("delayed"), plant.GetInputPort("delayed_rates"))
 
     r = config.reference
     sine = lb.add(Sine(np.asarray(r.amplitudes_rad), np.asarray(r.frequencies_rad_s),
-                       np.asarray(r.phases_rad)), "reference_sine")
+                       np.asarray(r.phases_rad)), "reference_sine",
+                 outputs=["value", "rate", "acceleration"])
     offset = lb.add(ConstantVectorSource(np.asarray(r.offsets_rad, dtype=float)),
                     "reference_offset")
-    ref = lb.add(Adder(2, 3), "reference")
+    ref = lb.add(Adder(2, 3), "reference", inputs=["sine", "offset"], outputs=["Theta_r"])
     lb.connect(sine.get_output_port(0), ref.get_input_port(0))
     lb.connect(offset.get_output_port(), ref.get_input_port(1))
     ref_rate = sine.get_output_port(1)
@@ -195,7 +197,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     if config.use_nn:
         nn_p = dataclasses.replace(config.nn, period_s=dt, output_gain=1.0 / config.eta)
         nn = lb.add(AdaptiveRbfNetwork(nn_p), "rbf_network")
-        mux = lb.add(Multiplexer([3, 3]), "rbf_input")
+        mux = lb.add(Multiplexer([3, 3]), "rbf_input", inputs=["attitude", "rates"],
+                     outputs=["input"])
         lb.connect(att, mux.get_input_port(0))
         lb.connect(rates, mux.get_input_port(1))
         lb.connect(mux.get_output_port(), nn.GetInputPort("input"))

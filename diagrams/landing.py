@@ -426,14 +426,19 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         nn3 = lb.add(LandingNdiStage(np_["nn3"], cm), "NDI_K3_stage")
         nn2 = lb.add(LandingNdiStage(np_["nn2"], cm), "NDI_K2_stage")
         nn1 = lb.add(LandingNdiStage(np_["nn1"], cm), "NDI_K1_stage")
-    alloc = lb.add(Allocation(config.allocation), f"{config.allocation.upper()}_allocation")
+    alloc = lb.add(Allocation(config.allocation), f"{config.allocation.upper()}_allocation",
+                   inputs=["NN1 command"], outputs=["surface commands"])
     act = lb.add(Actuator(config.actuator, name="actuators"), "actuators")
     fail = lb.add(SurfaceFailure(5, list(config.failures), name="surface_failures"),
                   "surface_failures")
-    g_split = lb.add(Demultiplexer([3, 1]), "guidance_command_split")
-    s3_split = lb.add(Demultiplexer([2, 1]), "nn3_command_split")
-    d2 = lb.add(Multiplexer([2, 1]), "nn2_desired")
-    controls = lb.add(Multiplexer([1, 5]), "plant_controls")
+    g_split = lb.add(Demultiplexer([3, 1]), "guidance_command_split", inputs=["command"],
+                     outputs=["chi_d, gamma_d, V_d", "beta_d"])
+    s3_split = lb.add(Demultiplexer([2, 1]), "nn3_command_split", inputs=["command"],
+                      outputs=["mu_d, alpha_d", "throttle"])
+    d2 = lb.add(Multiplexer([2, 1]), "nn2_desired", inputs=["mu_d, alpha_d", "beta_d"],
+                outputs=["desired"])
+    controls = lb.add(Multiplexer([1, 5]), "plant_controls", inputs=["throttle", "surfaces"],
+                      outputs=["controls"])
 
     st = plant.GetOutputPort("state")
     wa = plant.GetOutputPort("wind_axes")

@@ -179,9 +179,11 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         shl_p = c.shl
         shl_p.period_s = dt
         shl_p.seed = int(shl_p.seed + seed)
-        mux = lb.add(Multiplexer([3, 3, 12]), "nn_signals")
+        mux = lb.add(Multiplexer([3, 3, 12]), "nn_signals",
+                     inputs=["omega_d", "omega_d_dot", "state"], outputs=["signals"])
         gain = lb.add(MatrixGain(nn_input_gain()), "nn_input_and_xi")
-        split = lb.add(Demultiplexer([9, 3]), "nn_input_xi_split")
+        split = lb.add(Demultiplexer([9, 3]), "nn_input_xi_split", inputs=["x_bar, xi"],
+                       outputs=["x_bar", "xi"])
         lb.connect(rf.GetOutputPort("rate_reference"), mux.get_input_port(0))
         lb.connect(rf.GetOutputPort("rate_reference_rate"), mux.get_input_port(1))
         lb.connect(state, mux.get_input_port(2))
