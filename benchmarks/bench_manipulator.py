@@ -18,9 +18,9 @@ import numpy as np
 
 from neuroadapt.plants.manipulator import ArmModel
 from neuroadapt.scenarios import loading, simulation
-from neuroadapt.systems.joint_controller import NominalModelController, NominalParams
-from neuroadapt.systems.manipulator_elman import ElmanController, ElmanParams
-from neuroadapt.systems.manipulator_rbf import AdaptiveRbfController, RbfParams
+from neuroadapt.systems.manipulator.joint_controller import NominalModelController, NominalParams
+from neuroadapt.systems.manipulator.elman import ElmanController, ElmanParams
+from neuroadapt.systems.manipulator.rbf import AdaptiveRbfController, RbfParams
 
 SCENARIOS = ["manipulator-nominal", "manipulator-rbf-paper", "manipulator-rbf",
              "manipulator-elman-paper", "manipulator-elman"]

@@ -14,7 +14,7 @@ import numpy as np
 
 from neuroadapt.scenarios import simulation
 from neuroadapt.scenarios.loading import load_scenario
-from neuroadapt.systems.guidance import kinematics
+from neuroadapt.systems.landing.guidance import kinematics
 
 
 def diag(name, seed, sets):

@@ -38,14 +38,14 @@ from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.diagrams.replay import Replay, ReplayParams
 from neuroadapt.plants.crane import (PIVOT_HEIGHT_M, STATE_LABELS, CraneLagrangian, CraneParams,
                                      CranePlant, payload_position)
-from neuroadapt.systems.crane_hji import TERM_LABELS, HjiParams, HjiSlidingController
-from neuroadapt.systems.crane_rbf import AxisRbfNetwork, AxisRbfParams
-from neuroadapt.systems.crane_reference import (REFERENCE_LABELS, CraneReference, ReferenceParams,
+from neuroadapt.systems.crane.hji import TERM_LABELS, HjiParams, HjiSlidingController
+from neuroadapt.systems.crane.rbf import AxisRbfNetwork, AxisRbfParams
+from neuroadapt.systems.crane.reference import (REFERENCE_LABELS, CraneReference, ReferenceParams,
                                                 reference)
-from neuroadapt.systems.crane_saturation import ForceSaturation, SaturationParams
-from neuroadapt.systems.crane_sliding import (N_A, N_Q, SLIDING_LABELS, CraneSlidingVariable,
+from neuroadapt.systems.crane.saturation import ForceSaturation, SaturationParams
+from neuroadapt.systems.crane.sliding import (N_A, N_Q, SLIDING_LABELS, CraneSlidingVariable,
                                               sliding_matrix)
-from neuroadapt.systems.validation import (check_finite, check_positive, check_range, check_size,
+from neuroadapt.params import (check_finite, check_positive, check_range, check_size,
                                            fmt, validate)
 
 AXES = ("x", "y", "l")

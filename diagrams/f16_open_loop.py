@@ -25,7 +25,7 @@ from neuroadapt.plants.f16 import model as m
 from neuroadapt.plants.f16 import trim as tr
 from neuroadapt.plants.f16.plant import (FLIGHT_DATA_NAMES, FLIGHT_DATA_UNITS, WIND_AXES_NAMES,
                               WIND_AXES_UNITS, F16Plant)
-from neuroadapt.systems.validation import check_positive, check_range, check_size, validate
+from neuroadapt.params import check_positive, check_range, check_size, validate
 
 
 def _stable_plant():

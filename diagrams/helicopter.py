@@ -30,14 +30,14 @@ from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.plants.helicopter import (CONTROL_LABELS, RATE_LABELS,
                                           STATE_LABELS, HelicopterParams, HelicopterPlant,
                                           rotor_matrices)
-from neuroadapt.systems.delay import HistoryDelay, HistoryDelayParams
-from neuroadapt.systems.disturbance_observer import DisturbanceObserver, DobParams
-from neuroadapt.systems.helicopter_backstepping import (DERIVATIVES, LAWS, RateStage,
+from neuroadapt.systems.helicopter.delay import HistoryDelay, HistoryDelayParams
+from neuroadapt.systems.helicopter.disturbance_observer import DisturbanceObserver, DobParams
+from neuroadapt.systems.helicopter.backstepping import (DERIVATIVES, LAWS, RateStage,
                                                         RateStageParams, VirtualRateParams,
                                                         VirtualRateStage)
 from neuroadapt.systems.networks.adaptive_rbf import AdaptiveRbfNetwork, AdaptiveRbfParams
-from neuroadapt.systems.prescribed_performance import EnvelopeParams, PrescribedPerformance
-from neuroadapt.systems.validation import (check_choice, check_positive, check_range,
+from neuroadapt.systems.helicopter.prescribed_performance import EnvelopeParams, PrescribedPerformance
+from neuroadapt.params import (check_choice, check_positive, check_range,
                                            check_size, validate)
 
 

@@ -30,14 +30,14 @@ from neuroadapt.plants.f16 import trim as f16trim
 from neuroadapt.plants.f16.atmosphere import adc
 from neuroadapt.plants.f16.plant import F16Plant
 from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, SurfaceFailure
-from neuroadapt.systems.allocation import SURFACES, Allocation, output_names
-from neuroadapt.systems.guidance import (COMMAND_LABELS, PATH_LABELS, LandingGuidance,
+from neuroadapt.systems.landing.allocation import SURFACES, Allocation, output_names
+from neuroadapt.systems.landing.guidance import (COMMAND_LABELS, PATH_LABELS, LandingGuidance,
                                          LandingPath, OuterLoopParams, TrajectoryParams)
-from neuroadapt.systems.landing_abnc import LandingAbncStage, LandingStageParams
-from neuroadapt.systems.landing_ndi import LandingNdiParams, LandingNdiStage
-from neuroadapt.systems.validation import (check_choice, check_int, check_positive,
+from neuroadapt.systems.landing.abnc import LandingAbncStage, LandingStageParams
+from neuroadapt.systems.landing.ndi import LandingNdiParams, LandingNdiStage
+from neuroadapt.params import (check_choice, check_int, check_positive,
                                            check_range, check_size, validate)
-from neuroadapt.systems.winds import LandingWind, WindParams
+from neuroadapt.systems.landing.winds import LandingWind, WindParams
 
 D2R = math.pi / 180.0
 SURFACE_LABELS = [f"{s} [rad]" for s in SURFACES]

@@ -25,7 +25,7 @@ from typing import Callable, Optional, Sequence
 from pydrake.systems.framework import Context, Diagram, DiagramBuilder, OutputPort, System
 from pydrake.systems.primitives import LogVectorOutput, VectorLogSink
 
-from neuroadapt.systems.validation import fmt
+from neuroadapt.params import fmt
 
 LOG_PREFIX = "log_"
 

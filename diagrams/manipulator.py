@@ -28,14 +28,14 @@ from pydrake.systems.primitives import Saturation, ZeroOrderHold
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.diagrams.replay import Replay, ReplayParams
 from neuroadapt.plants.manipulator import STATE_LABELS, ArmModel, ArmParams, ManipulatorPlant
-from neuroadapt.systems.joint_controller import NOMINAL_DIAG_LABELS, NominalModelController, NominalParams
-from neuroadapt.systems.joint_disturbance import DisturbanceGenerator, DisturbanceParams
-from neuroadapt.systems.joint_reference import CommandGenerator, ReferencePrefilter, ReferenceParams
-from neuroadapt.systems.manipulator_elman import ELMAN_DIAG_LABELS, ElmanController, ElmanParams
-from neuroadapt.systems.manipulator_rbf import RBF_DIAG_LABELS, AdaptiveRbfController, RbfParams
-from neuroadapt.systems.sign_robust_term import RobustSignTerm, RobustTermParams
-from neuroadapt.systems.sliding_variable import SlidingParams, SlidingVariable
-from neuroadapt.systems.validation import (check_finite, check_nonnegative, check_positive,
+from neuroadapt.systems.manipulator.joint_controller import NOMINAL_DIAG_LABELS, NominalModelController, NominalParams
+from neuroadapt.systems.manipulator.joint_disturbance import DisturbanceGenerator, DisturbanceParams
+from neuroadapt.systems.manipulator.joint_reference import CommandGenerator, ReferencePrefilter, ReferenceParams
+from neuroadapt.systems.manipulator.elman import ELMAN_DIAG_LABELS, ElmanController, ElmanParams
+from neuroadapt.systems.manipulator.rbf import RBF_DIAG_LABELS, AdaptiveRbfController, RbfParams
+from neuroadapt.systems.manipulator.sign_robust_term import RobustSignTerm, RobustTermParams
+from neuroadapt.systems.manipulator.sliding_variable import SlidingParams, SlidingVariable
+from neuroadapt.params import (check_finite, check_nonnegative, check_positive,
                                            check_size, fmt, validate)
 
 REF_LABELS = ([f"q{i}_ref [rad]" for i in (1, 2)] + [f"qd{i}_ref [rad/s]" for i in (1, 2)]

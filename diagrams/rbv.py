@@ -29,11 +29,11 @@ from pydrake.trajectories import PiecewisePolynomial
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.plants.rbv import (AIR_DATA_NAMES, AIR_DATA_UNITS, STATE_NAMES, STATE_UNITS,
                                    RbvNominalModel, RbvParams, RbvPlant)
-from neuroadapt.systems import rbv_ndi as ndi
+from neuroadapt.systems.rbv import ndi as ndi
 from neuroadapt.systems.networks.shl import ShlNetwork, ShlParams
-from neuroadapt.systems.rcs import RcsActuator, RcsParams
-from neuroadapt.systems.robust_term import RobustTerm, RobustTermParams
-from neuroadapt.systems.validation import (check_nonnegative, check_positive, check_size, fmt,
+from neuroadapt.systems.rbv.rcs import RcsActuator, RcsParams
+from neuroadapt.systems.rbv.robust_term import RobustTerm, RobustTermParams
+from neuroadapt.params import (check_nonnegative, check_positive, check_size, fmt,
                                            validate)
 
 

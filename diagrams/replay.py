@@ -28,7 +28,7 @@ from pydrake.geometry import Meshcat, MeshcatParams, MeshcatVisualizer, MeshcatV
 from pydrake.math import RigidTransform
 from pydrake.systems.framework import DiagramBuilder, OutputPort
 
-from neuroadapt.systems.validation import check_positive, validated
+from neuroadapt.params import check_positive, validated
 
 
 @dataclass

@@ -28,12 +28,12 @@ from pydrake.systems.primitives import Demultiplexer, MatrixGain, Multiplexer
 
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.plants.short_period import STATE_LABELS, ShortPeriodParams, ShortPeriodPlant
-from neuroadapt.systems.abnc import AbncStage, AbncStageParams
+from neuroadapt.systems.short_period.abnc import AbncStage, AbncStageParams
 from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, SurfaceFailure
-from neuroadapt.systems.commands import FilteredPulseCommand, PulseTrainParams
+from neuroadapt.systems.short_period.commands import FilteredPulseCommand, PulseTrainParams
 from neuroadapt.systems.networks import growing_rbf as grbf
 from neuroadapt.systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse
-from neuroadapt.systems.validation import (check_finite, check_nonnegative, check_positive, fmt,
+from neuroadapt.params import (check_finite, check_nonnegative, check_positive, fmt,
                                            validate)
 
 SURFACES = ("left elevator", "right elevator")

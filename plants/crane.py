@@ -68,7 +68,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder, Gain, MatrixGain, Saturation
 
 from neuroadapt.plants.multibody_terms import MultibodyTerms, joint_order
-from neuroadapt.systems.validation import (check_choice, check_nonnegative, check_positive,
+from neuroadapt.params import (check_choice, check_nonnegative, check_positive,
                                            validated)
 
 COORDINATES = ["x", "y", "l", "phi", "theta"]

@@ -27,7 +27,7 @@ Readings (docs/helicopter.md):
 * Main-rotor thrust T_R is fixed at hover, T_R = m g = 80.44 N.
 * The time-delay term h = Omega(t - tau)^2 + sin(0.1 Omega(t - 3 tau)) (elementwise;
   Sec. 5) is computed here from the delayed rates that the delay block
-  (``neuroadapt.systems.delay``) supplies on the ``delayed_rates`` input; tau is not
+  (``neuroadapt.systems.helicopter.delay``) supplies on the ``delayed_rates`` input; tau is not
   given in the paper (0.1 s, the delay block's parameter). Before t = tau the delay
   block returns the initial history (zero rates), so h = 0 there.
 * Disturbance d = 2 sin(2 t + 0.6) [N m] on every axis (Sec. 5). The paper also
@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from neuroadapt.systems.validation import (check_finite, check_nonnegative, check_positive,
+from neuroadapt.params import (check_finite, check_nonnegative, check_positive,
                                            check_size, validated)
 
 STATE_LABELS = ["phi [rad]", "theta [rad]", "psi [rad]", "p [rad/s]", "q [rad/s]", "r [rad/s]"]

@@ -45,7 +45,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder, Gain
 
 from neuroadapt.plants.multibody_terms import MultibodyTerms
-from neuroadapt.systems.validation import check_nonnegative, check_positive, validated
+from neuroadapt.params import check_nonnegative, check_positive, validated
 
 N_JOINTS = 2
 STATE_LABELS = ["q1 [rad]", "q2 [rad]", "qd1 [rad/s]", "qd2 [rad/s]"]

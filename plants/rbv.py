@@ -8,7 +8,7 @@ winged-cone fits (``plants/rbv_aero.py``), US-76 air data (``plants/us76.py``).
 
 State x (12): [x_N m, y_E m, h m, V m/s, gamma rad, chi rad, alpha rad, beta rad,
 mu rad, p rad/s, q rad/s, r rad/s].  Input: the moment M_act (3) [N m] about the body
-axes from the RCS (``systems/rcs.py``).  Surfaces held at 0 (spec 3.5), thrust T along
+axes from the RCS (``systems/rbv/rcs.py``).  Surfaces held at 0 (spec 3.5), thrust T along
 body x (0 by default: coast).
 
 Translational (3.2), with L_T = L + T sin(alpha), Y_T = Y - T cos(alpha) sin(beta):
@@ -31,7 +31,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from neuroadapt.plants import rbv_aero as aero
 from neuroadapt.plants import us76
-from neuroadapt.systems.validation import (check_finite, check_nonnegative, check_positive,
+from neuroadapt.params import (check_finite, check_nonnegative, check_positive,
                                            check_range, check_size, validated)
 
 STATE_NAMES = ("x_N", "y_E", "h", "V", "gamma", "chi", "alpha", "beta", "mu", "p", "q", "r")

@@ -14,7 +14,7 @@ import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import LinearSystem
 
-from neuroadapt.systems.validation import check_shape, validated
+from neuroadapt.params import check_shape, validated
 
 PAPER_A = [[-0.6485, 0.8883], [0.8122, -0.6491]]
 PAPER_B = [[-0.0470, -0.0470], [-1.7134, -1.7134]]

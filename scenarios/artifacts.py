@@ -11,7 +11,7 @@ from typing import Optional
 import numpy as np
 
 from neuroadapt.scenarios.family import RunData
-from neuroadapt.systems.validation import fmt
+from neuroadapt.params import fmt
 
 
 class OutputError(ValueError):

@@ -33,7 +33,7 @@ from pydrake.systems.analysis import GetIntegrationSchemes, SimulatorConfig
 
 from neuroadapt.scenarios import families
 from neuroadapt.scenarios.family import Family
-from neuroadapt.systems.validation import fmt, validate
+from neuroadapt.params import fmt, validate
 
 SCENARIO_DIR = Path(__file__).resolve().parent
 

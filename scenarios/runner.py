@@ -12,7 +12,7 @@ from neuroadapt.scenarios import artifacts, simulation
 from neuroadapt.scenarios.family import RunData
 from neuroadapt.scenarios.loading import (SCENARIO_DIR, Scenario, ScenarioError,  # noqa: F401
                                           list_scenarios, load_scenario)
-from neuroadapt.systems.validation import fmt
+from neuroadapt.params import fmt
 
 
 @dataclass

@@ -20,7 +20,7 @@ from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 
 from neuroadapt.diagrams.loop import ClosedLoop
 from neuroadapt.scenarios.family import RunData
-from neuroadapt.systems.validation import fmt
+from neuroadapt.params import fmt
 
 Progress = Callable[[float, float, float], None]   # (t, duration, wall seconds so far)
 

@@ -28,7 +28,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder, InputPortIndex, L
 from pydrake.systems.primitives import (Demultiplexer, Gain, Integrator, MatrixGain, Multiplexer,
                                         PassThrough, PortSwitch, Saturation)
 
-from neuroadapt.systems.validation import (check_choice, check_int, check_nonnegative, check_positive,
+from neuroadapt.params import (check_choice, check_int, check_nonnegative, check_positive,
                                            check_range, fmt, validated)
 
 

@@ -1,6 +1,8 @@
 """The layers import only downwards (docs/architecture.md, "Layers").
 
-validation (0) < plants (1) < blocks (2) < diagrams (3) < scenarios (4) < campaigns (5).
+parameter checks (0, ``neuroadapt.params``) < plants and blocks side by side (1: neither
+imports the other) < diagrams (3) < scenarios (4) < campaigns (5) < the CLI (6).
+A design's blocks (``systems/<design>/``) never import another design's.
 Every import in every module is read, including those inside functions.
 """
 import ast
@@ -9,15 +11,20 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[1]
-FOLDERS = {"systems": "neuroadapt.systems", "plants": "neuroadapt.plants",
+FOLDERS = {"neuroadapt": "neuroadapt", "systems": "neuroadapt.systems", "plants": "neuroadapt.plants",
            "diagrams": "neuroadapt.diagrams", "scenarios": "neuroadapt.scenarios",
            "campaigns": "neuroadapt.campaigns"}
 
 
+DESIGNS = ("short_period", "landing", "rbv", "manipulator", "helicopter", "crane")
+
+
 def layer(module: str) -> int:
-    if module == "neuroadapt.systems.validation" or module.startswith("neuroadapt.systems.validation."):
+    if module == "neuroadapt.params" or module.startswith("neuroadapt.params."):
         return 0
-    for prefix, n in (("neuroadapt.plants", 1), ("neuroadapt.systems", 2),
+    if module == "neuroadapt.cli":
+        return 6
+    for prefix, n in (("neuroadapt.plants", 1), ("neuroadapt.systems", 1),
                       ("neuroadapt.diagrams", 3), ("neuroadapt.scenarios", 4),
                       ("neuroadapt.campaigns", 5)):
         if module == prefix or module.startswith(prefix + "."):
@@ -72,9 +79,38 @@ def test_imports_only_lower_layers(module, path):
             bad.append(f"line {line}: {name} (the validation helpers import nothing of the project)")
         elif other > own:
             bad.append(f"line {line}: {name} (layer {other} above {own})")
+        elif own == 1 and other == 1 and family(name) != family(module):
+            bad.append(f"line {line}: {name} (plants and blocks sit side by side)")
     assert not bad, f"{module} imports upwards:\n  " + "\n  ".join(bad)
+
+
+def family(module: str) -> str:
+    """``plants`` or ``systems``: the two halves of layer 1."""
+    return module.split(".")[1] if module.count(".") else module
+
+
+def design(module: str):
+    """The design folder of a block module (``neuroadapt.systems.crane.hji`` -> crane)."""
+    parts = module.split(".")
+    if len(parts) >= 3 and parts[1] == "systems" and parts[2] in DESIGNS:
+        return parts[2]
+    return None
+
+
+@pytest.mark.parametrize("module,path", [(m, p) for m, p in ALL if design(m)],
+                         ids=[m for m, _ in ALL if design(m)])
+def test_design_blocks_never_import_another_design(module, path):
+    own = design(module)
+    bad = [f"line {line}: {name}" for name, line in imports_of(path, module)
+           if design(name) not in (None, own)]
+    assert not bad, f"{module} (design {own}) imports another design's blocks:\n  " + "\n  ".join(bad)
+
+
+def test_every_design_has_its_folder():
+    for d in DESIGNS:
+        assert (ROOT / "systems" / d / "__init__.py").is_file(), d
 
 
 def test_there_are_modules_in_every_layer():
     layers = {layer(m) for m, _ in ALL}
-    assert {0, 1, 2, 3, 4} <= layers
+    assert {0, 1, 3, 4, 5, 6} <= layers

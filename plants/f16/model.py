@@ -45,7 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from neuroadapt.plants.f16 import data as d
-from neuroadapt.systems.validation import check_nonnegative, check_positive, check_range, fmt
+from neuroadapt.params import check_nonnegative, check_positive, check_range, fmt
 
 # ---------------------------------------------------------------------------
 # Indices

@@ -33,7 +33,7 @@ from pydrake.common.value import AbstractValue
 from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
 
 from neuroadapt.plants.f16 import model as m
-from neuroadapt.systems.validation import check_size
+from neuroadapt.params import check_size
 
 WIND_AXES_NAMES = ("mu", "gamma", "chi", "V", "alpha", "beta")
 WIND_AXES_UNITS = ("rad", "rad", "rad", "m/s", "rad", "rad")

@@ -23,7 +23,7 @@ from neuroadapt.diagrams import helicopter as dg
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import rms
 from neuroadapt.scenarios.plotting import figure, finish, save
-from neuroadapt.systems.prescribed_performance import envelope
+from neuroadapt.systems.helicopter.prescribed_performance import envelope
 
 AXES = ("phi", "theta", "psi")
 RATES = ("p", "q", "r")

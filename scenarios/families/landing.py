@@ -20,8 +20,8 @@ from neuroadapt.plants.f16 import trim as f16trim
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import rms
 from neuroadapt.scenarios.plotting import figure, finish, save
-from neuroadapt.systems.allocation import SURFACES, output_names
-from neuroadapt.systems.guidance import LandingPath
+from neuroadapt.systems.landing.allocation import SURFACES, output_names
+from neuroadapt.systems.landing.guidance import LandingPath
 
 R2D = 180.0 / math.pi
 PILL_BOX = {"x": (100.0, 300.0), "y": 5.0, "V_T": 60.0, "sink_rate": 1.0, "bank": 10.0}

@@ -22,7 +22,7 @@ from neuroadapt.plants.manipulator import ArmModel
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import settle_time, total_variation_rate, window_mask
 from neuroadapt.scenarios.plotting import figure, legend_outside, save
-from neuroadapt.systems.sliding_variable import sliding_variable
+from neuroadapt.systems.manipulator.sliding_variable import sliding_variable
 
 SETTLE_TOL_RAD = 0.01
 FINAL_WINDOW_S = 5.0

@@ -25,7 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from neuroadapt.systems.validation import (check_finite, check_int, check_nonnegative,
+from neuroadapt.params import (check_finite, check_int, check_nonnegative,
                                            check_positive, check_size, validated)
 
 

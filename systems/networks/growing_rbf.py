@@ -50,7 +50,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from neuroadapt.systems.validation import (check_int, check_nonnegative, check_positive,
+from neuroadapt.params import (check_int, check_nonnegative, check_positive,
                                 check_range, check_shape, check_size, fmt)
 
 

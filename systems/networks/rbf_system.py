@@ -14,7 +14,7 @@ import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from neuroadapt.systems.networks import growing_rbf as grbf
-from neuroadapt.systems.validation import check_int, check_positive, check_shape, validated
+from neuroadapt.params import check_int, check_positive, check_shape, validated
 
 
 class GrowingRbfNetwork(LeafSystem):

@@ -4,9 +4,9 @@ import pytest
 from pydrake.systems.analysis import Simulator
 
 from neuroadapt.diagrams.manipulator import Config, build
-from neuroadapt.systems.joint_controller import NominalParams
-from neuroadapt.systems.manipulator_elman import ElmanParams
-from neuroadapt.systems.manipulator_rbf import RbfParams
+from neuroadapt.systems.manipulator.joint_controller import NominalParams
+from neuroadapt.systems.manipulator.elman import ElmanParams
+from neuroadapt.systems.manipulator.rbf import RbfParams
 
 PARAMS = {"nominal": NominalParams, "rbf": RbfParams, "elman": ElmanParams}
 

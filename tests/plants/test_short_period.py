@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from neuroadapt.systems.validation import validated
+from neuroadapt.params import validated
 from pydrake.systems.primitives import Linearize
 
 from neuroadapt.plants.short_period import ShortPeriodParams, ShortPeriodPlant, derivatives

@@ -8,7 +8,7 @@ from neuroadapt.scenarios import runner
 from neuroadapt.scenarios.family import RunData
 from neuroadapt.diagrams.manipulator import Config
 from neuroadapt.scenarios.families.manipulator import metrics
-from neuroadapt.systems.joint_controller import NominalParams
+from neuroadapt.systems.manipulator.joint_controller import NominalParams
 
 NAMES = ["manipulator-nominal", "manipulator-rbf-paper", "manipulator-rbf",
          "manipulator-elman-paper", "manipulator-elman"]

@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from neuroadapt.systems.validation import validated
+from neuroadapt.params import validated
 from pydrake.systems.analysis import Simulator
 from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput, Sine

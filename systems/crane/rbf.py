@@ -1,0 +1,122 @@
+"""Per-axis Gaussian RBF networks with the adaptive law of paper 004 (Sec. 3.3-3.4).
+
+Each actuated axis i has its own network delta_hat_i = W_i^T h(z_i) on its own
+input z_i (``n_inputs`` values), Gaussian units on a fixed tensor grid of centres
+(``systems.networks.fixed_rbf``), h_l(z) = exp(-||z / scale - c_l||^2 / (2 b^2)).
+
+Adaptive law: (14)-(15) need s^T W_tilde^T h + (1/eta) tr(W_tilde^T W_tilde_dot) = 0
+with W_tilde = W - W_hat; with Mbar sd = -k s + delta_hat - delta (our sign
+convention, crane_hji) that is
+
+    W_hat_i_dot = -eta (h(z_i) s_i + sigma W_hat_i)
+
+(sigma = 0: the printed law; sigma > 0: sigma-modification, which the paper does
+not have; it bounds the weights while the actuators saturate).  Explicit Euler at
+the network period; the published estimate is W_hat(t_k+1)^T h(z(t_k)).
+
+The paper gives neither sizes, centres, inputs nor gains (README "004 Crane"):
+the scenarios' choices and their reasons are in docs/crane.md.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.systems.framework import LeafSystem
+
+from neuroadapt.systems.networks.fixed_rbf import rbf_centres
+from neuroadapt.params import (check_int, check_nonnegative, check_positive,
+                                           check_size, validated)
+
+
+@dataclass
+class AxisRbfParams:
+    """n_axes : number of networks (3); n_inputs : inputs per network;
+    input_scale : divisor per input (units of the input); centres : grid values per
+    (scaled) input; width : b of the Gaussians (scaled units); eta : adaptation gain
+    [N / (m/s) / s]; sigma : leakage [1/s... dimensionless factor on eta]; period_s :
+    update period [s]."""
+
+    n_axes: int = 3
+    n_inputs: int = 2
+    input_scale: list[float] = field(default_factory=lambda: [1.0, 1.0])
+    centres: list[float] = field(default_factory=lambda: [-1.0, -0.5, 0.0, 0.5, 1.0])
+    width: float = 0.5
+    eta: float = 5.0
+    sigma: float = 0.0
+    period_s: float = 1e-3
+
+    def check(self) -> None:
+        check_int("n_axes", self.n_axes, lo=1)
+        check_int("n_inputs", self.n_inputs, lo=1, hi=3)
+        check_size("input_scale", self.input_scale, self.n_inputs)
+        for v in self.input_scale:
+            check_positive("input_scale", v)
+        if len(self.centres) < 1:
+            raise ValueError("centres: must be a non-empty list (got [])")
+        check_size("centres", self.centres, len(self.centres))
+        check_positive("width", self.width)
+        check_nonnegative("eta", self.eta)
+        check_nonnegative("sigma", self.sigma)
+        check_positive("period_s", self.period_s)
+
+
+class RbfBank:
+    """Precomputed grid and the pure step of the law (used by the block and tests)."""
+
+    def __init__(self, p: AxisRbfParams):
+        self.p = p
+        self.c = rbf_centres(p.centres, p.n_inputs, "grid")      # (n_nodes, n_inputs)
+        self.n_nodes = self.c.shape[0]
+        self.scale = np.asarray(p.input_scale, dtype=float)
+        self._shape = (p.n_axes, p.n_inputs)
+        self._k = -0.5 / (p.width * p.width)
+        self._a = -p.period_s * p.eta                 # W_next = W + a (h s + sigma W)
+        self._decay = 1.0 - p.period_s * p.eta * p.sigma
+
+    def features(self, z) -> np.ndarray:
+        """h for every axis, shape (n_axes, n_nodes); z is (n_axes * n_inputs,) axis-major
+        (``gaussian_features`` of fixed_rbf, inlined)."""
+        z = np.reshape(z, self._shape) / self.scale
+        d = z[:, None, :] - self.c
+        return np.exp((d * d).sum(axis=2) * self._k)
+
+    def step(self, w, z, s):
+        """(W_next, estimate) for weights w (n_axes, n_nodes), input z, sliding s:
+        W_next = W - T eta (h s + sigma W) (explicit Euler of the law)."""
+        h = self.features(z)
+        w_next = self._decay * w + self._a * (h * np.reshape(s, (-1, 1)))
+        return w_next, (w_next * h).sum(axis=1)
+
+
+class AxisRbfNetwork(LeafSystem):
+    """n_axes adaptive RBF networks, discrete at ``period_s``.
+
+    Input ports: ``features`` (n_axes * n_inputs) z, axis-major [units of the
+    inputs, e.g. N or m/s; divided by input_scale inside]; ``sliding`` (n_axes) s [m/s].
+    Output ports: ``estimate`` (n_axes) delta_hat [N]; ``weights``
+    (n_axes * n_nodes) W_hat [N], row i = axis i; ``weight_norm`` (1) ||W_hat||_F [N].
+    """
+
+    def __init__(self, params: AxisRbfParams = AxisRbfParams()):
+        super().__init__()
+        self.params = validated(params)
+        self.bank = RbfBank(self.params)
+        p, nn = self.params, self.bank.n_nodes
+        self._z = self.DeclareVectorInputPort("features", p.n_axes * p.n_inputs)
+        self._s = self.DeclareVectorInputPort("sliding", p.n_axes)
+        self._iw = self.DeclareDiscreteState(p.n_axes * nn)
+        self._ie = self.DeclareDiscreteState(p.n_axes)
+        self._in = self.DeclareDiscreteState(1)
+        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        self.DeclareStateOutputPort("estimate", self._ie)
+        self.DeclareStateOutputPort("weights", self._iw)
+        self.DeclareStateOutputPort("weight_norm", self._in)
+
+    def _update(self, ctx, dstate):
+        p = self.params
+        w = ctx.get_discrete_state(self._iw).get_value().reshape(p.n_axes, self.bank.n_nodes)
+        w_next, est = self.bank.step(w, self._z.Eval(ctx), self._s.Eval(ctx))
+        flat = w_next.ravel()
+        dstate.get_mutable_vector(self._iw).SetFromVector(flat)
+        dstate.get_mutable_vector(self._ie).SetFromVector(est)
+        dstate.get_mutable_vector(self._in).SetAtIndex(0, float(np.sqrt(flat @ flat)))

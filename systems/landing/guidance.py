@@ -1,0 +1,330 @@
+"""Landing guidance of paper 000 (Sec. III, Fig. 4): six-segment path, command
+generator and the analytic outer inverse K4 (Sec. IV; eqs. (4), (7) for X4 = (y, h)).
+
+Path (spec R10, runway frame = plant NED: origin at the threshold on the centreline,
+x = north along the runway, y = east = right of the centreline; built backward from
+the flare start at x = ``flare_start_x_m``):
+
+    1 line, course chi_0 (-90 deg), h 600 m, ``segment1_s`` seconds long at V
+    2 right arc, radius R = V^2 / (g tan(bank)), to course 0 (runway heading)
+    3 line, course 0, h 600 m, ``segment3_length_m``
+    4 glide ``glide1_deg`` (-6 deg) to ``glide_break_altitude_m`` (300 m)
+    5 glide ``glide2_deg`` (-3 deg) to ``flare_altitude_m`` (12 m) at x = flare_start_x_m
+    6 exponential flare (R11), triggered when the measured h <= flare altitude:
+      h_d(t) = h_TD - h_c + (h_F - h_TD + h_c) exp(-(t - t_f)/tau),
+      tau = (h_F - h_TD) / (V sin|glide2| - sink),  h_c = sink * tau,
+      so h_dot_d is continuous at entry and equals -sink at h = h_TD.
+
+Cross-track y is the signed distance to the active element (+ right of the path;
+on the arc R - |P - C|, + toward the centre); the element advances when the
+projection passes its end (never backward).
+
+Speed (R12): V_d = ``speed_mps`` (airspeed) until the flare starts, then linear to
+``flare_speed_mps`` over the flare duration T = tau ln((h_F - h_TD + h_c)/h_c).
+beta_d = ``beta_d_deg`` throughout (crab, no de-crab).
+
+K4 (spec R9), the exact inverse of F4: y_dot = V_g cos(gamma) sin(chi - chi_p),
+h_dot = V_g sin(gamma), with V4 = (-Gamma_y y, h_dot_ref - Gamma_h (h - h_ref)):
+
+    gamma_d = asin(sat((h_dot_ref - Gamma_h (h - h_ref)) / V_g, +-sin(max_gamma)))
+    chi_d   = chi_p - asin(sat(Gamma_y y / (V_g cos(gamma_k)), +-sin(max_course_correction)))
+
+h_dot_ref = s_dot * dh_ref/ds on the glides (s_dot = along-track ground speed), the
+flare law's h_dot_d in the flare.  V_g = inertial speed (plant V), gamma_k the
+inertial flight-path angle.
+"""
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from neuroadapt.params import check_choice, check_positive, check_range, validated
+
+G_MPS2 = 9.805416  # S&L g (32.17 ft/s^2) as in plants/f16/data.py; a parameter of the path
+
+
+@dataclass
+class TrajectoryParams:
+    """Landing path (spec R10-R12).  Angles in degrees (user-facing), lengths m."""
+
+    speed_mps: float = 83.0
+    flare_speed_mps: float = 79.0
+    altitude_m: float = 600.0
+    initial_heading_deg: float = -90.0
+    segment1_s: float = 10.0
+    turn_bank_deg: float = 40.0
+    segment3_length_m: float = 4900.0
+    glide1_deg: float = -6.0
+    glide_break_altitude_m: float = 300.0
+    glide2_deg: float = -3.0
+    flare_altitude_m: float = 12.0
+    flare_start_x_m: float = -280.0
+    touchdown_cg_height_m: float = 1.5
+    touchdown_sink_mps: float = 0.5
+    beta_d_deg: float = 0.0
+    flare_lead_s: float = 0.0
+    flare_law: str = "time"
+    gravity_mps2: float = G_MPS2
+
+    def check(self) -> None:
+        check_positive("speed_mps", self.speed_mps)
+        check_positive("flare_speed_mps", self.flare_speed_mps)
+        check_positive("altitude_m", self.altitude_m)
+        check_range("initial_heading_deg", self.initial_heading_deg, -180.0, -1.0)
+        check_positive("segment1_s", self.segment1_s)
+        check_range("turn_bank_deg", self.turn_bank_deg, 1.0, 70.0)
+        check_positive("segment3_length_m", self.segment3_length_m)
+        check_range("glide1_deg", self.glide1_deg, -20.0, -0.5)
+        check_range("glide_break_altitude_m", self.glide_break_altitude_m, 0.0,
+                    self.altitude_m, lo_open=True, hi_open=True)
+        check_range("glide2_deg", self.glide2_deg, -20.0, -0.5)
+        check_range("flare_altitude_m", self.flare_altitude_m, 0.0,
+                    self.glide_break_altitude_m, lo_open=True, hi_open=True)
+        check_range("flare_start_x_m", self.flare_start_x_m, -5000.0, 5000.0)
+        check_range("touchdown_cg_height_m", self.touchdown_cg_height_m, 0.0,
+                    self.flare_altitude_m, hi_open=True)
+        check_positive("touchdown_sink_mps", self.touchdown_sink_mps)
+        if not self.touchdown_sink_mps < self.speed_mps * math.sin(math.radians(-self.glide2_deg)):
+            raise ValueError(
+                f"touchdown_sink_mps: must be < the glide-2 sink rate "
+                f"{self.speed_mps * math.sin(math.radians(-self.glide2_deg)):.3f} m/s "
+                f"(got {self.touchdown_sink_mps})")
+        check_range("beta_d_deg", self.beta_d_deg, -20.0, 20.0)
+        check_range("flare_lead_s", self.flare_lead_s, 0.0, 10.0)
+        check_choice("flare_law", self.flare_law, ("time", "height"))
+        check_positive("gravity_mps2", self.gravity_mps2)
+
+
+@dataclass
+class OuterLoopParams:
+    """K4 gains (spec R9): Gamma_y, Gamma_h [1/s]; saturations [deg]."""
+
+    Gamma_y: float = 0.08
+    Gamma_h: float = 0.2
+    max_course_correction_deg: float = 30.0
+    max_gamma_deg: float = 15.0
+
+    def check(self) -> None:
+        check_positive("Gamma_y", self.Gamma_y)
+        check_positive("Gamma_h", self.Gamma_h)
+        check_range("max_course_correction_deg", self.max_course_correction_deg, 0.0, 89.0,
+                    lo_open=True)
+        check_range("max_gamma_deg", self.max_gamma_deg, 0.0, 89.0, lo_open=True)
+
+
+def wrap(angle: float) -> float:
+    """Angle wrapped to (-pi, pi]."""
+    a = math.fmod(angle + math.pi, 2.0 * math.pi)
+    if a <= 0.0:
+        a += 2.0 * math.pi
+    return a - math.pi
+
+
+class LandingPath:
+    """Geometry of the six segments (module docstring); pure Python, no Drake.
+
+    Attributes (SI, radians): ``R`` arc radius, ``centre`` (n, e), ``start`` (n, e)
+    of segment 1, ``arc_start``, ``arc_end``, ``x_600`` (glide-1 start),
+    ``x_300`` (glide-2 start), ``x_flare``; flare constants ``tau``, ``h_c``,
+    ``flare_duration``.
+    """
+
+    def __init__(self, p: TrajectoryParams):
+        self.p = p = validated(p)
+        V = p.speed_mps
+        self.chi0 = math.radians(p.initial_heading_deg)
+        self.R = V * V / (p.gravity_mps2 * math.tan(math.radians(p.turn_bank_deg)))
+        self.tan1 = math.tan(math.radians(-p.glide1_deg))
+        self.tan2 = math.tan(math.radians(-p.glide2_deg))
+        self.x_flare = p.flare_start_x_m
+        self.x_300 = self.x_flare - (p.glide_break_altitude_m - p.flare_altitude_m) / self.tan2
+        self.x_600 = self.x_300 - (p.altitude_m - p.glide_break_altitude_m) / self.tan1
+        self.x_3 = self.x_600 - p.segment3_length_m
+        # right turn from chi0 to 0: centre to the right of the final course (east)
+        self.centre = (self.x_3, self.R)
+        self.arc_end = (self.x_3, 0.0)
+        # position angle theta = atan2(de, dn) about the centre (measured from north
+        # toward east) grows along a right turn, and the course is chi = theta + pi/2
+        self.theta_start = wrap(self.chi0 - math.pi / 2.0)
+        self.theta_end = -math.pi / 2.0
+        self.sweep = wrap(self.theta_end - self.theta_start) % (2.0 * math.pi)
+        self.arc_start = (self.centre[0] + self.R * math.cos(self.theta_start),
+                          self.centre[1] + self.R * math.sin(self.theta_start))
+        L1 = V * p.segment1_s
+        self.start = (self.arc_start[0] - L1 * math.cos(self.chi0),
+                      self.arc_start[1] - L1 * math.sin(self.chi0))
+        hF, hTD, sink = p.flare_altitude_m, p.touchdown_cg_height_m, p.touchdown_sink_mps
+        self.tau = (hF - hTD) / (V * math.sin(math.radians(-p.glide2_deg)) - sink)
+        self.h_c = sink * self.tau
+        self.flare_duration = self.tau * math.log((hF - hTD + self.h_c) / self.h_c)
+
+    # -- geometry of one element
+    def line1(self, n, e):
+        """(along, cross, chi_p) on segment 1 (along from its start)."""
+        c, s = math.cos(self.chi0), math.sin(self.chi0)
+        dn, de = n - self.start[0], e - self.start[1]
+        return dn * c + de * s, -dn * s + de * c, self.chi0
+
+    def arc(self, n, e):
+        """(swept angle from the arc start [rad], cross, chi_p) on the arc."""
+        dn, de = n - self.centre[0], e - self.centre[1]
+        theta = math.atan2(de, dn)
+        swept = wrap(theta - self.theta_start)
+        return swept, self.R - math.hypot(dn, de), wrap(theta + math.pi / 2.0)
+
+    def h_ref(self, x: float) -> tuple:
+        """(h_ref, dh_ref/dx, segment) on the final approach line (segments 3-5)."""
+        p = self.p
+        if x < self.x_600:
+            return p.altitude_m, 0.0, 3
+        if x < self.x_300:
+            return p.altitude_m - (x - self.x_600) * self.tan1, -self.tan1, 4
+        return p.flare_altitude_m + (self.x_flare - x) * self.tan2, -self.tan2, 5
+
+    def flare(self, dt: float) -> tuple:
+        """(h_d, h_dot_d, V_d) at time dt after the flare trigger (R11, R12)."""
+        p = self.p
+        a = p.flare_altitude_m - p.touchdown_cg_height_m + self.h_c
+        ex = math.exp(-max(dt, 0.0) / self.tau)
+        frac = min(max(dt / self.flare_duration, 0.0), 1.0)
+        return (p.touchdown_cg_height_m - self.h_c + a * ex, -a * ex / self.tau,
+                p.speed_mps + frac * (p.flare_speed_mps - p.speed_mps))
+
+    def initial_position(self) -> tuple:
+        """(north, east, h, course) of the path start."""
+        return self.start[0], self.start[1], self.p.altitude_m, self.chi0
+
+
+# guidance discrete state layout
+_S_ELEMENT, _S_FLARE_T, _S_CMD = 0, 1, 2          # element (1 line, 2 arc, 3 final), flare t_f
+N_COMMAND = 4
+N_PATH = 8
+PATH_LABELS = ["segment [-]", "cross_track [m]", "h_ref [m]", "h_dot_ref [m/s]",
+               "chi_p [rad]", "V_ref [m/s]", "along_x [m]", "flare_time [s]"]
+COMMAND_LABELS = ["chi_d [rad]", "gamma_d [rad]", "V_d [m/s]", "beta_d [rad]"]
+
+
+def kinematics(x) -> tuple:
+    """(north_dot, east_dot, h_dot, V_g, chi_k, gamma_k) of the inertial velocity.
+
+    ``x`` is the plant state [V, alpha, beta, phi, theta, psi, ...] (S&L navigation).
+    """
+    vt, al, be, ph, th, ps = x[0], x[1], x[2], x[3], x[4], x[5]
+    ca, sa, cb, sb = math.cos(al), math.sin(al), math.cos(be), math.sin(be)
+    u, v, w = vt * ca * cb, vt * sb, vt * sa * cb
+    cph, sph, cth, sth = math.cos(ph), math.sin(ph), math.cos(th), math.sin(th)
+    cps, sps = math.cos(ps), math.sin(ps)
+    s1, s2 = cth * cps, cth * sps
+    s3 = sph * cps * sth - cph * sps
+    s4 = sph * sps * sth + cph * cps
+    s5 = sph * cth
+    s6 = cph * sth * cps + sph * sps
+    s7 = cph * sth * sps - sph * cps
+    s8 = cph * cth
+    nd = u * s1 + v * s3 + w * s6
+    ed = u * s2 + v * s4 + w * s7
+    hd = u * sth - v * s5 - w * s8
+    vg = math.sqrt(nd * nd + ed * ed + hd * hd)
+    return nd, ed, hd, vg, math.atan2(ed, nd), math.asin(max(-1.0, min(1.0, hd / vg)))
+
+
+class LandingGuidance(LeafSystem):
+    """Path, command generator and K4 at the controller period (module docstring).
+
+    Input ports: ``state`` (13) plant state [S&L SI: V m/s, alpha, beta, phi, theta,
+    psi rad, p, q, r rad/s, north, east, h m, thrust N].
+    Output ports (state outputs, one sample old):
+    ``command`` (4) [chi_d rad, gamma_d rad, V_d m/s, beta_d rad] (chi_d, gamma_d from K4,
+    V_d, beta_d from the command generator);
+    ``path`` (8) [segment 1..6 -, cross-track y m, h_ref m, h_dot_ref m/s, chi_p rad,
+    V_ref m/s, along-track x m (runway x on segments 3-6, distance from the segment
+    start on 1, swept arc length on 2), flare trigger time s (-1 before the flare)].
+    """
+
+    def __init__(self, trajectory: TrajectoryParams, outer: OuterLoopParams,
+                 period_s: float = 0.02, name: str = "guidance"):
+        super().__init__()
+        self.set_name(name)
+        check_positive("period_s", period_s)
+        self.path = LandingPath(trajectory)
+        self.outer = validated(outer)
+        self._x = self.DeclareVectorInputPort("state", 13)
+        z0 = np.zeros(2 + N_COMMAND + N_PATH)
+        z0[_S_ELEMENT] = 1.0
+        z0[_S_FLARE_T] = -1.0
+        p = self.path.p
+        z0[_S_CMD:_S_CMD + N_COMMAND] = [self.path.chi0, 0.0, p.speed_mps,
+                                         math.radians(p.beta_d_deg)]
+        z0[_S_CMD + N_COMMAND:] = [1, 0.0, p.altitude_m, 0.0, self.path.chi0, p.speed_mps,
+                                   0.0, -1.0]
+        self._z = self.DeclareDiscreteState(BasicVector(z0[:2]))
+        self._cmd = self.DeclareDiscreteState(BasicVector(z0[2:2 + N_COMMAND]))
+        self._path_state = self.DeclareDiscreteState(BasicVector(z0[2 + N_COMMAND:]))
+        self.DeclareStateOutputPort("command", self._cmd)
+        self.DeclareStateOutputPort("path", self._path_state)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
+        self._sin_g = math.sin(math.radians(outer.max_gamma_deg))
+        self._sin_c = math.sin(math.radians(outer.max_course_correction_deg))
+
+    def evaluate(self, x, element: int, flare_t: float, t: float):
+        """One guidance step: (element, flare_t, command (4), path (8)).  Pure."""
+        P = self.path
+        p = P.p
+        n, e, h = x[9], x[10], x[11]
+        nd, ed, hd, vg, chi_k, gam_k = kinematics(x)
+        if element == 1:
+            along, y, chi_p = P.line1(n, e)
+            if along >= p.speed_mps * p.segment1_s:
+                element = 2
+        if element == 2:
+            swept, y, chi_p = P.arc(n, e)
+            along = swept * P.R
+            if swept >= P.sweep:
+                element = 3
+        V_ref = p.speed_mps
+        if element == 3:
+            y, chi_p, along = e, 0.0, n
+            h_ref, slope, seg = P.h_ref(n)
+            if flare_t < 0.0 and seg == 5 and h <= p.flare_altitude_m:
+                flare_t = t
+            s_dot = nd                    # along-track ground speed (course 0)
+            hdot_ref = slope * s_dot
+            if flare_t >= 0.0:
+                seg = 6
+                h_ref, hdot_ref, V_ref = P.flare(t - flare_t)
+                if p.flare_law == "height":
+                    # the same exponential as a law of the measured height:
+                    # h_dot_d = -(h - h_TD + h_c)/tau (no altitude-error term)
+                    h_ref = h
+                    hdot_ref = -(h - p.touchdown_cg_height_m + P.h_c) / P.tau
+                elif p.flare_lead_s > 0.0:
+                    # feed-forward previewed by the flight-path loop's lag (calibration)
+                    hdot_ref = P.flare(t - flare_t + p.flare_lead_s)[1]
+        else:
+            seg, h_ref, hdot_ref = element, p.altitude_m, 0.0
+        o = self.outer
+        sg = (hdot_ref - o.Gamma_h * (h - h_ref)) / vg
+        gamma_d = math.asin(min(max(sg, -self._sin_g), self._sin_g))
+        sc = o.Gamma_y * y / (vg * math.cos(gam_k))
+        chi_d = wrap(chi_p - math.asin(min(max(sc, -self._sin_c), self._sin_c)))
+        cmd = (chi_d, gamma_d, V_ref, math.radians(p.beta_d_deg))
+        path = (seg, y, h_ref, hdot_ref, chi_p, V_ref, along, flare_t)
+        return element, flare_t, cmd, path
+
+    def _update(self, context, discrete_state):
+        z = context.get_discrete_state(self._z).get_value()
+        x = self._x.Eval(context).tolist()
+        element, flare_t, cmd, path = self.evaluate(x, int(z[0]), float(z[1]),
+                                                    context.get_time())
+        discrete_state.get_mutable_vector(self._z).SetFromVector([element, flare_t])
+        discrete_state.get_mutable_vector(self._cmd).SetFromVector(cmd)
+        discrete_state.get_mutable_vector(self._path_state).SetFromVector(path)
+
+    def set_initial_command(self, context, x) -> None:
+        """Set the published command/path to the guidance output at state ``x``."""
+        element, flare_t, cmd, path = self.evaluate(list(map(float, x)), 1, -1.0, 0.0)
+        context.get_mutable_discrete_state(self._z).SetFromVector([element, flare_t])
+        context.get_mutable_discrete_state(self._cmd).SetFromVector(cmd)
+        context.get_mutable_discrete_state(self._path_state).SetFromVector(path)

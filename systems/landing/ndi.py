@@ -1,0 +1,311 @@
+"""NDI baseline of the landing (spec section 7): the ABNC cascade with exact inversions
+of the controller's copy of the healthy plant model in place of NN3, NN2 and NN1.
+
+Same ports, timing, stage laws (error (6), pseudo-control (5), stage integral with
+z0 = 0 and conditional integration), command limits, delays, actuators and
+allocation as ``landing_abnc.LandingAbncStage``.  The model is the controller's copy:
+healthy surfaces, zero wind, measured air-relative state (V_a, alpha_a, beta_a in
+place of V, alpha, beta), the previous sample's commanded surfaces and throttle
+(delta^Delta).  It is passed in as ``model`` (an object with ``evaluate(x, u)`` ->
+(xdot, extras), ``thrust(throttle, h, mach)``, ``mass``, ``g``, ``S``), so that this
+block imports no plant.
+
+Each sample the inverse is solved by Newton's method from the previous solution
+(warm start), with one central-difference Jacobian per sample and up to
+``newton_iterations`` steps:
+
+* K3 (``nn3``): unknowns (mu, alpha, T) with [chi_dot, gamma_dot, V_dot] = V3 from the
+  wind-axes force equations (thrust T along body x, forces F_w in wind axes,
+  L = -F_zw, Y = F_yw):
+      m V_dot            = F_xw - m g sin(gamma)
+      m V gamma_dot      = L cos(mu) - Y sin(mu) - m g cos(gamma)
+      m V cos(gamma) chi_dot = L sin(mu) + Y cos(mu)
+  with the aerodynamic coefficients of the model at alpha and the measured
+  (beta, V_a, h, q, delta^Delta); then delta_p inverts the static engine map
+  T = THRUST(TGEAR(delta_p)) by bisection (the 5 s lag is not inverted).
+* K2 (``nn2``): unknowns (p, q, r) with d/dt(mu_a, alpha_a, beta_a) = V2; alpha_dot,
+  beta_dot from ``evaluate``, mu_dot by a central directional difference of
+  ``bank_angle`` along x_dot.
+* K1 (``nn1``): unknowns the surfaces (SSRC: delta_a, delta_e, delta_r; MSRC: the five
+  surfaces, minimum norm delta = delta_k + J^+ (V1 - f(delta_k))) with
+  (p_dot, q_dot, r_dot) = V1.
+
+Pseudo-controls: V3 = ff - Gamma e_eff (ff the backward difference of the commands,
+the path's turn rate, flare and speed references; gamma_dot limited to
+``gamma_rate_limit``); V2 = -Gamma e_eff; V1 = -Gamma e_eff.
+"""
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+from pydrake.systems.framework import BasicVector, LeafSystem
+
+from neuroadapt.systems.landing.allocation import allocation_matrix
+from neuroadapt.systems.landing.guidance import kinematics, wrap
+from neuroadapt.params import (check_choice, check_int, check_positive,
+                                           check_range, check_size, validated)
+
+KINDS = ("nn1", "nn2", "nn3")
+
+
+@dataclass
+class LandingNdiParams:
+    """One NDI stage.  Gamma [1/s]; integral_gain, integral_limit as the ABNC stage;
+    command_min/max per output; allocation (nn1 only); gamma_rate_limit [rad/s] (nn3);
+    mu_rate_limit [rad/s]: rate limit of the published bank command (nn3; spec section 10
+    item 1, the roll-in and roll-out of the turn);
+    newton_iterations; jacobian_step (relative central-difference step)."""
+
+    kind: str = "nn3"
+    allocation: str = "ssrc"
+    Gamma: list[float] = field(default_factory=lambda: [0.5, 0.8, 0.3])
+    integral_gain: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
+    integral_limit: list[float] = field(default_factory=lambda: [1.0e9, 1.0e9, 1.0e9])
+    command_min: list[float] = field(default_factory=lambda: [-1e9, -1e9, -1e9])
+    command_max: list[float] = field(default_factory=lambda: [1e9, 1e9, 1e9])
+    initial_solution: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
+    gamma_rate_limit: float = 0.06
+    mu_rate_limit: float = 1.0e9
+    feedforward: bool = True
+    newton_iterations: int = 3
+    jacobian_step: float = 1e-5
+    period_s: float = 0.02
+
+    @property
+    def n_outputs(self) -> int:
+        return 5 if (self.kind == "nn1" and self.allocation == "msrc") else 3
+
+    def check(self) -> None:
+        check_choice("kind", self.kind, KINDS)
+        check_choice("allocation", self.allocation, ("ssrc", "msrc"))
+        check_size("Gamma", self.Gamma, 3)
+        for i, g in enumerate(self.Gamma):
+            check_positive(f"Gamma[{i}]", g)
+        check_size("integral_gain", self.integral_gain, 3)
+        check_size("integral_limit", self.integral_limit, 3)
+        n = self.n_outputs
+        check_size("command_min", self.command_min, n)
+        check_size("command_max", self.command_max, n)
+        check_size("initial_solution", self.initial_solution, n)
+        check_positive("gamma_rate_limit", self.gamma_rate_limit)
+        check_positive("mu_rate_limit", self.mu_rate_limit)
+        check_int("newton_iterations", self.newton_iterations, lo=1, hi=50)
+        check_range("jacobian_step", self.jacobian_step, 1e-9, 1e-2)
+        check_positive("period_s", self.period_s)
+
+
+def bank_angle(alpha, beta, phi, theta) -> float:
+    """Velocity-vector bank mu of the (air-relative) velocity with angles (alpha, beta)
+    and Euler angles (phi, theta) (S&L wind-axes relations, as ``model.wind_axes``)."""
+    ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
+    cph, sph, cth, sth = math.cos(phi), math.sin(phi), math.cos(theta), math.sin(theta)
+    return math.atan2(sth * ca * sb + sph * cth * cb - sa * sb * cph * cth,
+                      sth * sa + ca * cph * cth)
+
+
+def newton(f, z0, target, iterations, h, pinv=False):
+    """z with f(z) = target: one central-difference Jacobian at z0, then chord steps."""
+    z = np.array(z0, float)
+    n = z.size
+    f0 = np.asarray(f(z))
+    J = np.empty((f0.size, n))
+    for i in range(n):
+        dz = h * max(1.0, abs(z[i]))
+        zp = z.copy()
+        zm = z.copy()
+        zp[i] += dz
+        zm[i] -= dz
+        J[:, i] = (np.asarray(f(zp)) - np.asarray(f(zm))) / (2 * dz)
+    Jinv = np.linalg.pinv(J) if pinv else np.linalg.inv(J)
+    r = target - f0
+    for k in range(iterations):
+        z = z + Jinv @ r
+        if k + 1 < iterations:
+            r = target - np.asarray(f(z))
+    return z
+
+
+class LandingNdiStage(LeafSystem):
+    """NDI inverse of one stage (module docstring), ports as ``LandingAbncStage``.
+
+    Input ports: ``state`` (13) plant state [S&L SI]; ``wind_axes`` (6) [mu rad, gamma rad,
+    chi rad, V_a m/s, alpha_a rad, beta_a rad]; ``flight_data`` (3) [qbar Pa, Mach -,
+    n_z -]; ``desired`` (3) [nn3: chi_d, gamma_d rad, V_d m/s; nn2: mu_d, alpha_d,
+    beta_d rad; nn1: p_d, q_d, r_d rad/s]; ``surfaces_delayed`` (5) [el_l, el_r, ail_l,
+    ail_r, rdr] rad; ``throttle_delayed`` (1) [-].
+    Output ports (state outputs): ``command`` (n_out) [nn3: mu_d rad, alpha_d rad,
+    delta_p -; nn2: p_d, q_d, r_d rad/s; nn1: surfaces rad]; ``diagnostics``
+    (6 + 2 n_out) [e_eff (3), v (3), unclamped solution (n_out), zeros (n_out)].
+    """
+
+    def __init__(self, params: LandingNdiParams, model, name: str | None = None):
+        super().__init__()
+        self.params = P = validated(params)
+        self.model = model
+        self.kind = P.kind
+        self.n_out = P.n_outputs
+        self.set_name(name or f"NDI_{P.kind.upper()}_stage")
+        self._A = allocation_matrix(P.allocation)
+        self._Gam = np.asarray(P.Gamma, float)
+        self._kI = np.asarray(P.integral_gain, float)
+        self._zmax = np.array([(lim / k) if k > 0 else 0.0
+                               for lim, k in zip(P.integral_limit, P.integral_gain)])
+        self._lo = np.asarray(P.command_min, float)
+        self._hi = np.asarray(P.command_max, float)
+        self._state = self.DeclareVectorInputPort("state", 13)
+        self._wa = self.DeclareVectorInputPort("wind_axes", 6)
+        self._fd = self.DeclareVectorInputPort("flight_data", 3)
+        self._des = self.DeclareVectorInputPort("desired", 3)
+        self._surf = self.DeclareVectorInputPort("surfaces_delayed", 5)
+        self._thr = self.DeclareVectorInputPort("throttle_delayed", 1)
+        n = self.n_out
+        sol0 = np.asarray(P.initial_solution, float)
+        # memory: [solution (n), previous desired (3), have-previous flag, integral (3)]
+        self._mem = self.DeclareDiscreteState(BasicVector(
+            np.concatenate([sol0, np.zeros(3), [0.0], np.zeros(3)])))
+        self._cmd = self.DeclareDiscreteState(BasicVector(np.minimum(np.maximum(sol0, self._lo),
+                                                                     self._hi)))
+        self._diag = self.DeclareDiscreteState(BasicVector(
+            np.concatenate([np.zeros(6), sol0, np.zeros(n)])))
+        self.DeclareStateOutputPort("command", self._cmd)
+        self.DeclareStateOutputPort("diagnostics", self._diag)
+        self.DeclarePeriodicDiscreteUpdateEvent(P.period_s, 0.0, self._update)
+
+    # -- the three inverses (pure given the measured quantities)
+    def air_state(self, x, wa):
+        xa = list(x)
+        xa[0], xa[1], xa[2] = wa[3], wa[4], wa[5]
+        return xa
+
+    def k1_rates(self, xa, thr, delta):
+        """(p_dot, q_dot, r_dot) of the model with allocation input ``delta``."""
+        u = [thr] + (self._A @ delta).tolist()
+        return self.model.evaluate(xa, u)[0][6:9]
+
+    def k2_rates(self, xa, u, pqr):
+        """d/dt (mu_a, alpha_a, beta_a) of the model at body rates ``pqr``."""
+        x = list(xa)
+        x[6], x[7], x[8] = pqr
+        xd = self.model.evaluate(x, u)[0]
+        e = 1e-4
+        mu_p = bank_angle(x[1] + e * xd[1], x[2] + e * xd[2], x[3] + e * xd[3], x[4] + e * xd[4])
+        mu_m = bank_angle(x[1] - e * xd[1], x[2] - e * xd[2], x[3] - e * xd[3], x[4] - e * xd[4])
+        return [wrap(mu_p - mu_m) / (2 * e), xd[1], xd[2]]
+
+    def k3_rates(self, xa, u, gamma, z):
+        """[chi_dot, gamma_dot, V_dot] of the wind-axes force equations at (mu, alpha, T) = z."""
+        mu, al, T = z
+        m, g, S = self.model.mass, self.model.g, self.model.S
+        x = list(xa)
+        x[1] = al
+        ex = self.model.evaluate(x, u)[1]
+        V, be, qbar = x[0], x[2], ex[3]
+        cx, cy, cz = ex[8][0], ex[8][1], ex[8][2]
+        fx, fy, fz = qbar * S * cx + T, qbar * S * cy, qbar * S * cz
+        ca, sa, cb, sb = math.cos(al), math.sin(al), math.cos(be), math.sin(be)
+        fxw = fx * ca * cb + fy * sb + fz * sa * cb
+        fyw = -fx * ca * sb + fy * cb - fz * sa * sb
+        fzw = -fx * sa + fz * ca
+        L, Y = -fzw, fyw
+        cg = math.cos(gamma)
+        return [(L * math.sin(mu) + Y * math.cos(mu)) / (m * V * cg),
+                (L * math.cos(mu) - Y * math.sin(mu)) / (m * V) - g * cg / V,
+                fxw / m - g * math.sin(gamma)]
+
+    def throttle_for(self, T, h, mach) -> float:
+        """Static inverse of THRUST(TGEAR(throttle)) by bisection on [0, 1]."""
+        th = self.model.thrust
+        lo, hi = 0.0, 1.0
+        if T <= th(lo, h, mach):
+            return 0.0
+        if T >= th(hi, h, mach):
+            return 1.0
+        for _ in range(30):
+            mid = 0.5 * (lo + hi)
+            if th(mid, h, mach) < T:
+                lo = mid
+            else:
+                hi = mid
+        return 0.5 * (lo + hi)
+
+    def solve(self, x, wa, v, surf, thr, z0):
+        """The stage's inverse for pseudo-control ``v`` from warm start ``z0``."""
+        P = self.params
+        xa = self.air_state(x, wa)
+        u = [thr] + list(surf)
+        if self.kind == "nn1":
+            return newton(lambda d: self.k1_rates(xa, thr, d), z0, v, P.newton_iterations,
+                          P.jacobian_step, pinv=self.n_out != 3)
+        if self.kind == "nn2":
+            return newton(lambda w: self.k2_rates(xa, u, w), z0, v, P.newton_iterations,
+                          P.jacobian_step)
+        gamma = kinematics(x)[5]
+        zt = newton(lambda z: self.k3_rates(xa, u, gamma, z), z0, v, P.newton_iterations,
+                    P.jacobian_step)
+        return zt
+
+    def _update(self, context, ds):
+        P = self.params
+        n = self.n_out
+        x = self._state.Eval(context).tolist()
+        wa = self._wa.Eval(context).tolist()
+        des = np.array(self._des.Eval(context))
+        surf = self._surf.Eval(context).tolist()
+        thr = float(self._thr.Eval(context)[0])
+        mem = context.get_discrete_state(self._mem).get_value().copy()
+        sol_prev, des_prev, have, z = mem[:n], mem[n:n + 3], mem[n + 3], mem[n + 4:n + 7]
+        if self.kind == "nn3":
+            g = kinematics(x)
+            tracked = [g[4], g[5], wa[3]]
+        elif self.kind == "nn2":
+            tracked = [wa[0], wa[4], wa[5]]
+        else:
+            tracked = [x[6], x[7], x[8]]
+        e = np.array(tracked) - des
+        if self.kind != "nn1":
+            e[0] = wrap(e[0])
+        e_eff = e + self._kI * z
+        v = -self._Gam * e_eff
+        if self.kind == "nn3" and P.feedforward and have > 0:
+            dd = des - des_prev
+            dd[0] = wrap(dd[0])
+            v = v + dd / P.period_s
+        if self.kind == "nn3":
+            v[1] = min(max(v[1], -P.gamma_rate_limit), P.gamma_rate_limit)
+        if self.kind == "nn3":
+            z0 = sol_prev.copy()
+        else:
+            z0 = sol_prev
+        try:
+            sol = self.solve(x, wa, v, surf, thr, z0)
+            if not np.all(np.isfinite(sol)):
+                raise ValueError
+        except (ValueError, ZeroDivisionError, np.linalg.LinAlgError):
+            sol = np.array(sol_prev)
+        out = np.array(sol, float)
+        if self.kind == "nn3":
+            fd = self._fd.Eval(context)
+            out[2] = self.throttle_for(sol[2], x[11], float(fd[1]))
+            sol = np.array([sol[0], sol[1], sol[2]])
+        cmd = np.minimum(np.maximum(out, self._lo), self._hi)
+        if self.kind == "nn3":
+            mu_prev = float(context.get_discrete_state(self._cmd).get_value()[0])
+            step = P.mu_rate_limit * P.period_s
+            cmd[0] = min(max(cmd[0], mu_prev - step), mu_prev + step)
+        if self.kind == "nn3":
+            # keep the thrust unknown inside what the throttle range can give
+            sol[0], sol[1] = cmd[0], cmd[1]
+        else:
+            sol = cmd.copy()
+        if self._kI.any():
+            de = P.period_s * e
+            if n == 3:
+                hold = ((out > self._hi) & (-e > 0)) | ((out < self._lo) & (-e < 0))
+                de = np.where(hold, 0.0, de)
+            z = np.minimum(np.maximum(z + de, -self._zmax), self._zmax)
+        ds.get_mutable_vector(self._mem).SetFromVector(
+            np.concatenate([sol, des, [1.0], z]))
+        ds.get_mutable_vector(self._cmd).SetFromVector(cmd)
+        ds.get_mutable_vector(self._diag).SetFromVector(
+            np.concatenate([e_eff, v, out, np.zeros(n)]))

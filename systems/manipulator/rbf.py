@@ -1,0 +1,130 @@
+"""Adaptive RBF controller of paper 002: (28) with the adaptive law (33), joint space."""
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from neuroadapt.systems.manipulator.joint_controller import NOMINAL_DIAG_LABELS, DiscreteJointController
+from neuroadapt.systems.manipulator.joint_reference import N
+from neuroadapt.systems.networks.fixed_rbf import LAYOUTS, gaussian_features, leakage, rbf_centres
+from neuroadapt.params import (check_choice, check_nonnegative, check_positive,
+                                           check_range, check_size, validated)
+
+LEAKAGE_MODES = ("none", "sigma", "e")
+
+
+@dataclass
+class RbfParams:
+    """Adaptive RBF controller (28) with law (33), joint space (x = q).
+
+    K : diag gain [N m s/rad].  centres : per-input centre values (paper:
+    -1.5..1.5, 7); width : Gaussian width b (paper 10); layout : "diagonal" or
+    "grid" (see ``systems.networks.fixed_rbf``).  gamma_m, q_c, n_g : Gamma_k, Q_k,
+    N_k of (33) (paper 2.0, 0.1, 5.0).  leakage : "none" (as printed), "sigma"
+    (sigma-modification W' = law - sigma gain W) or "e" (e-modification);
+    sigma : its gain.  weight0 : initial weights (paper 0).  period_s [s].
+    """
+
+    K: list[float] = field(default_factory=lambda: [30.0, 30.0])
+    centres: list[float] = field(default_factory=lambda: [-1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5])
+    width: float = 10.0
+    layout: str = "diagonal"
+    gamma_m: float = 2.0
+    q_c: float = 0.1
+    n_g: float = 5.0
+    leakage: str = "none"
+    sigma: float = 0.0
+    weight0: float = 0.0
+    period_s: float = 1e-3
+
+    def check(self) -> None:
+        check_size("K", self.K, N)
+        for v in self.K:
+            check_nonnegative("K", v)
+        if len(self.centres) < 1:
+            raise ValueError("centres: must be a non-empty vector (got [])")
+        check_size("centres", self.centres, len(self.centres))
+        check_positive("width", self.width)
+        check_choice("layout", self.layout, LAYOUTS)
+        for name in ("gamma_m", "q_c", "n_g", "sigma"):
+            check_nonnegative(name, getattr(self, name))
+        check_choice("leakage", self.leakage, LEAKAGE_MODES)
+        check_range("weight0", self.weight0, -1e6, 1e6)
+        check_positive("period_s", self.period_s)
+
+
+RBF_DIAG_LABELS = NOMINAL_DIAG_LABELS
+
+
+class AdaptiveRbfController(DiscreteJointController):
+    """tau = M_hat qr_ddot + C_hat qr_dot + G_hat + K r (eq. 28; k_s sgn(r) is the
+    separate ``RobustSignTerm``), M_hat, G_hat networks on q, C_hat on z = [q, q'].
+
+    Law (33), every element at once, explicit Euler at period_s:
+      theta_kj' = Gamma_k xi(q) qr_ddot_j r_k,  alpha_kj' = Q_k xi(z) qr_dot_j r_k,
+      beta_k' = N_k eta(q) r_k   (+ leakage if configured).
+    Input ports: ``state`` (4) [rad, rad/s], ``sliding`` (10) [rad, rad/s, rad/s, rad/s, rad/s^2], ``robust_torque`` (2)
+    [N m].  Output ports: ``torque`` (2) [N m]; ``learning_state`` (n_q*6 + n_z*4)
+    [-]: [vec(W_q) (n_q x 6, W_q = [Theta | B]), vec(A) (n_z x 4)];
+    ``diagnostics`` (5): f_hat = M_hat qr_ddot + C_hat qr_dot + G_hat (2) [N m],
+    ||M_hat||_F [kg m^2], ||C_hat||_F [kg m^2/s], ||G_hat|| [N m].
+    """
+
+    def __init__(self, params: RbfParams | None = None):
+        super().__init__()
+        self.params = params = validated(params or RbfParams())
+        self.centres_q = rbf_centres(params.centres, N, params.layout)
+        self.centres_z = rbf_centres(params.centres, 2 * N, params.layout)
+        self.n_q, self.n_z = len(self.centres_q), len(self.centres_z)
+        self._K = np.array(params.K)
+        gain_q = np.array([params.gamma_m] * (N * N) + [params.n_g] * N)
+        self._gain_q_dt = gain_q * params.period_s
+        self._nq = self.n_q * (N * N + N)
+        self._gain_all = np.concatenate([np.tile(gain_q, self.n_q),
+                                         np.full(self.n_z * N * N, params.q_c)])
+        n_learn = self.n_q * (N * N + N) + self.n_z * N * N
+        self._declare(params.period_s, np.full(n_learn, params.weight0), 5)
+
+    def unpack(self, learn):
+        """(W_q (n_q, 6) = [Theta | B], A (n_z, 4)) as views of the learning state.
+
+        Column k * 2 + j of Theta holds the weights of m_hat_kj, column k of B
+        those of g_hat_k, column k * 2 + j of A those of c_hat_kj.
+        """
+        nq = self.n_q * (N * N + N)
+        return learn[:nq].reshape(self.n_q, N * N + N), learn[nq:].reshape(self.n_z, N * N)
+
+    def features(self, x):
+        """(xi(q), xi(z)) for z = x = [q, q']."""
+        p = self.params
+        return (gaussian_features(x[:N], self.centres_q, p.width),
+                gaussian_features(x, self.centres_z, p.width))
+
+    def step(self, x, s, ref, learn):
+        # Written for speed (runs every sample): 2-vectors as Python floats,
+        # numpy only for the node-sized arrays.
+        p = self.params
+        _, _, _, _, r0, r1, v0, v1, a0, a1 = s.tolist()   # r, qr_dot, qr_ddot
+        xi_q, xi_z = self.features(x)
+        nq = self._nq
+        w_q = learn[:nq].reshape(self.n_q, 6)
+        w_z = learn[nq:].reshape(self.n_z, 4)
+        m00, m01, m10, m11, g0, g1 = (xi_q @ w_q).tolist()    # [vec(M_hat), G_hat]
+        c00, c01, c10, c11 = (xi_z @ w_z).tolist()            # vec(C_hat)
+        f0 = m00 * a0 + m01 * a1 + c00 * v0 + c01 * v1 + g0
+        f1 = m10 * a0 + m11 * a1 + c10 * v0 + c11 * v1 + g1
+        k0, k1 = self._K
+        # law (33): W' = gain * features (r (x) signal)^T, every element at once
+        gm, qc, ng, dt = p.gamma_m, p.q_c, p.n_g, p.period_s
+        u_q = np.array([r0 * a0, r0 * a1, r1 * a0, r1 * a1, r0, r1]) * self._gain_q_dt
+        u_z = np.array([r0 * v0, r0 * v1, r1 * v0, r1 * v1]) * (qc * dt)
+        learn_n = learn + np.concatenate([np.outer(xi_q, u_q).ravel(),
+                                          np.outer(xi_z, u_z).ravel()])
+        if p.leakage != "none" and p.sigma > 0:
+            rn = float(np.hypot(r0, r1))
+            learn_n += dt * leakage(learn, 1.0, p.leakage, p.sigma, rn) * self._gain_all
+        diag = np.array([f0, f1, np.sqrt(m00 * m00 + m01 * m01 + m10 * m10 + m11 * m11),
+                         np.sqrt(c00 * c00 + c01 * c01 + c10 * c10 + c11 * c11),
+                         np.hypot(g0, g1)])
+        return np.array([f0 + k0 * r0, f1 + k1 * r1]), learn_n, diag
+
+

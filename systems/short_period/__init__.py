@@ -1,0 +1,1 @@
+"""Blocks of the short_period design."""

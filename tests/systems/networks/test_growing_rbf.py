@@ -1,0 +1,163 @@
+"""Growing RBF kernel (paper 000, eqs. 8, 14, 16-18, dead zone, growth)."""
+import numpy as np
+import pytest
+
+from neuroadapt.params import validated
+
+from neuroadapt.systems.networks import growing_rbf as g
+
+
+def _params(**kw):
+    base = dict(n_inputs=3, n_outputs=1, n_max=6, Lambda=(25.0,), Omega=(7.0,),
+                novelty_distance=0.05, period_s=0.02)
+    base.update(kw)
+    return g.GrowingRbfParams(**base)
+
+
+def _random_state(params, m, rng):
+    lay = g.layout_of(params)
+    z = g.initial_state(params, bias=rng.normal(size=params.n_outputs))
+    for _ in range(m):
+        g.add_neuron(z, rng.normal(size=params.n_inputs), 0.5 + rng.random(), lay)
+    P = g.neuron_block(z, lay)
+    P[:, :params.n_outputs] = rng.normal(size=(m, params.n_outputs))
+    return z, lay
+
+
+@pytest.mark.parametrize("p", [1, 2])
+def test_gradient_matches_finite_differences(p):
+    rng = np.random.default_rng(1)
+    params = _params(n_outputs=p, Lambda=tuple(np.eye(p).ravel()), Omega=(1.0,) * p)
+    z, lay = _random_state(params, 4, rng)
+    x = rng.normal(size=3) * 0.5
+    m, _, W0, W, mu, s = g.unpack(z, lay)
+    G = g.output_gradient(x, W0, W, mu, s)
+    w = z[2:lay.neurons.start + m * lay.row].copy()   # the parameter vector of (17)
+    assert G.shape == (p, w.size)
+
+    def f(wv):
+        zz = z.copy()
+        zz[2:2 + wv.size] = wv
+        _, _, a, b, c, d = g.unpack(zz, lay)
+        return g.network_output(x, a, b, c, d)
+
+    h = 1e-6
+    G_fd = np.column_stack([(f(w + h * e) - f(w - h * e)) / (2 * h) for e in np.eye(w.size)])
+    np.testing.assert_allclose(G, G_fd, rtol=1e-6, atol=1e-8)
+
+
+def test_pinv_step_realises_sigma_dot_with_minimum_norm():
+    rng = np.random.default_rng(2)
+    G = rng.normal(size=(2, 9))
+    sd = rng.normal(size=2)
+    w_dot = g.pinv_step(G, sd)
+    np.testing.assert_allclose(G @ w_dot, sd, atol=1e-12)
+    np.testing.assert_allclose(w_dot, np.linalg.pinv(G) @ sd, atol=1e-12)
+
+
+@pytest.mark.parametrize("p", [1, 2])
+def test_one_update_moves_output_by_sigma_dot_dt_to_first_order(p):
+    rng = np.random.default_rng(3)
+    lam = np.eye(p).ravel() * 3.0
+    errs = []
+    for dt in (1e-3, 1e-4):
+        params = _params(n_outputs=p, Lambda=tuple(lam), Omega=(2.0,) * p, period_s=dt,
+                         n_max=4, eps_min=1e-9, eps_max=1e-9)
+        z, lay = _random_state(params, 4, np.random.default_rng(3))
+        x = rng.normal(size=3) * 0.3
+        e = np.full(p, 0.1)
+        m, _, W0, W, mu, s = g.unpack(z, lay)
+        sigma = g.network_output(x, W0, W, mu, s)
+        sigma_dot = -params.Lambda_matrix @ e - params.Omega_array * sigma
+        new = g.step(z, x, e, 0.0, params, lay)
+        moved = new[lay.output] - sigma
+        errs.append(np.max(np.abs(moved - dt * sigma_dot)))
+        np.testing.assert_allclose(moved, dt * sigma_dot, rtol=1e-2)
+    assert errs[1] < errs[0] / 50      # the residual is second order in dt
+
+
+def test_single_output_fast_path_equals_general_formula():
+    rng = np.random.default_rng(4)
+    params = _params(eps_min=1e-9, eps_max=1e-9)
+    z, lay = _random_state(params, 5, rng)
+    x, e = rng.normal(size=3) * 0.3, np.array([0.2])
+    new = g.step(z, x, e, 0.0, params, lay)
+    m, _, W0, W, mu, s = g.unpack(z, lay)
+    sd = -params.Lambda_matrix @ e - params.Omega_array * g.network_output(x, W0, W, mu, s)
+    w_dot = g.pinv_step(g.output_gradient(x, W0, W, mu, s), sd)
+    w = z[2:lay.neurons.start + m * lay.row] + params.period_s * w_dot
+    np.testing.assert_allclose(new[2:2 + w.size], w, rtol=1e-12, atol=1e-14)
+
+
+def test_zero_neurons_only_bias_moves_and_first_neuron_added():
+    params = _params()
+    lay = g.layout_of(params)
+    z = g.initial_state(params, bias=[0.5])
+    x, e = np.array([0.1, 0.2, 0.3]), np.array([0.01])
+    new = g.step(z, x, e, 0.0, params, lay)
+    expected_bias = 0.5 + params.period_s * (-25.0 * 0.01 - 7.0 * 0.5)
+    assert new[lay.bias][0] == pytest.approx(expected_bias)
+    assert new[0] == 1                                       # grew one neuron ...
+    P = g.neuron_block(new, lay)
+    np.testing.assert_allclose(P[0, 1:4], x)                 # ... at the input,
+    assert P[0, 0] == 0.0                                    # zero weight,
+    assert P[0, 4] == pytest.approx(params.kappa_p * params.novelty_distance)
+    assert new[lay.output][0] == pytest.approx(expected_bias)  # no output jump
+
+
+def test_growth_needs_novelty_and_stops_at_n_max():
+    params = _params(n_max=3, novelty_distance=0.05)
+    lay = g.layout_of(params)
+    z = g.initial_state(params)
+    e = np.array([0.5])
+    z = g.step(z, np.zeros(3), e, 0.0, params, lay)
+    assert z[0] == 1
+    z = g.step(z, np.array([0.01, 0, 0]), e, 0.0, params, lay)   # too close: no neuron
+    assert z[0] == 1
+    z = g.step(z, np.array([1.0, 0, 0]), e, 0.0, params, lay)    # novel
+    assert z[0] == 2
+    d = np.linalg.norm(np.array([1.0, 0, 0]) - g.neuron_block(z, lay)[0, 1:4])
+    assert g.neuron_block(z, lay)[1, 4] == pytest.approx(params.kappa_p * d)
+    for k in range(5):
+        z = g.step(z, np.array([0.0, 2.0 + k, 0.0]), e, 0.0, params, lay)
+    assert z[0] == 3
+
+
+def test_dead_zone_follows_its_rule_and_blocks_updates():
+    params = _params(eps_max=0.002, eps_min=0.001, r=0.877)
+    assert g.dead_zone(0, params) == pytest.approx(0.002)
+    assert g.dead_zone(3, params) == pytest.approx(0.002 * 0.877 ** 3)
+    assert g.dead_zone(100, params) == pytest.approx(0.001)
+    lay = g.layout_of(params)
+    z = g.initial_state(params, bias=[0.3])
+    new = g.step(z, np.zeros(3), np.array([0.0015]), 0.0, params, lay)   # inside eps_max
+    assert new[lay.bias][0] == 0.3 and new[0] == 0 and new[1] == 1
+    z[1] = 100                                                            # eps = eps_min now
+    new = g.step(z, np.zeros(3), np.array([0.0015]), 0.0, params, lay)
+    assert new[lay.bias][0] != 0.3
+
+
+def test_freeze_switch_stops_learning():
+    params = _params(freeze_at_s=1.0)
+    lay = g.layout_of(params)
+    z = g.initial_state(params, bias=[0.3])
+    new = g.step(z, np.zeros(3), np.array([1.0]), 1.5, params, lay)
+    np.testing.assert_array_equal(new[2:lay.size - 1], z[2:lay.size - 1])
+
+
+@pytest.mark.parametrize("field,value", [("r", 1.5), ("eps_min", -1.0), ("n_max", -1),
+                                         ("Omega", (-1.0,)), ("period_s", 0.0),
+                                         ("Lambda", (1.0, 2.0))])
+def test_bad_parameters_name_the_field(field, value):
+    with pytest.raises(ValueError, match=field):
+        validated(_params(**{field: value}))
+
+
+def test_evaluate_many_matches_network_output():
+    rng = np.random.default_rng(5)
+    params = _params()
+    z, lay = _random_state(params, 4, rng)
+    X = rng.normal(size=(7, 3))
+    m, _, W0, W, mu, s = g.unpack(z, lay)
+    ref = np.array([g.network_output(x, W0, W, mu, s) for x in X])
+    np.testing.assert_allclose(g.evaluate_many(z, X, lay), ref)
