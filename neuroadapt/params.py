@@ -13,6 +13,12 @@ tree of such dataclasses (nested dataclasses, lists of them), calls every
 A block calls ``validated(params)`` in its constructor: a checked deep copy, so a
 later edit of the caller's object cannot change a built block.
 
+Generic checks by field name run here, once, for every field of every parameter
+dataclass that ``validate`` visits (``SUFFIX_RULES``): no number is NaN (an infinity may mean
+"never", e.g. ``freeze_at_s: .inf``; the class says where it may not), a
+``*_period_s`` is > 0, any other ``*_s`` (a time or a time constant) is >= 0, a
+``*_hz`` is > 0.  A class writes in ``check()`` only what its field names do not say.
+
 This module imports nothing of the project (the lowest layer).
 """
 from __future__ import annotations
@@ -57,12 +63,57 @@ def _join(path: str, name: str) -> str:
     return f"{path}{name}" if name.startswith("[") else f"{path}.{name}"
 
 
+#: (suffix, rule, test) applied by ``validate`` to every numeric field whose name ends
+#: with the suffix (the first matching suffix wins).  Lists are checked entry-wise.
+SUFFIX_RULES: tuple = (
+    ("_period_s", "> 0", lambda v: v > 0),
+    ("_hz", "> 0", lambda v: v > 0),
+    ("_s", ">= 0", lambda v: v >= 0),
+)
+
+
+def _numbers(value):
+    """The numbers in a field value (a number, or nested lists of numbers); None if
+    the value holds anything else (a string, a dataclass, None)."""
+    if isinstance(value, (bool, np.bool_)):
+        return None
+    if isinstance(value, (int, float, np.integer, np.floating)):
+        return [float(value)]
+    if isinstance(value, np.ndarray) and value.dtype.kind in "fiu":
+        return [float(v) for v in value.ravel()]
+    if isinstance(value, (list, tuple)) and value:
+        out = []
+        for v in value:
+            sub = _numbers(v)
+            if sub is None:
+                return None
+            out.extend(sub)
+        return out
+    return None
+
+
+def check_by_name(name: str, value) -> None:
+    """The generic checks of ``SUFFIX_RULES`` on one field (ValueError naming it)."""
+    nums = _numbers(value)
+    if nums is None:
+        return
+    if any(math.isnan(v) for v in nums):
+        _fail(name, "finite", value)
+    for suffix, rule, ok in SUFFIX_RULES:
+        if name.endswith(suffix):
+            if not all(ok(v) for v in nums):
+                _fail(name, rule, value)
+            return
+
+
 def validate(obj: Any, path: str = "") -> None:
-    """Run ``check()`` on ``obj`` and on every dataclass nested in it.
+    """Run the generic checks and ``check()`` on ``obj`` and every dataclass nested in it.
 
     Raises ``ValueError`` with the full path of the offending field
-    (``config.nn1.Lambda: must be ...``).  Nested objects are checked first, so the
-    message names the deepest field that is wrong.
+    (``config.nn1.Lambda: must be ...``).  Nested objects are checked first, then the
+    class's own ``check()`` (the specific rule), then the generic checks by field name
+(``SUFFIX_RULES``),
+    so the message names the deepest field that is wrong.
     """
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
         for f in dataclasses.fields(obj):
@@ -70,12 +121,14 @@ def validate(obj: Any, path: str = "") -> None:
             if dataclasses.is_dataclass(value) or isinstance(value, (list, tuple)):
                 validate(value, _join(path, f.name))
         check = getattr(obj, "check", None)
-        if check is not None:
-            try:
+        try:
+            if check is not None:
                 check()
-            except ValueError as exc:
-                msg = str(exc)
-                raise ValueError(_join(path, msg) if path else msg) from None
+            for f in dataclasses.fields(obj):
+                check_by_name(f.name, getattr(obj, f.name))
+        except ValueError as exc:
+            msg = str(exc)
+            raise ValueError(_join(path, msg) if path else msg) from None
     elif isinstance(obj, (list, tuple)):
         for i, value in enumerate(obj):
             if dataclasses.is_dataclass(value):

@@ -72,6 +72,23 @@ def run_metrics(scenario, data: RunData) -> dict:
     return json_safe(m)
 
 
+def metric_keys(scenario) -> list[str]:
+    """Every metric key of ``scenario`` as a dotted path (``pill_box.x.margin``), found
+    without simulating: the family's metrics of an empty run (``simulation.empty_run``)."""
+    from neuroadapt.scenarios.simulation import empty_run
+
+    def walk(prefix, value, out):
+        if isinstance(value, dict) and value:
+            for k, v in value.items():
+                walk(f"{prefix}.{k}" if prefix else str(k), v, out)
+        else:
+            out.append(prefix)
+        return out
+
+    m = run_metrics(scenario, empty_run(scenario))
+    return sorted(walk("", m, []))
+
+
 def write_diagram(closed_loop, out_dir: Path, max_depth: int = 1) -> list[Path]:
     """diagram.dot always (byte-identical across runs); diagram.svg when ``dot`` is on PATH."""
     out_dir = Path(out_dir)

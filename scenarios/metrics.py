@@ -77,6 +77,52 @@ def failure_windows(event_times, duration_s: float, settle_s: float, recovery_s:
     return wins
 
 
+@dataclass(frozen=True)
+class WindowSpec:
+    """Where a family judges its runs, as data (declared once in the family module).
+
+    settle_s : start of the first window [s] (the initial transient is not judged).
+    recovery_s : time allowed after each failure event before its window starts [s].
+    tail_s : if set, one more window ``last<tail_s>s`` = [duration - tail_s, duration]
+        of the SCENARIO's duration (a run that stopped early gives null and the reason,
+        never "the last 5 s before the stop").
+    failures : whether the scenario's events split the run into pre/post-failure
+        windows (``failure_windows``); if False, one window ``all`` = [settle_s, duration].
+    """
+
+    settle_s: float = 0.0
+    recovery_s: float = 0.0
+    tail_s: Optional[float] = None
+    failures: bool = True
+
+
+def run_windows(spec: WindowSpec, data) -> list[Window]:
+    """The windows of one run (``data``: a RunData) from ``spec`` and the run's events."""
+    events = data.event_times if spec.failures else ()
+    wins = failure_windows(events, data.duration_s, spec.settle_s, spec.recovery_s)
+    if spec.tail_s is not None:
+        wins.append(Window(f"last{spec.tail_s:g}s", max(0.0, data.duration_s - spec.tail_s),
+                           data.duration_s))
+    return wins
+
+
+def window_values(out: dict, prefix: str, spec: WindowSpec, data, t, fn) -> dict:
+    """Put ``{prefix}_{window}`` = fn(mask) for every window of ``spec`` into ``out``.
+
+    ``fn`` takes the boolean sample mask of ``t`` in the window.  A window the run did
+    not reach, or an empty one, gives None, and ``out["null_reasons"]`` says why (one
+    place, every family).  ``out["windows_s"]`` records each window's [t0, t1].
+    Returns ``out``.
+    """
+    wins = run_windows(spec, data)
+    values, reasons = windowed(prefix, wins, t, fn, data.sim_time_s)
+    out.update(values)
+    out.setdefault("windows_s", {}).update({w.name: [w.t0, w.t1] for w in wins})
+    if reasons:
+        out.setdefault("null_reasons", {}).update(reasons)
+    return out
+
+
 def windowed(prefix: str, windows: list[Window], t, fn, sim_time_s: float):
     """{prefix_window: fn(mask)} with a null and a reason where a window cannot be judged.
 

@@ -47,6 +47,22 @@ def collect(closed_loop: ClosedLoop, context, name: str) -> RunData:
                    sim_time_s=float(context.get_time()), events=list(closed_loop.events))
 
 
+def empty_run(scenario, closed_loop: Optional[ClosedLoop] = None) -> RunData:
+    """A RunData with no samples (a run stopped at t = 0), every logger present.
+
+    ``family.metrics`` of it gives every metric key with a null value: that is how a
+    campaign checks its metric names before anything runs (a family's metrics must
+    accept it; tests/scenarios/test_families.py checks every family).
+    """
+    loop = closed_loop if closed_loop is not None else build(scenario)
+    times = {k: np.zeros(0) for k in loop.loggers}
+    values = {k: np.zeros((0, len(loop.signals[k]))) for k in loop.loggers}
+    return RunData(scenario=scenario.name, times=times, values=values,
+                   signals={k: list(v) for k, v in loop.signals.items()}, sim_time_s=0.0,
+                   duration_s=scenario.spec.duration_s, status="diverged",
+                   reason="no samples (metric-key discovery)", events=list(loop.events))
+
+
 def _first_bad_time(data: RunData) -> Optional[float]:
     first = None
     for key, vals in data.values.items():
