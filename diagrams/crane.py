@@ -236,7 +236,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
             ("rope length l [m]", env.rope_min_m, env.rope_max_m),
             ("swing phi [rad]", -math.radians(env.swing_max_deg), math.radians(env.swing_max_deg)),
             ("swing theta [rad]", -math.radians(env.swing_max_deg), math.radians(env.swing_max_deg)))):
-        lb.envelope(state, i, lo, hi, what)
+        lb.monitor(state, i, lo, hi, what)
 
     replay = Replay(lb.builder, crane.GetOutputPort("query"), config.replay_params) \
         if config.replay else None

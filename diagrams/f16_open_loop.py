@@ -150,10 +150,10 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     lb.log("controls", cmd.get_output_port(),
            [f"{n} [{u}]" for n, u in zip(m.CONTROL_NAMES, m.CONTROL_UNITS)], lp)
     state = plant.GetOutputPort("state")
-    lb.envelope(state, 1, math.radians(-10.0), math.radians(45.0),
+    lb.monitor(state, 1, math.radians(-10.0), math.radians(45.0),
                 "angle of attack alpha [rad] (table range -10..45 deg)")
-    lb.envelope(state, 11, 0.0, 1e5, "altitude h [m] (above ground)")
-    lb.envelope(state, 0, 30.0, 1e4, "airspeed V [m/s] (>= 30)")
+    lb.monitor(state, 11, 0.0, 1e5, "altitude h [m] (above ground)")
+    lb.monitor(state, 0, 30.0, 1e4, "airspeed V [m/s] (>= 30)")
 
     x0 = trim.state.copy()
 

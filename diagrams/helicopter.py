@@ -241,9 +241,9 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
 
     for i, what in enumerate(("roll angle phi [rad]", "pitch angle theta [rad]",
                               "yaw angle psi [rad]")):
-        lb.envelope(att, i, -1.45, 1.45, what)
+        lb.monitor(att, i, -1.45, 1.45, what)
     for i, lab in enumerate(RATE_LABELS):
-        lb.envelope(rates, i, -50.0, 50.0, f"body rate {lab}")
+        lb.monitor(rates, i, -50.0, 50.0, f"body rate {lab}")
 
     x0 = np.concatenate([np.asarray(config.initial_attitude_rad, dtype=float),
                          np.asarray(config.initial_rates_rad_s, dtype=float)])

@@ -497,10 +497,10 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         lb.log(key, stage.GetOutputPort("diagnostics"), labels, lp)
 
     # divergence monitors and the touchdown stop
-    lb.envelope(st, 0, 30.0, 250.0, "speed V [m/s]")
-    lb.envelope(st, 1, -20 * D2R, 40 * D2R, "angle of attack alpha [rad]")
-    lb.envelope(st, 3, -85 * D2R, 85 * D2R, "bank phi [rad]")
-    lb.envelope(st, 11, -5.0, 3000.0, "altitude h [m]")
+    lb.monitor(st, 0, 30.0, 250.0, "speed V [m/s]")
+    lb.monitor(st, 1, -20 * D2R, 40 * D2R, "angle of attack alpha [rad]")
+    lb.monitor(st, 3, -85 * D2R, 85 * D2R, "bank phi [rad]")
+    lb.monitor(st, 11, -5.0, 3000.0, "altitude h [m]")
     h_td = config.trajectory.touchdown_cg_height_m + config.plant.ground_altitude_m
     guid_path = guid.GetOutputPort("path")
 

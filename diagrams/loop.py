@@ -1,4 +1,4 @@
-"""Building a closed loop: named systems, named logs, envelope monitors, events.
+"""Building a closed loop: named systems, named logs, divergence monitors, events.
 
 ``LoopBuilder`` wraps a ``DiagramBuilder``.  Every diagram module uses it, so the
 logging, the labels of the logged signals, the divergence monitors and the event
@@ -8,12 +8,12 @@ markers are declared once, as data, in the place where the loop is wired:
     plant = lb.add(ShortPeriodPlant(p), "aircraft")
     lb.connect(plant.GetOutputPort("state"), stage.GetInputPort("measured"))
     lb.log("aircraft", plant.GetOutputPort("state"), ["alpha [rad]", "q [rad/s]"], 0.02)
-    lb.envelope(plant.GetOutputPort("state"), 0, -1.57, 1.57, "angle of attack alpha [rad]")
+    lb.monitor(plant.GetOutputPort("state"), 0, -1.57, 1.57, "angle of attack alpha [rad]")
     lb.event(300.0, "left elevator hardover -10 deg")
     closed_loop = lb.build(systems={"aircraft": plant})
 
 The runner (``neuroadapt.scenarios.simulation``) reads the ``ClosedLoop``: it
-evaluates the envelopes and stop conditions between simulation chunks, collects
+evaluates the monitors and stop conditions between simulation chunks, collects
 the logs with their labels and passes the events to the metrics and plots.
 """
 from __future__ import annotations
@@ -31,7 +31,7 @@ LOG_PREFIX = "log_"
 
 
 @dataclass(frozen=True)
-class Envelope:
+class Monitor:
     """A divergence monitor: ``lo <= port[index] <= hi`` must hold.
 
     ``what`` names the signal with its unit ("angle of attack alpha [rad]"); it is
@@ -74,7 +74,7 @@ class ClosedLoop:
     signals : logger name -> column labels with units (``"alpha [rad]"``).
     systems : name -> subsystem a caller may want to reach (plant, networks, ...).
     set_initial_conditions : optional ``f(root_context)`` run once before simulating.
-    envelopes : divergence monitors (a run that leaves one stops as ``diverged``).
+    monitors : divergence monitors (a run that leaves one stops as ``diverged``).
     stops : ``f(root_context) -> str | None``; a string ends the run with status ok
         (a landing's touchdown) and becomes the run's ``reason``.
     events : known events (failures), for plot markers and metric windows.
@@ -87,7 +87,7 @@ class ClosedLoop:
     signals: dict[str, list[str]]
     systems: dict[str, System] = field(default_factory=dict)
     set_initial_conditions: Optional[Callable[[Context], None]] = None
-    envelopes: list[Envelope] = field(default_factory=list)
+    monitors: list[Monitor] = field(default_factory=list)
     stops: list[Callable[[Context], Optional[str]]] = field(default_factory=list)
     events: list[Event] = field(default_factory=list)
     port_labels: dict[str, tuple] = field(default_factory=dict)
@@ -99,8 +99,8 @@ class ClosedLoop:
         return readable_dot(self.diagram, max_depth, self.port_labels, self.logged)
 
     def monitor(self, root_context: Context) -> Optional[str]:
-        """The first envelope violation, or None."""
-        for env in self.envelopes:
+        """The first monitor violation, or None."""
+        for env in self.monitors:
             msg = env.violation(root_context)
             if msg:
                 return msg
@@ -115,14 +115,14 @@ class ClosedLoop:
 
 
 class LoopBuilder:
-    """A DiagramBuilder with named logs, envelope monitors and events (module docstring)."""
+    """A DiagramBuilder with named logs, divergence monitors and events (module docstring)."""
 
     def __init__(self, name: str):
         self.name = name
         self.builder = DiagramBuilder()
         self._loggers: dict[str, VectorLogSink] = {}
         self._signals: dict[str, list[str]] = {}
-        self._envelopes: list[Envelope] = []
+        self._monitors: list[Monitor] = []
         self._stops: list = []
         self._events: list[Event] = []
         self._port_labels: dict[str, tuple] = {}
@@ -168,11 +168,11 @@ class LoopBuilder:
         self._logged[key] = f"{port.get_system().get_name()}.{port.get_name()} every {fmt(period_s)} s"
         return sink
 
-    def envelope(self, port: OutputPort, index: int, lo: float, hi: float, what: str) -> None:
+    def monitor(self, port: OutputPort, index: int, lo: float, hi: float, what: str) -> None:
         """Stop the run as diverged when ``port[index]`` leaves ``[lo, hi]``."""
         if not 0 <= index < port.size():
-            raise ValueError(f"envelope {what!r}: index {index} outside a port of size {port.size()}")
-        self._envelopes.append(Envelope(port, index, lo, hi, what))
+            raise ValueError(f"monitor {what!r}: index {index} outside a port of size {port.size()}")
+        self._monitors.append(Monitor(port, index, lo, hi, what))
 
     def stop_when(self, condition: Callable[[Context], Optional[str]]) -> None:
         """End the run (status ok) when ``condition(root_context)`` returns a reason."""
@@ -188,6 +188,6 @@ class LoopBuilder:
         return ClosedLoop(diagram=diagram, loggers=dict(self._loggers),
                           signals=dict(self._signals), systems=dict(systems or {}),
                           set_initial_conditions=set_initial_conditions,
-                          envelopes=list(self._envelopes), stops=list(self._stops),
+                          monitors=list(self._monitors), stops=list(self._stops),
                           events=sorted(self._events, key=lambda e: e.time_s),
                           port_labels=dict(self._port_labels), logged=dict(self._logged))

@@ -168,7 +168,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     lb.log("disturbance", d_port, ["d1 [N m]", "d2 [N m]"], lp)
     lb.log("network", ctrl.GetOutputPort("diagnostics"), diag_labels, lp)
     for i in (2, 3):
-        lb.envelope(state, i, -JOINT_SPEED_LIMIT_RAD_S, JOINT_SPEED_LIMIT_RAD_S,
+        lb.monitor(state, i, -JOINT_SPEED_LIMIT_RAD_S, JOINT_SPEED_LIMIT_RAD_S,
                     f"joint {i - 1} speed qd{i - 1} [rad/s]")
     x0 = np.concatenate([np.asarray(c.q0_rad, float), np.asarray(c.qd0_rad_s, float)])
     systems = {"arm": plant, "controller": ctrl, "command": cmd, "disturbance": dist,

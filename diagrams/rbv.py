@@ -228,9 +228,9 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     lb.log("moment_command", fast.GetOutputPort("moment_command"),
            ["Mc_x [N m]", "Mc_y [N m]", "Mc_z [N m]"], lp)
     lb.log("moment", rcs.GetOutputPort("moment"), ["M_x [N m]", "M_y [N m]", "M_z [N m]"], lp)
-    lb.envelope(state, 6, math.radians(-15.0), math.radians(30.0), "angle of attack alpha [rad]")
-    lb.envelope(state, 7, math.radians(-20.0), math.radians(20.0), "sideslip beta [rad]")
-    lb.envelope(state, 2, 1000.0, 1.0e5, "altitude h [m]")
+    lb.monitor(state, 6, math.radians(-15.0), math.radians(30.0), "angle of attack alpha [rad]")
+    lb.monitor(state, 7, math.radians(-20.0), math.radians(20.0), "sideslip beta [rad]")
+    lb.monitor(state, 2, 1000.0, 1.0e5, "altitude h [m]")
     for t, a0, a1, what in _command_events(config.command):
         lb.event(t, what)
     if config.plant.perturbation_onset_s > 0 and config.plant.moment_scale != [1.0, 1.0, 1.0]:

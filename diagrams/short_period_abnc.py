@@ -243,7 +243,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         for key, net in (("nn1_parameters", nn1), ("nn2_parameters", nn2)):
             lb.log(key, net.GetOutputPort("parameters"),
                    [f"w{i} [-]" for i in range(net.layout.size)], config.parameter_log_period_s)
-    lb.envelope(aircraft.GetOutputPort("state"), 0, -ALPHA_ENVELOPE_RAD, ALPHA_ENVELOPE_RAD,
+    lb.monitor(aircraft.GetOutputPort("state"), 0, -ALPHA_ENVELOPE_RAD, ALPHA_ENVELOPE_RAD,
                 "angle of attack alpha [rad]")
 
     x0 = np.array([math.radians(config.initial_alpha_deg), math.radians(config.initial_q_deg_s)])
