@@ -12,6 +12,7 @@ import pytest
 
 from neuroadapt import cli
 from neuroadapt.scenarios import runner
+from tests.scenarios.bad_input import assert_one_line_error, case_ids, run_bad
 
 SP = "short-period"
 MAN = "manipulator-rbf"
@@ -76,25 +77,13 @@ CASES = [
 ]
 
 
-def _check_one_line(capsys, rc, expected):
-    err = capsys.readouterr().err
-    assert rc == 2, err
-    lines = [ln for ln in err.splitlines() if ln.strip()]
-    assert len(lines) == 1, err
-    assert lines[0].startswith("neuroadapt: error: "), err
-    assert expected in lines[0], err
-    for bad in ("Traceback", "np.float", "array(", "numpy"):
-        assert bad not in err, err
+_check_one_line = assert_one_line_error
 
 
 @pytest.mark.parametrize("scenario,overrides,expected", CASES,
-                         ids=[f"{c[0]}:{' '.join(c[1]) or 'name'}" for c in CASES])
+                         ids=case_ids(CASES))
 def test_bad_override(scenario, overrides, expected, capsys, tmp_path):
-    argv = ["run", scenario, "--quiet", "--out", str(tmp_path / "out")]
-    for ov in overrides:
-        argv += ["--set", ov]
-    _check_one_line(capsys, cli.main(argv), expected)
-    assert not (tmp_path / "out" / "metrics.json").exists()     # nothing was simulated
+    run_bad(capsys, tmp_path, scenario, overrides, expected)
 
 
 def _yaml(tmp_path, name, text):
