@@ -5,17 +5,16 @@
 q_a = [x, y, l], q_u = [phi, theta], lambda = diag(0.9, 1.0, 1.1) [1/s],
 alpha = [[-2, 0], [0, -4], [0, 0]] [m/(s rad)].  With alpha < 0 the swing enters s
 so that on s = 0 the trolley moves with the payload (swing damping; sign checked in
-docs/crane.md).  A linear map of [reference; state], built as a Drake MatrixGain
-(C++, sampled by the discrete controller and networks).
+docs/crane.md).  A linear map of [reference; state] (``systems.stacked_gain``: a Drake
+Multiplexer and MatrixGain, C++, sampled by the discrete controller and networks).
 """
 
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import MatrixGain, Multiplexer
 
 from neuroadapt.params import check_positive, check_size, validated
+from neuroadapt.systems.stacked_gain import StackedGain
 
 N_A, N_U = 3, 2
 N_Q = N_A + N_U
@@ -62,8 +61,8 @@ def sliding_matrix(p: SlidingParams) -> np.ndarray:
     return s
 
 
-class CraneSlidingVariable(Diagram):
-    """s = ed_a + lambda e_a + alpha e_u (eq. 6), feedthrough.
+class CraneSlidingVariable(StackedGain):
+    """s = ed_a + lambda e_a + alpha e_u (eq. 6), feedthrough: s = S [reference; state].
 
     Input ports: ``state`` (10) [q (m, m, m, rad, rad); qd (m/s, m/s, m/s, rad/s,
     rad/s)]; ``reference`` (9) [q_ad (m); qd_ad (m/s); qdd_ad (m/s^2)].
@@ -71,13 +70,7 @@ class CraneSlidingVariable(Diagram):
     """
 
     def __init__(self, params: SlidingParams = SlidingParams()):
-        super().__init__()
-        self.params = validated(params)
-        b = DiagramBuilder()
-        mux = b.AddNamedSystem("stack", Multiplexer([3 * N_A, 2 * N_Q]))
-        gain = b.AddNamedSystem("s", MatrixGain(sliding_matrix(self.params)))
-        b.Connect(mux.get_output_port(), gain.get_input_port())
-        b.ExportInput(mux.get_input_port(1), "state")
-        b.ExportInput(mux.get_input_port(0), "reference")
-        b.ExportOutput(gain.get_output_port(), "sliding")
-        b.BuildInto(self)
+        params = validated(params)
+        super().__init__([("reference", 3 * N_A), ("state", 2 * N_Q)], sliding_matrix(params),
+                         "sliding", export_order=["state", "reference"], gain_name="s")
+        self.params = params

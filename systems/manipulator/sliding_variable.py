@@ -1,13 +1,13 @@
 """Sliding variable of paper 002: e, e_dot, r = e_dot + Lambda e, qr_dot, qr_ddot
-(eqs. 3-4, 27), as a Drake MatrixGain beside the same map as a pure function."""
+(eqs. 3-4, 27), as a linear map of [reference; state] (``systems.stacked_gain``) beside
+the same map as a pure function."""
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import Diagram, DiagramBuilder
-from pydrake.systems.primitives import MatrixGain, Multiplexer
 
-from neuroadapt.systems.manipulator.joint_reference import N, REFERENCE_SIZE
 from neuroadapt.params import check_positive, check_size, validated
+from neuroadapt.systems.manipulator.joint_reference import N, REFERENCE_SIZE
+from neuroadapt.systems.stacked_gain import StackedGain
 
 SLIDING_SIZE = 5 * N     # [e, e_dot, r, qr_dot, qr_ddot]
 SLIDING_LABELS = ([f"e{i} [rad]" for i in (1, 2)] + [f"edot{i} [rad/s]" for i in (1, 2)]
@@ -54,25 +54,17 @@ def sliding_matrix(lam) -> np.ndarray:
     ])
 
 
-class SlidingVariable(Diagram):
+class SlidingVariable(StackedGain):
     """The sliding variable and the reference terms of the control law.
 
     Input ports: ``state`` (4) [rad, rad/s], ``reference`` (6) [rad, rad/s, rad/s^2].
     Output ports: ``sliding`` (10):
     [e [rad], e_dot [rad/s], r [rad/s], qr_dot [rad/s], qr_ddot [rad/s^2]]
-    (feedthrough).  A linear map (``sliding_matrix``), built as a Drake MatrixGain
-    so that sampling it costs no Python."""
+    (feedthrough).  A linear map (``sliding_matrix``) of [reference; state]."""
 
     def __init__(self, params: SlidingParams | None = None):
-        super().__init__()
-        self.params = params = validated(params or SlidingParams())
-        b = DiagramBuilder()
-        mux = b.AddNamedSystem("stack", Multiplexer([REFERENCE_SIZE, 2 * N]))
-        gain = b.AddNamedSystem("e_edot_r_qr", MatrixGain(sliding_matrix(params.lam)))
-        b.Connect(mux.get_output_port(), gain.get_input_port())
-        b.ExportInput(mux.get_input_port(1), "state")
-        b.ExportInput(mux.get_input_port(0), "reference")
-        b.ExportOutput(gain.get_output_port(), "sliding")
-        b.BuildInto(self)
-
-
+        params = validated(params or SlidingParams())
+        super().__init__([("reference", REFERENCE_SIZE), ("state", 2 * N)],
+                         sliding_matrix(params.lam), "sliding",
+                         export_order=["state", "reference"], gain_name="e_edot_r_qr")
+        self.params = params
