@@ -57,7 +57,7 @@ def _port_rows(ins: list[str], outs: list[str]) -> str:
 
 
 def readable_dot(diagram, max_depth: int = 1, port_labels: dict | None = None,
-                 logged: dict | None = None) -> str:
+                 logged: dict | None = None, title: str | None = None) -> str:
     """The Graphviz text of ``diagram`` (see the module docstring).
 
     port_labels : system name -> (input labels, output labels), either may be None.
@@ -74,7 +74,7 @@ def readable_dot(diagram, max_depth: int = 1, port_labels: dict | None = None,
              "rankdir=TB; newrank=true; nodesep=0.3; ranksep=0.35;",
              'node [shape=plaintext, fontname="Helvetica", fontsize=10];',
              'edge [fontname="Helvetica", fontsize=8, arrowsize=0.6];',
-             f'labelloc=t; fontname="Helvetica"; fontsize=12; label="{_esc(diagram.get_name())}";']
+             f'labelloc=t; fontname="Helvetica"; fontsize=12; label="{_esc(title or diagram.get_name())}";']
     for s in shown:
         name = s.get_name()
         ins = [s.get_input_port(i).get_name() for i in range(s.num_input_ports())]

@@ -1,15 +1,20 @@
 """What a run leaves on disk: metrics.json, timeseries.npz, plots, scenario.yaml,
 the block diagram (diagram.dot, diagram.svg), report.md and the family's extra files."""
+import html
 import json
 import math
 import os
+import re
 import shutil
 import subprocess
+import warnings
 from pathlib import Path
 from typing import Optional
 
 import numpy as np
 
+from neuroadapt.diagrams.graphviz import readable_dot
+from neuroadapt.scenarios import legend
 from neuroadapt.scenarios.family import RunData
 from neuroadapt.params import fmt
 
@@ -18,8 +23,13 @@ class OutputError(ValueError):
     """The output folder cannot be used (checked before a simulation starts)."""
 
 
-def prepare_out_dir(out_dir) -> Path:
-    """Create ``out_dir`` (or accept an existing folder) and check it is writable."""
+def prepare_out_dir(out_dir, scenario: Optional[str] = None) -> Path:
+    """Create ``out_dir`` (or accept an existing folder) and check it is writable.
+
+    With ``scenario`` (the name of the run about to write there), a folder that already
+    holds another scenario's artifacts gives a ``warnings.warn`` (the CLI prints it):
+    files of the same name are overwritten, the others stay and would mix two runs.
+    """
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise OutputError(f"--out {out}: exists and is not a folder")
@@ -30,7 +40,38 @@ def prepare_out_dir(out_dir) -> Path:
         probe.unlink()
     except OSError as exc:
         raise OutputError(f"--out {out}: cannot write there ({exc.strerror})") from None
+    if scenario is not None:
+        other = artifacts_owner(out)
+        if other is not None and other != scenario:
+            warnings.warn(f"--out {out}: holds the artifacts of scenario {other!r}; files of the "
+                          f"same name are overwritten, the others stay beside this run's "
+                          f"(use an empty folder)", stacklevel=2)
     return out
+
+
+def artifacts_owner(out_dir) -> Optional[str]:
+    """The scenario whose artifacts ``out_dir`` holds (metrics.json, else report.md's
+    title, else diagram.dot's title), or None if it holds none."""
+    out = Path(out_dir)
+    try:
+        name = json.loads((out / "metrics.json").read_text()).get("scenario")
+        if isinstance(name, str):
+            return name
+    except (OSError, ValueError, AttributeError):
+        pass
+    try:
+        first = (out / "report.md").read_text().split("\n", 1)[0]
+        if first.startswith("# "):
+            return first[2:].strip()
+    except OSError:
+        pass
+    try:
+        m = re.search(r'^digraph "([^"]*)"', (out / "diagram.dot").read_text(), re.M)
+        if m:
+            return html.unescape(m.group(1))
+    except OSError:
+        pass
+    return None
 
 
 def json_safe(obj):
@@ -89,12 +130,17 @@ def metric_keys(scenario) -> list[str]:
     return sorted(walk("", m, []))
 
 
-def write_diagram(closed_loop, out_dir: Path, max_depth: int = 1) -> list[Path]:
-    """diagram.dot always (byte-identical across runs); diagram.svg when ``dot`` is on PATH."""
+def write_diagram(closed_loop, out_dir: Path, max_depth: int = 1,
+                  title: Optional[str] = None) -> list[Path]:
+    """diagram.dot always (byte-identical across runs); diagram.svg when ``dot`` is on PATH.
+
+    ``title`` : the drawing's title (the scenario's name); default the loop's name.
+    """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     dot = out_dir / "diagram.dot"
-    dot.write_text(closed_loop.dot(max_depth=max_depth))
+    dot.write_text(readable_dot(closed_loop.diagram, max_depth, closed_loop.port_labels,
+                                closed_loop.logged, title=title))
     files = [dot]
     exe = shutil.which("dot")
     if exe:
@@ -117,6 +163,8 @@ def write_timeseries(data: RunData, path: Path) -> Path:
 
 def _cell(v) -> str:
     """A metric value as a reader wants it: 4 significant digits, lists inline."""
+    if isinstance(v, bool):
+        return "true" if v else "false"
     if isinstance(v, float):
         return fmt(float(f"{v:.4g}"))
     if isinstance(v, list):
@@ -125,7 +173,182 @@ def _cell(v) -> str:
         return ", ".join(f"{k}: {_cell(x)}" for k, x in v.items()) or "-"
     if v is None:
         return "null"
-    return str(v)
+    return str(v).replace("|", "\\|")
+
+
+_HEADER_KEYS = ("scenario", "status", "reason", "overrides")
+
+
+def _text(s: str) -> str:
+    """Free text inside a table cell (a ``|`` would end the cell)."""
+    return s.replace("|", "\\|")
+
+
+def _table(header: list[str], rows: list[list[str]]) -> list[str]:
+    """A Markdown table; columns that are empty in every row (but the first) are dropped."""
+    keep = [0] + [j for j in range(1, len(header)) if any(r[j] for r in rows)]
+    out = ["| " + " | ".join(header[j] for j in keep) + " |",
+           "|" + "|".join("---" for _ in keep) + "|"]
+    out += ["| " + " | ".join(r[j] for j in keep) + " |" for r in rows]
+    return out
+
+
+def _is_group(v) -> bool:
+    return isinstance(v, dict)
+
+
+def _is_records(v) -> bool:
+    return isinstance(v, list) and bool(v) and all(isinstance(x, dict) for x in v)
+
+
+class _Report:
+    """The metrics section of report.md: one table of top-level values and one small table
+    per nested group, each row with its unit, the paper's value where it prints one and its
+    meaning (``scenarios.legend``)."""
+
+    def __init__(self, family: str, scenario: str):
+        self.family, self.scenario = family, scenario
+        self.columns: list[tuple[str, legend.Entry]] = []
+
+    def _entry(self, path: str) -> Optional[legend.Entry]:
+        return legend.entry(self.family, path)
+
+    def _paper(self, e) -> str:
+        p = e.paper_for(self.scenario) if e is not None else None
+        return _cell(p) if p else ""
+
+    def _values(self, items, prefix: str = "", unit: str = "") -> list[str]:
+        """metric | value | unit | paper | meaning, one row per scalar or list."""
+        rows = []
+        for k, v in items:
+            e = self._entry(prefix + k)
+            rows.append([f"`{k}`", _cell(v), (e.unit if e else "") or unit, self._paper(e),
+                         _text(e.meaning) if e else ""])
+        return _table(["metric", "value", "unit", "paper", "meaning"], rows) if rows else []
+
+    def group(self, path: str, g: dict, level: int) -> list[str]:
+        e = self._entry(path)
+        lines = [f"{'#' * level} `{path}`", ""]
+        if e is not None:
+            lines += [e.meaning + (f" [{e.unit}]" if e.unit else "") + ".", ""]
+        scalars = [(k, v) for k, v in g.items() if not _is_group(v) and not _is_records(v)]
+        subs = {k: v for k, v in g.items() if _is_group(v)}
+        records = [(k, v) for k, v in g.items() if _is_records(v)]
+        matrix = {}
+        if len(subs) >= 2:
+            common = set.intersection(*(set(v) for v in subs.values()))
+            if common and all(not any(_is_group(x) for x in v.values()) for v in subs.values()):
+                matrix = subs
+        if matrix:
+            lines += self._matrix(path, matrix) + [""]
+        if scalars:
+            lines += self._values(scalars, path + ".", e.unit if e else "") + [""]
+        for k, v in subs.items():
+            if k not in matrix:
+                lines += self.group(f"{path}.{k}", v, min(level + 1, 6))
+        for k, v in records:
+            lines += self.records(f"{path}.{k}", v, min(level + 1, 6))
+        if not (matrix or scalars or subs or records):
+            lines += ["(empty)", ""]
+        return lines
+
+    def _matrix(self, path: str, rows: dict) -> list[str]:
+        """Rows = the group's sub-groups, columns = their keys (common keys first; the
+        keys only some rows have go into one column)."""
+        cols: list[str] = []
+        for v in rows.values():
+            cols += [c for c in v if c not in cols]
+        common = [c for c in cols if all(c in v for v in rows.values())]
+        extra = [c for c in cols if c not in common]
+        notes = []
+        for c in common:
+            ce = legend.column_entry(self.family, path, c)
+            if ce is not None:
+                notes.append(f"`{c}`: {ce.meaning}" + (f" [{ce.unit}]" if ce.unit else ""))
+        body = []
+        for k, v in rows.items():
+            e = self._entry(f"{path}.{k}")
+            body.append([f"`{k}`"] + [_cell(v[c]) for c in common]
+                        + ["; ".join(f"{c} {_cell(v[c])}" for c in extra if c in v)]
+                        + [e.unit if e else "", self._paper(e), _text(e.meaning) if e else ""])
+        out = _table([""] + common + ["other fields", "unit", "paper", "meaning"], body)
+        return out + ([""] + ["; ".join(notes) + "."] if notes else [])
+
+    def records(self, path: str, recs: list, level: int) -> list[str]:
+        e = self._entry(path)
+        cols: list[str] = []
+        for r in recs:
+            cols += [c for c in r if c not in cols]
+        lines = [f"{'#' * level} `{path}`", ""]
+        if e is not None:
+            lines += [e.meaning + ".", ""]
+        body = [[str(i)] + [_cell(r.get(c)) if c in r else "" for c in cols]
+                for i, r in enumerate(recs)]
+        return lines + _table(["#"] + cols, body) + [""]
+
+    def metrics(self, m: dict) -> list[str]:
+        items = [(k, v) for k, v in m.items() if k not in _HEADER_KEYS]
+        lines = self._values([(k, v) for k, v in items
+                              if not _is_group(v) and not _is_records(v)]) + [""]
+        for k, v in items:
+            if _is_group(v):
+                lines += self.group(k, v, 3)
+            elif _is_records(v):
+                lines += self.records(k, v, 3)
+        return lines
+
+    def legend_lines(self) -> list[str]:
+        notes = legend.notes(self.family)
+        return (["## Legend", ""] + [f"- {n}" for n in notes]
+                + ["- Units are SI, angles in degrees where the key ends in `_deg`; lists are "
+                   "per axis or per joint in the order the meaning gives.",
+                   "- The paper column gives the paper's own value and where it is printed, "
+                   "only for the scenarios that run the paper's case; empty where the paper "
+                   "prints no number.", ""])
+
+
+def embed_markdown(text: str, shift: int = 2) -> list[str]:
+    """``text`` (a family's analysis block, written for a terminal) made safe inside
+    report.md: headings moved down ``shift`` levels (no second H1), indented blocks
+    (matrices) in code fences, and consecutive plain lines kept as separate lines."""
+    out: list[str] = []
+    block: list[str] = []
+    fenced = False
+
+    def flush():
+        if block:
+            out.extend(["```"] + block + ["```"])
+            block.clear()
+
+    def plain(line: str) -> bool:
+        return bool(line.strip()) and not re.match(r"^\s*([-*+] |\d+\. |#|\||```)", line)
+
+    lines = text.splitlines()
+    for i, line in enumerate(lines):
+        if line.lstrip().startswith("```"):
+            flush()
+            fenced = not fenced
+            out.append(line)
+            continue
+        if fenced:
+            out.append(line)
+            continue
+        stripped = line.lstrip()
+        if line[:1] in (" ", "\t") and stripped and not stripped.startswith(("- ", "* ")):
+            block.append(line)
+            continue
+        flush()
+        m = re.match(r"^(#{1,6})\s", line)
+        if m:
+            line = "#" * min(len(m.group(1)) + shift, 6) + line[len(m.group(1)):]
+        elif plain(line) and i + 1 < len(lines) and plain(lines[i + 1]) \
+                and lines[i + 1][:1] not in (" ", "\t"):
+            line += "\\"                     # CommonMark hard line break
+        out.append(line)
+    flush()
+    if fenced:
+        out.append("```")
+    return out
 
 
 def write_report(scenario, metrics: dict, out: Path, files, analysis: Optional[str]) -> Path:
@@ -141,17 +364,18 @@ def write_report(scenario, metrics: dict, out: Path, files, analysis: Optional[s
              f"(real-time factor {_cell(m['real_time_factor'])})",
              f"- integrator: {ic.integration_scheme}, max step {fmt(ic.max_step_size)} s, "
              + (f"error control, accuracy {fmt(ic.accuracy)}" if ic.use_error_control else "fixed step"),
-             "", "## Metrics", "", "| metric | value |", "|---|---|"]
-    for k, v in m.items():
-        if k in ("scenario", "status", "reason", "overrides"):
-            continue
-        lines.append(f"| `{k}` | {_cell(v)} |")
+             ""]
+    rep = _Report(scenario.family_name, scenario.name)
+    lines += rep.legend_lines()
+    lines += ["## Metrics", ""] + rep.metrics(m)
     if analysis:
-        lines += ["", "## Analysis (one-off, see analysis.md)", "", analysis]
-    lines += ["", "## Figures", ""]
+        lines += ["## Analysis (one-off, see analysis.md)", ""] + embed_markdown(analysis) + [""]
+    lines += ["## Figures", ""]
     for f in files:
         if Path(f).suffix == ".png":
             lines += [f"![{Path(f).stem}]({Path(f).name})", ""]
+    if (out / "replay.html").exists():
+        lines += ["3-D replay: [replay.html](replay.html) (opens offline in a browser)", ""]
     lines += ["## Block diagram", "",
               "![diagram](diagram.svg)" if (out / "diagram.svg").exists()
               else "`diagram.dot` (install graphviz to render it)", ""]
@@ -184,6 +408,6 @@ def write_all(scenario, closed_loop, data: RunData, metrics: dict, out: Path,
         p = out / "analysis.md"
         p.write_text(analysis + "\n")
         files.append(p)
-    files += write_diagram(closed_loop, out)
+    files += write_diagram(closed_loop, out, title=scenario.name)
     files.append(write_report(scenario, metrics, out, files, analysis))
     return files

@@ -41,7 +41,7 @@ def run(name_or_path: str, overrides: Sequence[str] = (), out_dir=None,
     The output folder is checked before the simulation starts.
     """
     scenario = load_scenario(name_or_path, overrides)
-    out = artifacts.prepare_out_dir(out_dir) if out_dir is not None else None
+    out = artifacts.prepare_out_dir(out_dir, scenario.name) if out_dir is not None else None
     closed_loop = simulation.build(scenario)
     notes = event_warnings(scenario, closed_loop)
     for n in notes:
