@@ -38,6 +38,13 @@ from neuroadapt.params import fmt, validate
 SCENARIO_DIR = Path(__file__).resolve().parent
 
 
+#: The longest ``duration_s`` accepted [s].  The longest shipped scenario is 500 s; 1e5 s
+#: is 200 times that and, at the slowest measured real-time factor (about 5, the crane;
+#: docs/benchmarks.md), some 5 hours of computing.  A longer value is a typo
+#: (``duration_s=1e12`` would take centuries).
+MAX_DURATION_S = 1.0e5
+
+
 class ScenarioError(ValueError):
     """A scenario that cannot be loaded: bad name, key or value (the message names it)."""
 
@@ -140,12 +147,21 @@ def _duplicate_keys(text: str, where: str) -> None:
 
 
 def read_yaml(path: Path) -> dict:
-    """The raw mapping of a scenario file; a syntax error or duplicate key is a ScenarioError."""
+    """The raw mapping of a scenario (or campaign) file; an unreadable, empty or non-UTF-8
+    file, a syntax error or a duplicate key is a ScenarioError naming the file."""
+    name = Path(path).name
     try:
-        text = Path(path).read_text()
+        text = Path(path).read_bytes().decode("utf-8")
     except OSError as exc:
         raise ScenarioError(f"{path}: cannot read ({exc.strerror})") from None
-    _duplicate_keys(text, Path(path).name)
+    except UnicodeDecodeError as exc:
+        line = Path(path).read_bytes()[:exc.start].count(b"\n") + 1
+        raise ScenarioError(f"{name}: not UTF-8 text (byte 0x{exc.object[exc.start]:02x} on line "
+                            f"{line}); save the file as UTF-8") from None
+    if not text.strip():
+        raise ScenarioError(f"{name}: the file is empty (expected a mapping of keys, e.g. "
+                            f"'diagram: FAMILY')")
+    _duplicate_keys(text, name)
     try:
         raw = yaml_load(data=text)
     except Exception as exc:       # PyYAML's ParserError / ScannerError
@@ -154,7 +170,7 @@ def read_yaml(path: Path) -> dict:
         raise ScenarioError(f"{Path(path).name}: not valid YAML: {lines[0] if lines else exc}"
                             + (f" ({where.split(',', 1)[-1].strip()})" if where else "")) from None
     if raw is None:
-        raw = {}
+        raise ScenarioError(f"{name}: the file holds no keys (only comments)")
     if not isinstance(raw, dict):
         raise ScenarioError(f"{Path(path).name}: expected a mapping of scenario keys")
     return raw
@@ -203,8 +219,24 @@ def _shown(raw) -> str:
     return fmt(raw)
 
 
+def _as_number(value, tp):
+    """A number written as text where ``tp`` wants a float (YAML reads ``inf``, ``nan``
+    and ``1e400`` as strings) becomes that float, so that ``inf`` says the same thing in a
+    list, a scalar, a file and an override: the parameter checks then word it."""
+    if tp is float and isinstance(value, str):
+        try:
+            return float(value.strip().replace(".inf", "inf").replace(".nan", "nan")
+                         .replace(".Inf", "inf").replace(".NaN", "nan"))
+        except ValueError:
+            return value
+    return value
+
+
 def check_raw(raw: Any, tp, path: str) -> None:
-    """Raise ScenarioError naming the first value of ``raw`` that does not fit ``tp``."""
+    """Raise ScenarioError naming the first value of ``raw`` that does not fit ``tp``.
+
+    Numbers written as text (``inf``, ``nan``, ``1e400``) in a float position are turned
+    into floats in place (``_as_number``)."""
     where = path or "scenario"
     opts = _union_options(tp)
     if opts is not None:
@@ -242,6 +274,7 @@ def check_raw(raw: Any, tp, path: str) -> None:
                 hint = difflib.get_close_matches(str(key), list(hints), n=1)
                 raise ScenarioError(f"{sub}: unknown key" + (f" (did you mean {hint[0]!r}?)" if hint else "")
                                     + f"; valid keys here: {', '.join(hints)}")
+            raw[key] = value = _as_number(value, hints[key])
             check_raw(value, hints[key], sub)
         return
     if typing.get_origin(tp) is list:
@@ -249,6 +282,7 @@ def check_raw(raw: Any, tp, path: str) -> None:
             raise ScenarioError(f"{where}: expected {_kind(tp)}, got {_shown(raw)}")
         (item,) = typing.get_args(tp)
         for i, v in enumerate(raw):
+            raw[i] = v = _as_number(v, item)
             check_raw(v, item, f"{path}[{i}]")
         return
     ok = {float: lambda v: isinstance(v, (int, float)) and not isinstance(v, bool),
@@ -359,6 +393,7 @@ def _typed(schema, raw: dict, defaults, where: str):
 
 
 def _resolve(path: Path, chain: tuple) -> tuple[Family, str, Any]:
+    """``chain``: the resolved paths of the files that named this one as their base."""
     raw = read_yaml(path)
     name = path.stem
     fam_name = raw.get("diagram")
@@ -377,9 +412,13 @@ def _resolve(path: Path, chain: tuple) -> tuple[Family, str, Any]:
     defaults = schema()
     base = raw.get("base")
     if base:
-        if base in chain or base == name:
-            raise ScenarioError(f"{path.name}: base: {base!r} makes a cycle ({' -> '.join(chain + (name, base))})")
-        bfam, bname, bspec = _resolve(scenario_path(base), chain + (name,))
+        here = path.resolve()
+        files = chain + (here,)
+        bpath = path if base == name else scenario_path(base)
+        if bpath.resolve() in files:
+            cycle = [p.name for p in files[files.index(bpath.resolve()):]] + [bpath.name]
+            raise ScenarioError(f"{path.name}: base: {base!r} makes a cycle ({' -> '.join(cycle)})")
+        bfam, bname, bspec = _resolve(bpath, files)
         if bname != fam_name:
             raise ScenarioError(f"{path.name}: base: {base!r} is a {bname!r} scenario, this one is "
                                 f"{fam_name!r}")
@@ -410,6 +449,9 @@ def check_spec(spec) -> None:
 
     if not (math.isfinite(spec.duration_s) and spec.duration_s > 0):
         bad("duration_s", "> 0 and finite", spec.duration_s)
+    if spec.duration_s > MAX_DURATION_S:
+        bad("duration_s", f"<= {fmt(MAX_DURATION_S)} s (the longest run accepted: some hours of "
+                          f"computing)", spec.duration_s)
     if not (math.isfinite(spec.check_interval_s) and spec.check_interval_s > 0):
         bad("check_interval_s", "> 0 and finite", spec.check_interval_s)
     if spec.seed < 0:
