@@ -9,7 +9,9 @@ whatever its packaging.  The scenarios run alternately (old, new, old, new, ...)
 fresh subprocesses, so a change of machine load hits both sides alike; the table
 shows, for each side, the best wall time of the simulation itself (the runner's
 ``wall_time_s``) and the best CPU time of the whole run (loading, imports of the
-family, build, simulation, metrics; no artifacts), with the ratios new / old.
+family, build, simulation, metrics; no artifacts), with the ratios new / old, and
+whether the two sides' metrics are identical (timing keys aside); the metrics that
+differ are listed under the table.  ``--repeat 1`` is the metrics check alone.
 """
 import argparse
 import json
@@ -29,9 +31,29 @@ try:
     r = runner.run(name, [], None, progress=None, with_analysis=False)
 except TypeError:                       # the runner before the spine's second pass
     r = runner.run(name, [], None, progress=False)
+m = {k: v for k, v in r.metrics.items() if k not in ("wall_time_s", "real_time_factor")}
 print(json.dumps({"cpu_s": time.process_time() - t0, "status": r.metrics["status"],
-                  "sim_wall_s": r.metrics["wall_time_s"], "sim_time_s": r.metrics["sim_time_s"]}))
+                  "sim_wall_s": r.metrics["wall_time_s"], "sim_time_s": r.metrics["sim_time_s"],
+                  "metrics": m}))
 '''
+
+
+def _flat(d, prefix=""):
+    out = {}
+    for k, v in d.items():
+        key = f"{prefix}.{k}" if prefix else str(k)
+        if isinstance(v, dict):
+            out.update(_flat(v, key))
+        else:
+            out[key] = v
+    return out
+
+
+def metric_differences(old: dict, new: dict) -> list[str]:
+    """``key: old -> new`` for every flattened metric that differs (or is on one side only)."""
+    a, b = _flat(old), _flat(new)
+    return [f"{k}: {a.get(k, '<absent>')!r} -> {b.get(k, '<absent>')!r}"
+            for k in sorted(set(a) | set(b)) if a.get(k, "<absent>") != b.get(k, "<absent>")]
 
 
 def _shim(tree: Path, where: Path) -> Path:
@@ -75,20 +97,31 @@ def main() -> None:
             names = a.names or sorted({p.stem for p in (trees["old"] / "scenarios").glob("*.yaml")}
                                       & {p.stem for p in (trees["new"] / "scenarios").glob("*.yaml")})
             print("| scenario | simulation old [s] | simulation new [s] | new / old "
-                  "| whole run CPU old [s] | new [s] | new / old |")
-            print("|---|---|---|---|---|---|---|")
+                  "| whole run CPU old [s] | new [s] | new / old | metrics |")
+            print("|---|---|---|---|---|---|---|---|")
+            differing = {}
             for name in names:
                 best = {(side, k): float("inf") for side in ("old", "new")
                         for k in ("cpu_s", "sim_wall_s")}
+                metrics = {}
                 for _ in range(a.repeat):
                     for side in ("old", "new"):
                         r = _run(shims[side], name, tmp)
+                        metrics[side] = r["metrics"]
                         for k in ("cpu_s", "sim_wall_s"):
                             best[side, k] = min(best[side, k], r[k])
+                diff = metric_differences(metrics["old"], metrics["new"])
+                if diff:
+                    differing[name] = diff
                 so, sn = best["old", "sim_wall_s"], best["new", "sim_wall_s"]
                 co, cn = best["old", "cpu_s"], best["new", "cpu_s"]
                 print(f"| {name} | {so:.3f} | {sn:.3f} | {sn / so:.2f} | {co:.3f} | {cn:.3f} | "
-                      f"{cn / co:.2f} |", flush=True)
+                      f"{cn / co:.2f} | {f'{len(diff)} differ' if diff else 'identical'} |",
+                      flush=True)
+            for name, diff in differing.items():
+                print(f"\n{name}: metrics that differ (old -> new)")
+                for line in diff:
+                    print(f"  {line}")
         finally:
             for side in ("old", "new"):
                 if trees[side] != ROOT:
