@@ -18,9 +18,9 @@ import numpy as np
 
 from neuroadapt.plants.manipulator import ArmModel
 from neuroadapt.scenarios import loading, simulation
-from neuroadapt.systems.manipulator.joint_controller import NominalModelController, NominalParams
-from neuroadapt.systems.manipulator.elman import ElmanController, ElmanParams
-from neuroadapt.systems.manipulator.rbf import AdaptiveRbfController, RbfParams
+from neuroadapt.systems.manipulator.joint_controller import NominalModelController, Nominal
+from neuroadapt.systems.manipulator.elman import ElmanController, Elman
+from neuroadapt.systems.manipulator.rbf import AdaptiveRbfController, Rbf
 
 SCENARIOS = ["manipulator-nominal", "manipulator-rbf-paper", "manipulator-rbf",
              "manipulator-elman-paper", "manipulator-elman"]
@@ -42,17 +42,17 @@ def bench_kernels(n: int = 20000) -> None:
     s = np.linspace(-1, 1, 10)
     ref = np.linspace(0, 1, 6)
     rows = []
-    nom = NominalModelController(NominalParams(), ArmModel(scale=0.4))
+    nom = NominalModelController(Nominal(), ArmModel(scale=0.4))
     rows.append(("nominal step (MultibodyPlant M0, C0, G0)",
                  lambda: nom.step(x, s, None, np.zeros(1))))
-    rbf = AdaptiveRbfController(RbfParams())
+    rbf = AdaptiveRbfController(Rbf())
     w = np.zeros(rbf.n_q * 6 + rbf.n_z * 4)
     rows.append((f"adaptive RBF step ({rbf.n_q}+{rbf.n_z} nodes)", lambda: rbf.step(x, s, None, w)))
-    grid = AdaptiveRbfController(RbfParams(layout="grid"))
+    grid = AdaptiveRbfController(Rbf(layout="grid"))
     wg = np.zeros(grid.n_q * 6 + grid.n_z * 4)
     rows.append((f"adaptive RBF step, grid ({grid.n_q}+{grid.n_z} nodes)",
                  lambda: grid.step(x, s, None, wg)))
-    el = ElmanController(ElmanParams())
+    el = ElmanController(Elman())
     we = np.zeros(el.m * 3)
     rows.append((f"Elman step ({el.m} hidden)", lambda: el.step(x, s, ref, we)))
     for label, fn in rows:

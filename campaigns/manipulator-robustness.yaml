@@ -8,7 +8,7 @@
 # 0.01 rad for good) within 15 s of the 20 s run.
 description: "Two-link arm, RBF vs Elman vs nominal: model error 0.2-0.9 x disturbance scale 0.5-3 x initial state (Monte Carlo)"
 base: manipulator-rbf
-set: [config.replay=false]          # no Meshcat replay per sample (it opens a local port)
+set: [config.replay=null]           # no Meshcat replay per sample (it opens a local port)
 controllers:
   - {name: rbf}
   - {name: elman, scenario: manipulator-elman}

@@ -9,13 +9,13 @@ Elman controller.  Signal flow:
 
 ``build(config, seed)`` -> ClosedLoop; ``config`` is a ``Config`` (the YAML
 ``config:`` mapping).  The controller is a tagged union of the controllers' own
-parameter classes: ``!NominalParams {...}``, ``!RbfParams {...}``,
-``!ElmanParams {...}``.  The controller's model (the nominal controller's M0, C0,
+parameter classes: ``!Nominal {...}``, ``!Rbf {...}``, ``!Elman {...}``.  The controller's model (the nominal controller's M0, C0,
 G0) is built here, from a MultibodyPlant of the arm with its masses and inertias
 times ``model_scale``, and handed to the controller.  Remedies (off by default =
 the laws as printed): ``reference.prefilter_rate_per_s`` (reference starting at
-the initial state), ``torque_limit_Nm`` (actuator saturation), ``leakage`` /
-``sigma`` (RBF) and ``e_mod`` (Elman) (robust adaptive modification); the Elman
+the initial state), ``torque_limit_Nm`` (actuator saturation), ``leakage:
+!SigmaModification`` / ``!EModification`` (RBF) and ``e_mod`` (Elman) (robust adaptive
+modification); the Elman
 adaptation gain ``gamma`` is 20 as printed (``manipulator-elman`` uses 1000).
 """
 
@@ -28,23 +28,22 @@ from pydrake.systems.primitives import Saturation, ZeroOrderHold
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.diagrams.replay import Replay, ReplayParams
 from neuroadapt.plants.manipulator import STATE_LABELS, ArmModel, ArmParams, ManipulatorPlant
-from neuroadapt.systems.manipulator.joint_controller import NOMINAL_DIAG_LABELS, NominalModelController, NominalParams
+from neuroadapt.systems.manipulator.joint_controller import NOMINAL_DIAG_LABELS, NominalModelController, Nominal
 from neuroadapt.systems.manipulator.joint_disturbance import DisturbanceGenerator, DisturbanceParams
-from neuroadapt.systems.manipulator.joint_reference import CommandGenerator, ReferencePrefilter, ReferenceParams
-from neuroadapt.systems.manipulator.elman import ELMAN_DIAG_LABELS, ElmanController, ElmanParams
-from neuroadapt.systems.manipulator.rbf import RBF_DIAG_LABELS, AdaptiveRbfController, RbfParams
-from neuroadapt.systems.manipulator.sign_robust_term import RobustSignTerm, RobustTermParams
+from neuroadapt.systems.manipulator.joint_reference import CommandGenerator, ReferencePrefilter, JointReferenceParams
+from neuroadapt.systems.manipulator.elman import ELMAN_DIAG_LABELS, ElmanController, Elman
+from neuroadapt.systems.manipulator.rbf import RBF_DIAG_LABELS, AdaptiveRbfController, Rbf
+from neuroadapt.systems.manipulator.sign_robust_term import RobustSignTerm, RobustSignTermParams
 from neuroadapt.systems.manipulator.sliding_variable import SlidingParams, SlidingVariable
-from neuroadapt.params import (check_finite, check_nonnegative, check_positive,
-                                           check_size, fmt, validate)
+from neuroadapt.params import check_nonnegative, check_positive, check_size, fmt
 
 REF_LABELS = ([f"q{i}_ref [rad]" for i in (1, 2)] + [f"qd{i}_ref [rad/s]" for i in (1, 2)]
               + [f"qdd{i}_ref [rad/s^2]" for i in (1, 2)])
 CMD_LABELS = [lab.replace("_ref", "_d") for lab in REF_LABELS]
 JOINT_SPEED_LIMIT_RAD_S = 1e3
 
-Controller = typing.Union[NominalParams, RbfParams, ElmanParams]
-CONTROLLER_NAMES = {NominalParams: "nominal", RbfParams: "rbf", ElmanParams: "elman"}
+Controller = typing.Union[Nominal, Rbf, Elman]
+CONTROLLER_NAMES = {Nominal: "nominal", Rbf: "rbf", Elman: "elman"}
 
 
 def controller_name(config) -> str:
@@ -56,8 +55,8 @@ def controller_name(config) -> str:
 class Config:
     """YAML ``config:`` of the manipulator family (defaults = paper 002 + readings).
 
-    controller : ``!NominalParams`` (eqs. 6-7 with the wrong model), ``!RbfParams``
-        (28)+(33) or ``!ElmanParams`` (14)+(15), each with its ``period_s``.
+    controller : ``!Nominal`` (eqs. 6-7 with the wrong model), ``!Rbf``
+        (28)+(33) or ``!Elman`` (14)+(15), each with its ``period_s``.
     sliding : Lambda of r = e_dot + Lambda e (paper: 15 for the nominal and RBF
         controllers, alpha = 2 for the Elman compensator).
     robust : the sign-term gain (k_s = 0.5; Elman: eps_N + b_d, chosen 0.3).
@@ -69,14 +68,14 @@ class Config:
         masses and inertias times model_scale (paper: 0.4, M0 = M - 0.6 M).
     torque_limit_Nm : actuator saturation (0 = none).
     log_period_s : a multiple of the controller period.
-    replay : record a Meshcat replay of the arm (``replay.html``); campaigns turn
-        it off.
+    replay : a Meshcat replay of the arm (``replay.html``) with its frame rate, or
+        null (none: the default; campaigns leave it out).
     """
 
-    controller: Controller = field(default_factory=lambda: RbfParams(period_s=2e-3))
+    controller: Controller = field(default_factory=Rbf)
     sliding: SlidingParams = field(default_factory=SlidingParams)
-    robust: RobustTermParams = field(default_factory=RobustTermParams)
-    reference: ReferenceParams = field(default_factory=ReferenceParams)
+    robust: RobustSignTermParams = field(default_factory=RobustSignTermParams)
+    reference: JointReferenceParams = field(default_factory=JointReferenceParams)
     q0_rad: list[float] = field(default_factory=lambda: [0.6, 0.3])
     qd0_rad_s: list[float] = field(default_factory=lambda: [0.0, 0.0])
     disturbance: DisturbanceParams = field(default_factory=DisturbanceParams)
@@ -85,18 +84,13 @@ class Config:
     model_scale: float = 0.4
     torque_limit_Nm: float = 0.0
     log_period_s: float = 0.01
-    replay: bool = True
-    # 25 frames/s: every frame falls on a 2 ms integrator step, so recording does not
-    # change the steps (and the numbers) of the run
-    replay_params: ReplayParams = field(default_factory=lambda: ReplayParams(fps=25.0))
+    replay: typing.Optional[ReplayParams] = None
 
     def check(self) -> None:
         check_size("q0_rad", self.q0_rad, 2)
         check_size("qd0_rad_s", self.qd0_rad_s, 2)
-        check_nonnegative("disturbance_hold_s", self.disturbance_hold_s)
         check_positive("model_scale", self.model_scale)
         check_nonnegative("torque_limit_Nm", self.torque_limit_Nm)
-        check_positive("log_period_s", self.log_period_s)
         ratio = self.log_period_s / self.controller.period_s
         if ratio < 1 or abs(ratio - round(ratio)) > 1e-9:
             raise ValueError("log_period_s: must be a positive multiple of the controller period "
@@ -105,11 +99,10 @@ class Config:
 
 def build(config: Config, seed: int = 0) -> ClosedLoop:
     """The closed loop of ``config.controller``; see the module docstring (``seed`` unused)."""
-    validate(config, "config")
     c = config
     name = controller_name(c)
     lb = LoopBuilder(f"manipulator_{name}")
-    plant = lb.add(ManipulatorPlant(c.arm, geometry=c.replay), "arm")
+    plant = lb.add(ManipulatorPlant(c.arm, geometry=c.replay is not None), "arm")
     cmd = lb.add(CommandGenerator(c.reference), "command")
     cmd_port = cmd.GetOutputPort("command")
     prefilter = None
@@ -174,9 +167,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     systems = {"arm": plant, "controller": ctrl, "command": cmd, "disturbance": dist,
                "sliding_variable": sliding, "robust_sign_term": robust}
     replay = None
-    if c.replay:
-        replay = systems["replay"] = Replay(lb.builder, plant.GetOutputPort("query"),
-                                            c.replay_params)
+    if c.replay is not None:
+        replay = systems["replay"] = Replay(lb.builder, plant.GetOutputPort("query"), c.replay)
         replay.look_at([0.7, 0.3, 3.4], [0.7, 0.8, 0.0])   # above the x-y plane of motion
 
     def set_ic(ctx):

@@ -2,4 +2,4 @@ diagram: manipulator
 description: "Two-link arm, Elman compensator (14)-(15) with adaptation gain 1000 (paper 002)"
 base: manipulator-elman-paper
 config:
-  controller: !ElmanParams {period_s: 0.002, gamma: 1000.0}
+  controller: !Elman {gamma: 1000.0}

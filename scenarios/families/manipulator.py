@@ -20,12 +20,16 @@ import numpy as np
 from neuroadapt.diagrams import manipulator as dg
 from neuroadapt.plants.manipulator import ArmModel
 from neuroadapt.scenarios.family import Family, RunData
-from neuroadapt.scenarios.metrics import settle_time, total_variation_rate, window_mask
+from neuroadapt.scenarios.metrics import (Window, WindowSpec, run_windows, settle_time,
+                                          total_variation_rate, windowed)
 from neuroadapt.scenarios.plotting import figure, legend_outside, save
+from neuroadapt.systems.manipulator.rbf import LEAKAGE_MODES
 from neuroadapt.systems.manipulator.sliding_variable import sliding_variable
 
 SETTLE_TOL_RAD = 0.01
-FINAL_WINDOW_S = 5.0
+# the final window: the last 5 s of the scenario's duration
+WINDOWS = WindowSpec(tail_s=5.0, failures=False)
+FINAL = "last5s"
 EARLY_WINDOW_S = (1.0, 2.0)
 CANCEL_TOL_NM = 1.0        # half the constant part d1 = 2 N m
 
@@ -37,10 +41,15 @@ def _lam(config: dg.Config) -> np.ndarray:
 def joint_errors(data: RunData) -> tuple[np.ndarray, np.ndarray]:
     """(t, e) with e = q_d - q [rad], shape (n, 2), on the state logger's samples."""
     t = data.times["state"]
-    x = data.values["state"]
-    cmd = data.values["command"]
-    n = min(len(t), len(cmd))
-    return t[:n], cmd[:n, :2] - x[:n, :2]
+    q = _columns(data, "state", ("q1", "q2"))
+    q_d = _columns(data, "command", ("q1_d", "q2_d"))
+    n = min(len(t), len(q_d))
+    return t[:n], q_d[:n] - q[:n]
+
+
+def _columns(data: RunData, logger: str, labels) -> np.ndarray:
+    """The columns ``labels`` of ``logger``, shape (n, len(labels))."""
+    return np.stack([data.column(logger, lab) for lab in labels], axis=1)
 
 
 def model_terms(data: RunData, config: dg.Config) -> dict:
@@ -65,54 +74,58 @@ def model_terms(data: RunData, config: dg.Config) -> dict:
     return {"t": t[:n], "f": f, "norms": norms}
 
 
-def _window(t, t0, t1):
-    m = window_mask(t, t0, t1)
-    return m if m is not None and m.any() else None
-
-
 def metrics(data: RunData, config: dg.Config) -> dict:
     t, e = joint_errors(data)
     ok = data.status == "ok" and t.size > 0
-    t_end = float(t[-1]) if t.size else 0.0
-    last = _window(t, t_end - FINAL_WINDOW_S, t_end) if ok else None
+    out: dict = {}
+    # the last 5 s of the scenario's duration (null + reason if the run stopped early)
+    final = [w for w in run_windows(WINDOWS, data) if w.name == FINAL]
+    values, reasons = windowed("joint_error", final, t, lambda m: m, data.sim_time_s)
+    last = values[f"joint_error_{FINAL}"] if ok else None
+    out["windows_s"] = {w.name: [w.t0, w.t1] for w in final}
+    if reasons:
+        out["null_reasons"] = reasons
     # The torque logger's sample at t holds the torque applied over (t - T, t]; its
     # sample at t = 0 precedes the first controller update (nothing applied yet).
     tt = data.times["torque"][1:]
     tau = data.values["torque"][1:]
     finite = np.all(np.isfinite(tau), axis=1) if tau.size else np.zeros(0, bool)
-    out = {
+    out.update({
         "joint_rms_error_rad": (np.sqrt(np.mean(e[last] ** 2, axis=0)).tolist()
-                                if last is not None else None),
+                                if last is not None and last.any() else None),
         "joint_max_abs_error_rad": (np.max(np.abs(e[last]), axis=0).tolist()
-                                    if last is not None else None),
+                                    if last is not None and last.any() else None),
         "settle_time_s": settle_time(t, e, SETTLE_TOL_RAD) if ok else None,
         "torque_max_abs_Nm": (np.max(np.abs(tau[finite]), axis=0).tolist()
                               if finite.any() else None),
         "torque_variation_per_s": (total_variation_rate(tt[finite], tau[finite])
                                    if finite.sum() > 1 else None),
-    }
+    })
     comp = {"early": None, "final": None}
     out["disturbance_cancel_time_s"] = None
     if ok:
         mt = model_terms(data, config)
         n = len(mt["t"])
-        fhat = data.values["network"][:n, :2]
-        d = data.values["disturbance"][:n]
+        fhat = _columns(data, "network", ("f_hat1", "f_hat2"))[:n]
+        d = _columns(data, "disturbance", ("d1", "d2"))[:n]
         resid = (fhat - mt["f"]) - d
-        for key, (t0, t1) in (("early", EARLY_WINDOW_S),
-                              ("final", (t_end - FINAL_WINDOW_S, t_end))):
-            m = _window(mt["t"], t0, t1)
-            if m is not None:
-                comp[key] = np.sqrt(np.mean(resid[m] ** 2, axis=0)).tolist()
+        wins = [Window("early", *EARLY_WINDOW_S)] + [Window("final", w.t0, w.t1) for w in final]
+        values, reasons = windowed("disturbance_compensation", wins, mt["t"],
+                                   lambda m: np.sqrt(np.mean(resid[m] ** 2, axis=0)).tolist(),
+                                   data.sim_time_s)
+        comp = {k.rsplit("_", 1)[1]: v for k, v in values.items()}
+        if reasons:
+            out.setdefault("null_reasons", {}).update(reasons)
         out["disturbance_cancel_time_s"] = settle_time(mt["t"], resid, CANCEL_TOL_NM)
     out["disturbance_compensation_rms_Nm"] = comp
     name = dg.controller_name(config)
     ctrl = config.controller
+    leak = getattr(ctrl, "leakage", None)
     out["controller"] = name
     out["remedies"] = {
         "prefilter_rate_per_s": config.reference.prefilter_rate_per_s,
         "torque_limit_Nm": config.torque_limit_Nm or None,
-        "leakage": (f"{ctrl.leakage} {ctrl.sigma}" if name == "rbf" and ctrl.leakage != "none"
+        "leakage": (f"{LEAKAGE_MODES[type(leak)]} {leak.sigma}" if leak is not None and leak.sigma > 0
                     else (f"e {ctrl.e_mod}" if name == "elman" and ctrl.e_mod > 0 else None)),
         "elman_gamma": ctrl.gamma if name == "elman" else None,
     }

@@ -11,7 +11,7 @@ from neuroadapt.params import check_nonnegative, check_positive, check_range, ch
 
 
 @dataclass
-class ElmanParams:
+class Elman:
     """Elman compensator (14)-(15): tau = f_hat + K_v r (+ robust term, separate).
 
     K_v : diag gain [N m s/rad] (not printed; chosen, see docs/manipulator.md).
@@ -29,7 +29,7 @@ class ElmanParams:
     gamma: float = 20.0
     e_mod: float = 0.0
     weight0: float = 0.1
-    period_s: float = 1e-3
+    period_s: float = 2e-3
 
     def check(self) -> None:
         check_size("K_v", self.K_v, N)
@@ -65,9 +65,9 @@ class ElmanController(DiscreteJointController):
     ``diagnostics`` (3): f_hat (2) [N m], ||W||_F [-].
     """
 
-    def __init__(self, params: ElmanParams | None = None):
+    def __init__(self, params: Elman | None = None):
         super().__init__()
-        self.params = params = validated(params or ElmanParams())
+        self.params = params = validated(params or Elman())
         self.centres = rbf_centres(params.centres, ELMAN_INPUT_SIZE, "diagonal")
         self.m = len(self.centres)
         learn0 = np.concatenate([np.full(self.m * N, params.weight0), np.zeros(self.m)])

@@ -55,7 +55,7 @@ class DiscreteJointController(LeafSystem):
 
 
 @dataclass
-class NominalParams:
+class Nominal:
     """Nominal-model controller (6)-(7) with K_i = 0, robust term separate.
 
     K : diag gain [N m s/rad]; period_s : controller period [s].  The nominal
@@ -64,7 +64,7 @@ class NominalParams:
     """
 
     K: list[float] = field(default_factory=lambda: [30.0, 30.0])
-    period_s: float = 1e-3
+    period_s: float = 2e-3
 
     def check(self) -> None:
         check_size("K", self.K, N)
@@ -90,7 +90,7 @@ class NominalModelController(DiscreteJointController):
     ||G0|| [N m]; ``learning_state`` (1) [-]: unused (zero), it does not learn.
     """
 
-    def __init__(self, params: NominalParams, model):
+    def __init__(self, params: Nominal, model):
         super().__init__()
         self.params = params = validated(params)
         self.model = model

@@ -20,7 +20,7 @@ REFERENCE_SIZE = 3 * N   # [q_ref, q_ref_dot, q_ref_ddot]
 
 
 @dataclass
-class ReferenceParams:
+class JointReferenceParams:
     """q_d,i(t) = offset_i + amplitude_i sin(omega t + phase_i) [rad].
 
     Paper 002: q1d = 1 + 0.2 sin(0.5 pi t), q2d = 1 - 0.2 cos(0.5 pi t).
@@ -47,9 +47,9 @@ class ReferenceParams:
 
 
 class _Signal:
-    """Precomputed arrays of a ReferenceParams (keeps the per-sample cost small)."""
+    """Precomputed arrays of a JointReferenceParams (keeps the per-sample cost small)."""
 
-    def __init__(self, p: ReferenceParams, q0=(0.0, 0.0), qd0=(0.0, 0.0)):
+    def __init__(self, p: JointReferenceParams, q0=(0.0, 0.0), qd0=(0.0, 0.0)):
         self.off = np.array(p.offset_rad)
         self.amp = np.array(p.amplitude_rad)
         self.ph = np.array(p.phase_rad)
@@ -80,12 +80,12 @@ class _Signal:
         return self.command(t) + self.offset(t)
 
 
-def command(p: ReferenceParams, t: float) -> np.ndarray:
+def command(p: JointReferenceParams, t: float) -> np.ndarray:
     """[q_d, q_d', q_d''] at t, shape (6,) [rad, rad/s, rad/s^2]."""
     return _Signal(p).command(t)
 
 
-def reference(p: ReferenceParams, t: float, q0=(0.0, 0.0), qd0=(0.0, 0.0)) -> np.ndarray:
+def reference(p: JointReferenceParams, t: float, q0=(0.0, 0.0), qd0=(0.0, 0.0)) -> np.ndarray:
     """The tracked reference [q_ref, q_ref', q_ref''] at t (prefiltered from the initial
     state (q0, qd0) if a > 0)."""
     return _Signal(p, q0, qd0).reference(t)
@@ -98,9 +98,9 @@ class CommandGenerator(Diagram):
     continuous-time disturbance that depends on it adds no Python to the
     integrator's derivative evaluations."""
 
-    def __init__(self, params: ReferenceParams | None = None):
+    def __init__(self, params: JointReferenceParams | None = None):
         super().__init__()
-        self.params = params = validated(params or ReferenceParams())
+        self.params = params = validated(params or JointReferenceParams())
         b = DiagramBuilder()
         w = np.full(N, params.omega_rad_s)
         sine = b.AddNamedSystem("sine", Sine(np.array(params.amplitude_rad), w,
@@ -138,7 +138,7 @@ class ReferencePrefilter(Diagram):
     (LinearSystem, Adder): continuous, no Python in the loop.
     """
 
-    def __init__(self, params: ReferenceParams, q0, qd0):
+    def __init__(self, params: JointReferenceParams, q0, qd0):
         super().__init__()
         params = validated(params)
         if params.prefilter_rate_per_s <= 0:

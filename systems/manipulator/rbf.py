@@ -1,4 +1,5 @@
 """Adaptive RBF controller of paper 002: (28) with the adaptive law (33), joint space."""
+import typing
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -6,22 +7,45 @@ import numpy as np
 from neuroadapt.systems.manipulator.joint_controller import NOMINAL_DIAG_LABELS, DiscreteJointController
 from neuroadapt.systems.manipulator.joint_reference import N
 from neuroadapt.systems.networks.fixed_rbf import LAYOUTS, gaussian_features, leakage, rbf_centres
-from neuroadapt.params import (check_choice, check_nonnegative, check_positive,
-                                           check_range, check_size, validated)
-
-LEAKAGE_MODES = ("none", "sigma", "e")
+from neuroadapt.params import (check_choice, check_nonnegative, check_positive, check_range,
+                                check_size, validated)
 
 
 @dataclass
-class RbfParams:
+class SigmaModification:
+    """sigma-modification (Ioannou): W' = law - sigma * gain * W (YAML
+    ``leakage: !SigmaModification {sigma: ...}``)."""
+
+    sigma: float = 0.1
+
+    def check(self) -> None:
+        check_nonnegative("sigma", self.sigma)
+
+
+@dataclass
+class EModification:
+    """e-modification (Narendra; Lewis' NN robot law with k = sigma):
+    W' = law - sigma * gain * ||r|| * W (YAML ``leakage: !EModification {sigma: ...}``)."""
+
+    sigma: float = 0.1
+
+    def check(self) -> None:
+        check_nonnegative("sigma", self.sigma)
+
+
+LEAKAGE_MODES = {SigmaModification: "sigma", EModification: "e"}
+
+
+@dataclass
+class Rbf:
     """Adaptive RBF controller (28) with law (33), joint space (x = q).
 
     K : diag gain [N m s/rad].  centres : per-input centre values (paper:
     -1.5..1.5, 7); width : Gaussian width b (paper 10); layout : "diagonal" or
     "grid" (see ``systems.networks.fixed_rbf``).  gamma_m, q_c, n_g : Gamma_k, Q_k,
-    N_k of (33) (paper 2.0, 0.1, 5.0).  leakage : "none" (as printed), "sigma"
-    (sigma-modification W' = law - sigma gain W) or "e" (e-modification);
-    sigma : its gain.  weight0 : initial weights (paper 0).  period_s [s].
+    N_k of (33) (paper 2.0, 0.1, 5.0).  leakage : null (as printed),
+    ``!SigmaModification {sigma}`` or ``!EModification {sigma}`` (robust adaptive
+    leakage of every weight).  weight0 : initial weights (paper 0).  period_s [s].
     """
 
     K: list[float] = field(default_factory=lambda: [30.0, 30.0])
@@ -31,10 +55,9 @@ class RbfParams:
     gamma_m: float = 2.0
     q_c: float = 0.1
     n_g: float = 5.0
-    leakage: str = "none"
-    sigma: float = 0.0
+    leakage: typing.Optional[typing.Union[SigmaModification, EModification]] = None
     weight0: float = 0.0
-    period_s: float = 1e-3
+    period_s: float = 2e-3
 
     def check(self) -> None:
         check_size("K", self.K, N)
@@ -45,9 +68,8 @@ class RbfParams:
         check_size("centres", self.centres, len(self.centres))
         check_positive("width", self.width)
         check_choice("layout", self.layout, LAYOUTS)
-        for name in ("gamma_m", "q_c", "n_g", "sigma"):
+        for name in ("gamma_m", "q_c", "n_g"):
             check_nonnegative(name, getattr(self, name))
-        check_choice("leakage", self.leakage, LEAKAGE_MODES)
         check_range("weight0", self.weight0, -1e6, 1e6)
         check_positive("period_s", self.period_s)
 
@@ -69,9 +91,9 @@ class AdaptiveRbfController(DiscreteJointController):
     ||M_hat||_F [kg m^2], ||C_hat||_F [kg m^2/s], ||G_hat|| [N m].
     """
 
-    def __init__(self, params: RbfParams | None = None):
+    def __init__(self, params: Rbf | None = None):
         super().__init__()
-        self.params = params = validated(params or RbfParams())
+        self.params = params = validated(params or Rbf())
         self.centres_q = rbf_centres(params.centres, N, params.layout)
         self.centres_z = rbf_centres(params.centres, 2 * N, params.layout)
         self.n_q, self.n_z = len(self.centres_q), len(self.centres_z)
@@ -81,6 +103,8 @@ class AdaptiveRbfController(DiscreteJointController):
         self._nq = self.n_q * (N * N + N)
         self._gain_all = np.concatenate([np.tile(gain_q, self.n_q),
                                          np.full(self.n_z * N * N, params.q_c)])
+        self._leak = (None if params.leakage is None or params.leakage.sigma == 0
+                      else (LEAKAGE_MODES[type(params.leakage)], params.leakage.sigma))
         n_learn = self.n_q * (N * N + N) + self.n_z * N * N
         self._declare(params.period_s, np.full(n_learn, params.weight0), 5)
 
@@ -119,9 +143,9 @@ class AdaptiveRbfController(DiscreteJointController):
         u_z = np.array([r0 * v0, r0 * v1, r1 * v0, r1 * v1]) * (qc * dt)
         learn_n = learn + np.concatenate([np.outer(xi_q, u_q).ravel(),
                                           np.outer(xi_z, u_z).ravel()])
-        if p.leakage != "none" and p.sigma > 0:
+        if self._leak is not None:
             rn = float(np.hypot(r0, r1))
-            learn_n += dt * leakage(learn, 1.0, p.leakage, p.sigma, rn) * self._gain_all
+            learn_n += dt * leakage(learn, 1.0, *self._leak, rn) * self._gain_all
         diag = np.array([f0, f1, np.sqrt(m00 * m00 + m01 * m01 + m10 * m10 + m11 * m11),
                          np.sqrt(c00 * c00 + c01 * c01 + c10 * c10 + c11 * c11),
                          np.hypot(g0, g1)])

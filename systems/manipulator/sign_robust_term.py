@@ -10,7 +10,7 @@ from neuroadapt.params import check_nonnegative, check_size, validated
 
 
 @dataclass
-class RobustTermParams:
+class RobustSignTermParams:
     """tau_r = gain * sgn(r) [N m] per joint."""
 
     gain: list[float] = field(default_factory=lambda: [0.5, 0.5])
@@ -37,9 +37,9 @@ class RobustSignTerm(LeafSystem):
     controller rate together with the rest of the control law.
     """
 
-    def __init__(self, params: RobustTermParams | None = None):
+    def __init__(self, params: RobustSignTermParams | None = None):
         super().__init__()
-        self.params = params = validated(params or RobustTermParams())
+        self.params = params = validated(params or RobustSignTermParams())
         gain = np.array(params.gain)
         port = self.DeclareVectorInputPort("sliding", SLIDING_SIZE)
         self.DeclareVectorOutputPort(

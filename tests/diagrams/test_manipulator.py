@@ -1,14 +1,14 @@
 """Closed loops of paper 002: structure and a short simulation."""
 import numpy as np
 import pytest
-from pydrake.systems.analysis import Simulator
 
 from neuroadapt.diagrams.manipulator import Config, build
-from neuroadapt.systems.manipulator.joint_controller import NominalParams
-from neuroadapt.systems.manipulator.elman import ElmanParams
-from neuroadapt.systems.manipulator.rbf import RbfParams
+from neuroadapt.scenarios import runner
+from neuroadapt.systems.manipulator.joint_controller import Nominal
+from neuroadapt.systems.manipulator.elman import Elman
+from neuroadapt.systems.manipulator.rbf import Rbf
 
-PARAMS = {"nominal": NominalParams, "rbf": RbfParams, "elman": ElmanParams}
+PARAMS = {"nominal": Nominal, "rbf": Rbf, "elman": Elman}
 
 
 def _config(controller="rbf", prefilter=0.0, period_s=0.002, **kw):
@@ -39,38 +39,24 @@ def test_remedy_blocks_appear_when_configured():
     assert {"reference_prefilter", "torque_limit"} <= _names(cl.diagram)
 
 
-def test_bad_config_names_field():
-    with pytest.raises(ValueError, match=r"^config\.controller\.K: must be a vector of length 2"):
-        build(Config(controller=RbfParams(K=[1.0])))
-    with pytest.raises(ValueError, match="^config.log_period_s:"):
-        build(_config(log_period_s=0.003))
-
-
-def _simulate(cfg, t_end):
-    cl = build(cfg)
-    sim = Simulator(cl.diagram)
-    ctx = sim.get_mutable_context()
-    cl.set_initial_conditions(ctx)
-    sim.Initialize()
-    sim.AdvanceTo(t_end)
-    return cl, ctx
+def test_bad_block_parameters_name_the_class():
+    """Built in Python, a block names its parameter class (the YAML path comes from
+    loading: tests/scenarios/test_bad_input_manipulator.py)."""
+    with pytest.raises(ValueError, match=r"^Rbf\.K: must be a vector of length 2"):
+        build(Config(controller=Rbf(K=[1.0])))
 
 
 def test_initial_state_prefilter_and_torque_limit():
-    cfg = _config("rbf", prefilter=2.0, torque_limit_Nm=20.0)
-    cl, ctx = _simulate(cfg, 0.5)
-    st = cl.loggers["state"].FindLog(ctx)
-    np.testing.assert_allclose(st.data()[:, 0], [0.6, 0.3, 0.0, 0.0], atol=1e-12)
-    ref = cl.loggers["reference"].FindLog(ctx).data()
-    np.testing.assert_allclose(ref[:4, 0], [0.6, 0.3, 0.0, 0.0], atol=1e-12)
-    tau = cl.loggers["torque"].FindLog(ctx).data()
-    assert np.max(np.abs(tau)) <= 20.0 + 1e-12
-    assert cl.monitor(ctx) is None
+    data = runner.run("manipulator-rbf", ["duration_s=0.5", "config.torque_limit_Nm=20"],
+                      progress=None).data
+    assert data.status == "ok"
+    np.testing.assert_allclose(data.values["state"][0], [0.6, 0.3, 0.0, 0.0], atol=1e-12)
+    np.testing.assert_allclose(data.values["reference"][0, :4], [0.6, 0.3, 0.0, 0.0], atol=1e-12)
+    assert np.max(np.abs(data.values["torque"])) <= 20.0 + 1e-12
 
 
 def test_torque_is_held_between_samples():
-    cfg = _config("nominal", log_period_s=0.002)
-    cl, ctx = _simulate(cfg, 0.1)
-    log = cl.loggers["torque"].FindLog(ctx)
-    assert np.all(np.isfinite(log.data()))
-    np.testing.assert_allclose(np.diff(log.sample_times()), 0.002, atol=1e-12)
+    data = runner.run("manipulator-nominal", ["duration_s=0.1", "config.log_period_s=0.002"],
+                      progress=None).data
+    assert np.all(np.isfinite(data.values["torque"]))
+    np.testing.assert_allclose(np.diff(data.times["torque"]), 0.002, atol=1e-12)

@@ -6,9 +6,10 @@ import pytest
 
 from neuroadapt.scenarios import runner
 from neuroadapt.scenarios.family import RunData
-from neuroadapt.diagrams.manipulator import Config
+from neuroadapt.diagrams.manipulator import CMD_LABELS, REF_LABELS, Config
+from neuroadapt.plants.manipulator import STATE_LABELS
 from neuroadapt.scenarios.families.manipulator import metrics
-from neuroadapt.systems.manipulator.joint_controller import NominalParams
+from neuroadapt.systems.manipulator.joint_controller import NOMINAL_DIAG_LABELS, Nominal
 
 NAMES = ["manipulator-nominal", "manipulator-rbf-paper", "manipulator-rbf",
          "manipulator-elman-paper", "manipulator-elman"]
@@ -36,11 +37,14 @@ def _synthetic(e_final=0.001):
                                "network": t, "disturbance": t},
                    values={"state": state, "command": cmd, "torque": tau, "reference": cmd,
                            "network": np.zeros((len(t), 5)), "disturbance": np.zeros((len(t), 2))},
-                   signals={}, sim_time_s=20.0)
+                   signals={"state": STATE_LABELS, "command": CMD_LABELS, "reference": REF_LABELS,
+                            "torque": ["tau1 [N m]", "tau2 [N m]"], "network": NOMINAL_DIAG_LABELS,
+                            "disturbance": ["d1 [N m]", "d2 [N m]"]},
+                   sim_time_s=20.0, duration_s=20.0)
 
 
 def test_metrics_on_synthetic_run():
-    m = metrics(_synthetic(), Config(controller=NominalParams(period_s=0.002)))
+    m = metrics(_synthetic(), Config(controller=Nominal()))
     np.testing.assert_allclose(m["joint_rms_error_rad"], [0.001, 0.001])
     np.testing.assert_allclose(m["joint_max_abs_error_rad"], [0.001, 0.001])
     assert m["settle_time_s"] == pytest.approx(3.0)
@@ -49,7 +53,7 @@ def test_metrics_on_synthetic_run():
     t = np.arange(0, 20.0001, 0.01)
     np.testing.assert_allclose(m["torque_variation_per_s"][0],   # first sample skipped
                                np.abs(np.diff(np.sin(t[1:]))).sum() / (20.0 - 0.01))
-    assert metrics(_synthetic(0.02), Config(controller=NominalParams(period_s=0.002)))["settle_time_s"] is None
+    assert metrics(_synthetic(0.02), Config(controller=Nominal()))["settle_time_s"] is None
 
 
 def test_cli_run_writes_artifacts(tmp_path):
@@ -69,7 +73,7 @@ def test_cli_run_writes_artifacts(tmp_path):
 
 def test_replay_does_not_change_the_run():
     on = runner.run("manipulator-rbf", ["duration_s=1.0"], progress=None)
-    off = runner.run("manipulator-rbf", ["duration_s=1.0", "config.replay=false"], progress=None)
+    off = runner.run("manipulator-rbf", ["duration_s=1.0", "config.replay=null"], progress=None)
     np.testing.assert_array_equal(on.data.values["state"], off.data.values["state"])
     assert "replay.html" in on.data.files and "replay.html" not in off.data.files
 

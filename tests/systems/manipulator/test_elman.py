@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from neuroadapt.systems.manipulator.elman import ElmanController, ElmanParams
+from neuroadapt.systems.manipulator.elman import ElmanController, Elman
 from neuroadapt.systems.networks.fixed_rbf import gaussian_features, rbf_centres
 from neuroadapt.systems.manipulator.sliding_variable import sliding_variable
 from neuroadapt.params import validated
@@ -10,7 +10,7 @@ from tests.systems.manipulator.helpers import REF, X, update
 
 
 def test_elman_controller_oneupdate():
-    p = ElmanParams(period_s=1e-3)
+    p = Elman(period_s=1e-3)
     ctrl = ElmanController(p)
     s = sliding_variable(X, REF, (2.0, 2.0))
     _, (tau, learn, diag) = update(ctrl, {"state": X, "sliding": s, "robust_torque": np.zeros(2),
@@ -24,4 +24,4 @@ def test_elman_controller_oneupdate():
     np.testing.assert_allclose(w, 0.1 + 1e-3 * 20 * np.outer(h, s[4:6]), rtol=1e-12)
     np.testing.assert_allclose(ctx_next, h)
     with pytest.raises(ValueError, match="^feedback:"):
-        validated(ElmanParams(feedback=1.0), "")
+        validated(Elman(feedback=1.0), "")

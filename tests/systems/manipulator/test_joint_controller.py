@@ -2,13 +2,13 @@
 import numpy as np
 
 from neuroadapt.plants.manipulator import ArmModel, ArmParams
-from neuroadapt.systems.manipulator.joint_controller import NominalModelController, NominalParams
+from neuroadapt.systems.manipulator.joint_controller import NominalModelController, Nominal
 from neuroadapt.systems.manipulator.sliding_variable import sliding_variable
 from tests.systems.manipulator.helpers import REF, X, update
 
 
 def test_nominal_controller_oneupdate():
-    ctrl = NominalModelController(NominalParams(), ArmModel(ArmParams(), 0.4))
+    ctrl = NominalModelController(Nominal(), ArmModel(ArmParams(), 0.4))
     s = sliding_variable(X, REF, (15.0, 15.0))
     robust = np.array([0.5, -0.5])
     _, (tau, _, diag) = update(ctrl, {"state": X, "sliding": s, "robust_torque": robust})

@@ -2,13 +2,13 @@
 import numpy as np
 import pytest
 
-from neuroadapt.systems.manipulator.joint_reference import (CommandGenerator, ReferenceParams, ReferencePrefilter,
+from neuroadapt.systems.manipulator.joint_reference import (CommandGenerator, JointReferenceParams, ReferencePrefilter,
                                                 command, reference)
 from tests.systems.manipulator.helpers import port_value
 
 
 def test_command_matches_paper_and_derivatives():
-    p = ReferenceParams()
+    p = JointReferenceParams()
     for t in (0.0, 0.7, 3.3):
         c = command(p, t)
         w = 0.5 * np.pi
@@ -23,7 +23,7 @@ def test_command_matches_paper_and_derivatives():
 
 
 def test_prefilter_starts_at_initial_state_and_joins_command():
-    p = ReferenceParams(prefilter_rate_per_s=2.0)
+    p = JointReferenceParams(prefilter_rate_per_s=2.0)
     q0, qd0 = (0.6, 0.3), (0.0, 0.0)
     r0 = reference(p, 0.0, q0, qd0)
     np.testing.assert_allclose(r0[:4], [0.6, 0.3, 0.0, 0.0], atol=1e-12)
@@ -41,4 +41,4 @@ def test_prefilter_starts_at_initial_state_and_joins_command():
     pre.GetInputPort("command").FixValue(ctx, command(p, 0.0))
     np.testing.assert_allclose(pre.GetOutputPort("reference").Eval(ctx), r0, atol=1e-12)
     with pytest.raises(ValueError, match="^prefilter_rate_per_s:"):
-        ReferencePrefilter(ReferenceParams(), q0, qd0)
+        ReferencePrefilter(JointReferenceParams(), q0, qd0)

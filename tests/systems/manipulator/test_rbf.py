@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from neuroadapt.systems.manipulator.rbf import AdaptiveRbfController, RbfParams
+from neuroadapt.systems.manipulator.rbf import (AdaptiveRbfController, EModification, Rbf,
+                                               SigmaModification)
 from neuroadapt.systems.networks.fixed_rbf import gaussian_features, rbf_centres
 from neuroadapt.systems.manipulator.sliding_variable import sliding_variable
 from neuroadapt.params import validated
@@ -10,7 +11,7 @@ from tests.systems.manipulator.helpers import REF, X, update
 
 
 def test_rbf_controller_one_update_from_zero_weights():
-    p = RbfParams(period_s=1e-3)
+    p = Rbf(period_s=1e-3)
     ctrl = AdaptiveRbfController(p)
     assert (ctrl.n_q, ctrl.n_z) == (7, 7)
     s = sliding_variable(X, REF, (15.0, 15.0))
@@ -34,5 +35,27 @@ def test_rbf_controller_one_update_from_zero_weights():
     g_hat = xi_q @ w_q[:, 4:]
     np.testing.assert_allclose(new.get_vector(0).CopyToVector(),
                                m_hat @ qr_dd + c_hat @ qr_d + g_hat + 30 * r, rtol=1e-12)
-    with pytest.raises(ValueError, match="^leakage:"):
-        validated(RbfParams(leakage="x"), "")
+    with pytest.raises(ValueError, match=r"^leakage\.sigma: must be >= 0"):
+        validated(Rbf(leakage=SigmaModification(sigma=-1.0)), "")
+
+
+@pytest.mark.parametrize("leak,factor", [(SigmaModification(sigma=0.1), 1.0),
+                                         (EModification(sigma=0.1), None)])
+def test_rbf_leakage_pulls_every_weight_towards_zero(leak, factor):
+    """From weights 1 with r = 0 the law (33) adds nothing: the update is the leakage
+    alone, W(k+1) = W - dt sigma gain W (sigma-mod.) or - dt sigma gain ||r|| W (e-mod.)."""
+    x = X.copy()
+    ref = np.concatenate([x[:2], x[2:], [0.0, 0.0]])      # q = q_ref, qd = qd_ref: r = 0
+    s = sliding_variable(x, ref, (15.0, 15.0))
+    assert np.allclose(s[4:6], 0.0)
+    p = Rbf(period_s=1e-3, weight0=1.0, leakage=leak)
+    _, (_, learn, _) = update(AdaptiveRbfController(p), {"state": x, "sliding": s,
+                                                        "robust_torque": np.zeros(2)})
+    ctrl = AdaptiveRbfController(p)
+    w_q, w_z = ctrl.unpack(learn)
+    if factor is None:                                   # e-modification: ||r|| = 0
+        np.testing.assert_allclose(learn, 1.0)
+        return
+    np.testing.assert_allclose(w_q[:, :4], 1.0 - 1e-3 * 0.1 * 2.0)   # gain Gamma_k
+    np.testing.assert_allclose(w_q[:, 4:], 1.0 - 1e-3 * 0.1 * 5.0)   # gain N_k
+    np.testing.assert_allclose(w_z, 1.0 - 1e-3 * 0.1 * 0.1)          # gain Q_k
