@@ -87,7 +87,8 @@ class Scenario:
         """The resolved scenario (base files and overrides applied), as YAML."""
         head = (f"# resolved scenario {self.name!r} (from {self.path.name}"
                 + (f", overrides: {', '.join(self.overrides)}" if self.overrides else "") + ")\n")
-        return head + yaml_dump_typed(self.spec, schema=type(self.spec))
+        from neuroadapt.scenarios import tagged_yaml   # every alternative's tag written out
+        return head + tagged_yaml.dump(self.spec)
 
 
 # ------------------------------------------------------------------ finding and reading
