@@ -2,29 +2,46 @@
 
   neuroadapt list                        every scenario, one line each
   neuroadapt show NAME [--set K=V ...]   the resolved scenario (base files, overrides) as YAML
-  neuroadapt run NAME [--out DIR] [--set K=V ...]
-                                         simulate and write the artifacts (out/NAME by default)
+  neuroadapt run NAME [--out DIR] [--set K=V ...] [--json | --quiet]
+                                         simulate, write the artifacts (out/NAME by default)
+                                         and print a short summary (--json: the metrics)
   neuroadapt diagram NAME [--depth N]    the block diagram (.dot, and .svg with graphviz)
   neuroadapt campaign NAME [--workers N] sweeps and Monte Carlo over a scenario (docs/campaigns.md)
 
-Exit codes: 0 ok, 2 bad input (scenario, key, value, output folder), 3 the run
-diverged, 130 interrupted.
+Exit codes: 0 ok, 1 internal error (a bug in neuroadapt: the traceback is printed),
+2 bad input (scenario, key, value, option, output folder), 3 the run diverged,
+130 interrupted.
 """
 import argparse
 import json
 import os
 import sys
 import time
+import traceback
 import warnings
 from pathlib import Path
 
 import neuroadapt
-from neuroadapt.scenarios import artifacts, runner, simulation
+from neuroadapt.scenarios import artifacts, legend, runner, simulation
 from neuroadapt.scenarios.loading import ScenarioError, list_scenarios, load_scenario
+from neuroadapt.params import fmt
+
+#: the errors that are the user's input (exit 2, one line); any other exception is a bug
+INPUT_ERRORS = (ScenarioError, artifacts.OutputError)
 
 
 def _default_out(name: str) -> Path:
     return Path("out") / Path(name).stem if name.endswith((".yaml", ".yml")) else Path("out") / name
+
+
+def out_dir(option: "str | None", default: Path) -> Path:
+    """The folder of ``--out`` (``default`` when the option is not given); ``--out ""``
+    is an error, not the default."""
+    if option is None:
+        return default
+    if not option.strip():
+        raise ScenarioError(f"--out: the folder name is empty (leave --out out for {default})")
+    return Path(option)
 
 
 def _cmd_list(args) -> int:
@@ -58,36 +75,79 @@ class _Progress:
               f"about {eta:4.0f} s left", file=sys.stderr, flush=True)
 
 
-def _cmd_run(args) -> int:
-    out = Path(args.out) if args.out else _default_out(args.name)
-    progress = None if args.quiet else _Progress(Path(args.name).stem)
-    def show(message, *args, **kwargs):     # at once, before the run's output
-        print(f"neuroadapt: warning: {message}", file=sys.stderr, flush=True)
+#: keys of every run's metrics that the summary line states itself (or leaves to the files)
+_BASE_KEYS = ("scenario", "status", "reason", "seed", "overrides", "sim_time_s", "wall_time_s",
+              "real_time_factor", "windows_s", "null_reasons", "null_reason")
+_HEADLINES = 8      # at most this many metric lines in the summary
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("always")
-        warnings.showwarning = show
-        result = runner.run(args.name, args.set or [], out, progress=progress)
+
+def _value(v) -> str:
+    if isinstance(v, bool):
+        return "true" if v else "false"
+    if isinstance(v, float):
+        return fmt(float(f"{v:.4g}"))
+    if isinstance(v, list):
+        return "[" + ", ".join(_value(x) for x in v) + "]"
+    return fmt(v) if not isinstance(v, str) else v
+
+
+def summary(result, out: Path) -> list[str]:
+    """What ``run`` prints: status, the top-level metrics (value and unit, the reason of
+    a null), the groups left to report.md, and where the files are."""
     m = result.metrics
-    if result.analysis:
-        print(result.analysis)
-    if not args.quiet:
+    name = result.scenario.name
+    lines = [f"{name}: {m['status']}" + (f" ({m['reason']})" if m.get("reason") else "")
+             + f"; {fmt(m['sim_time_s'])} s simulated in {_value(m['wall_time_s'])} s"
+             + (f" (real-time factor {_value(m['real_time_factor'])})"
+                if m.get("real_time_factor") is not None else "")]
+    reasons = m.get("null_reasons") or {}
+    heads, groups = [], []
+    for k, v in m.items():
+        if k in _BASE_KEYS:
+            continue
+        flat = v is None or isinstance(v, (bool, int, float, str)) or (
+            isinstance(v, list) and len(v) <= 4
+            and all(x is None or isinstance(x, (bool, int, float)) for x in v))
+        (heads if flat else groups).append(k)
+    w = max((len(k) for k in heads[:_HEADLINES]), default=0)
+    for k in heads[:_HEADLINES]:
+        v = m[k]
+        e = legend.entry(result.scenario.family_name, k)
+        unit = f" {e.unit}" if e is not None and e.unit and e.unit != "count" and v is not None else ""
+        text = "null" + (f" ({reasons[k]})" if k in reasons else "") if v is None else _value(v) + unit
+        lines.append(f"  {k:<{w}}  {text}")
+    more = heads[_HEADLINES:] + groups
+    if more:
+        lines.append(f"  more in report.md: {', '.join(more)}")
+    lines.append(f"files: {out}/ (report.md, metrics.json, timeseries.npz, scenario.yaml, plots, "
+                 f"diagram)")
+    return lines
+
+
+def _cmd_run(args) -> int:
+    out = out_dir(args.out, _default_out(args.name))
+    progress = None if args.quiet or args.json else _Progress(Path(args.name).stem)
+    result = runner.run(args.name, args.set or [], out, progress=progress)
+    m = result.metrics
+    if args.json:
         print(json.dumps(m, indent=2))
-    print(f"{result.scenario.name}: {m['status']}" + (f" ({m['reason']})" if m.get("reason") else "")
-          + f"; {m['sim_time_s']} s simulated in {m['wall_time_s']} s "
-          f"(real-time factor {m['real_time_factor']})")
-    print(f"report: {out / 'report.md'}")
-    print(f"plots, metrics.json, timeseries.npz, scenario.yaml, diagram: {out}/")
+    else:
+        if result.analysis and not args.quiet:
+            print(result.analysis.rstrip("\n") + "\n")
+        lines = summary(result, out)
+        print("\n".join([lines[0], lines[-1]] if args.quiet else lines))
     return {"ok": 0, "diverged": 3, "interrupted": 130}[m["status"]]
 
 
 def _cmd_diagram(args) -> int:
-    if args.depth < 0:
-        raise ScenarioError(f"--depth: must be >= 0 (got {args.depth})")
+    if args.depth < 1:
+        raise ScenarioError(f"--depth: must be >= 1 (got {args.depth}; 1 draws the loop's "
+                            f"blocks, 2 also the diagrams inside them)")
+    out = out_dir(args.out, _default_out(args.name))
     scenario = load_scenario(args.name, args.set or [])
-    out = artifacts.prepare_out_dir(Path(args.out) if args.out else _default_out(args.name))
+    out = artifacts.prepare_out_dir(out, scenario.name)
     closed_loop = simulation.build(scenario)
-    files = artifacts.write_diagram(closed_loop, out, max_depth=args.depth)
+    files = artifacts.write_diagram(closed_loop, out, max_depth=args.depth, title=scenario.name)
     for f in files:
         print(f)
     if len(files) == 1:
@@ -115,7 +175,12 @@ def parser() -> argparse.ArgumentParser:
     r.add_argument("name", help="scenario name (see 'list') or path to a YAML file")
     r.add_argument("--out", metavar="DIR", help="output folder (default out/NAME); checked before the run")
     _overrides(r)
-    r.add_argument("--quiet", action="store_true", help="no progress lines, no metrics dump")
+    shown = r.add_mutually_exclusive_group()
+    shown.add_argument("--quiet", action="store_true",
+                       help="print only the status line and where the files are (no progress "
+                            "lines, no analysis block, no metrics)")
+    shown.add_argument("--json", action="store_true",
+                       help="print the metrics as JSON (metrics.json) instead of the summary")
     r.set_defaults(func=_cmd_run)
     d = sub.add_parser("diagram", help="write the block diagram (.dot, and .svg with graphviz)")
     d.add_argument("name", help="scenario name (see 'list') or path to a YAML file")
@@ -133,14 +198,20 @@ def parser() -> argparse.ArgumentParser:
     return ap
 
 
+def _show_warning(message, *args, **kwargs) -> None:
+    """A warning of ours (a failure after the end of the run, an --out folder holding
+    another scenario's files): one line on stderr, at once."""
+    print(f"neuroadapt: warning: {message}", file=sys.stderr, flush=True)
+
+
 def main(argv=None) -> int:
     args = parser().parse_args(argv)
     try:
-        return args.func(args)
-    except (ScenarioError, artifacts.OutputError) as exc:
-        print(f"neuroadapt: error: {exc}", file=sys.stderr)
-        return 2
-    except ValueError as exc:
+        with warnings.catch_warnings():
+            warnings.simplefilter("always", UserWarning)
+            warnings.showwarning = _show_warning
+            return args.func(args)
+    except INPUT_ERRORS as exc:
         print(f"neuroadapt: error: {exc}", file=sys.stderr)
         return 2
     except BrokenPipeError:
@@ -151,6 +222,13 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("neuroadapt: interrupted", file=sys.stderr)
         return 130
+    except Exception as exc:             # a bug, not the input: keep the traceback
+        traceback.print_exc()
+        first = str(exc).splitlines()[0] if str(exc) else ""
+        print(f"neuroadapt: internal error: {type(exc).__name__}" + (f": {first}" if first else "")
+              + " (a bug in neuroadapt, not in the input; the traceback above says where)",
+              file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

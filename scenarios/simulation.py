@@ -25,11 +25,28 @@ from neuroadapt.params import fmt
 Progress = Callable[[float, float, float], None]   # (t, duration, wall seconds so far)
 
 
+def _is_parameter_error(exc: ValueError) -> bool:
+    """A ValueError of the parameter checks: raised from ``neuroadapt.params`` (a block's
+    ``validated()`` copy) or naming a ``config`` path; anything else is a bug."""
+    import traceback
+    from pathlib import Path
+
+    frames = traceback.extract_tb(exc.__traceback__)
+    return str(exc).startswith("config") or (
+        bool(frames) and Path(frames[-1].filename).name == "params.py"
+        and Path(frames[-1].filename).parent.name == "neuroadapt")
+
+
 def build(scenario) -> ClosedLoop:
-    """The scenario's closed loop (its family's ``build(config, seed)``)."""
+    """The scenario's closed loop (its family's ``build(config, seed)``).
+
+    Only a parameter check's ValueError is bad input (a ScenarioError); any other
+    exception of a family's build is an internal error and keeps its traceback."""
     try:
         return scenario.family.build(scenario.config, seed=scenario.spec.seed)
     except ValueError as exc:
+        if not _is_parameter_error(exc):
+            raise
         from neuroadapt.scenarios.loading import ScenarioError
         msg = str(exc)
         raise ScenarioError(msg if msg.startswith("config") else f"config: {msg}") from None

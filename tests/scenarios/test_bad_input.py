@@ -126,9 +126,11 @@ def test_output_folder_is_checked_before_the_run(capsys, tmp_path):
                     "--out /proc/neuroadapt/x: cannot write there")
 
 
-def test_diagram_depth_must_be_nonnegative(capsys, tmp_path):
-    _check_one_line(capsys, cli.main(["diagram", SP, "--depth", "-1", "--out", str(tmp_path)]),
-                    "--depth: must be >= 0 (got -1)")
+@pytest.mark.parametrize("depth", ["0", "-1"])
+def test_diagram_depth_must_be_at_least_one(depth, capsys, tmp_path):
+    _check_one_line(capsys, cli.main(["diagram", SP, "--depth", depth, "--out", str(tmp_path / "d")]),
+                    f"--depth: must be >= 1 (got {depth}")
+    assert not (tmp_path / "d" / "diagram.dot").exists()
 
 
 def test_show_checks_overrides_too(capsys):
