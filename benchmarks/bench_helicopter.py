@@ -61,11 +61,11 @@ def main():
             for hz in (50, 45, 40):
                 row(name, f"{hz} Hz", *run_one(name, [f"config.period_s={1.0 / hz!r}"]))
         row("helicopter-ppc", "Omega*_dot difference",
-            *run_one("helicopter-ppc", ["config.rate_derivative=difference"]))
+            *run_one("helicopter-ppc", ["config.virtual_rate.rate_derivative=!BackwardDifference {}"]))
         row("helicopter-ppc", "Omega*_dot none",
-            *run_one("helicopter-ppc", ["config.rate_derivative=none"]))
+            *run_one("helicopter-ppc", ["config.virtual_rate.rate_derivative=null"]))
         row("helicopter-ppc", "DOB without +z_Omega",
-            *run_one("helicopter-ppc", ["config.dob_error_term=false"]))
+            *run_one("helicopter-ppc", ["config.dob.include_error_term=false"]))
         row("helicopter-ppc", "psi(0) = 1 rad",
             *run_one("helicopter-ppc", ["config.initial_attitude_rad=[0.0, 0.0, 1.0]"]))
 

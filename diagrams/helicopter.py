@@ -15,12 +15,14 @@ state outputs. Stage 2, the network and the DOB read the measured rates of the c
 sample; the stage-1 signals reach stage 2 one sample later (each block's output is its
 state). The delay block samples the rates every ``delay_sample_period_s`` (5 ms).
 
-Baselines (same scenario): ``use_nn: false`` feeds zeros to the network inputs of stage 2
-and the DOB; ``use_dob: false`` feeds a zero disturbance estimate. ``law`` picks the
-inertia reading of (67)/(68) for both stage 2 and the DOB ("printed" or "consistent").
+Baselines (same scenario): ``nn: null`` feeds zeros to the network inputs of stage 2
+and the DOB; ``dob: null`` feeds a zero disturbance estimate. ``law`` picks the
+inertia reading of (67)/(68) for both stage 2 and the DOB (``!Printed {}`` or
+``!Consistent {}``).
 """
 import dataclasses
 import math
+import typing
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -30,15 +32,15 @@ from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.plants.helicopter import (CONTROL_LABELS, RATE_LABELS,
                                           STATE_LABELS, HelicopterParams, HelicopterPlant,
                                           rotor_matrices)
+from neuroadapt.params import check_positive, check_range, check_size, fmt
+from neuroadapt.systems.helicopter.backstepping import (RateModel, RateStage, RateStageParams,
+                                                        VirtualRateParams, VirtualRateStage)
 from neuroadapt.systems.helicopter.delay import HistoryDelay, HistoryDelayParams
 from neuroadapt.systems.helicopter.disturbance_observer import DisturbanceObserver, DobParams
-from neuroadapt.systems.helicopter.backstepping import (DERIVATIVES, LAWS, RateStage,
-                                                        RateStageParams, VirtualRateParams,
-                                                        VirtualRateStage)
+from neuroadapt.systems.helicopter.laws import Law, Printed
+from neuroadapt.systems.helicopter.prescribed_performance import (PerformanceBound,
+                                                                  PrescribedPerformance)
 from neuroadapt.systems.networks.adaptive_rbf import AdaptiveRbfNetwork, AdaptiveRbfParams
-from neuroadapt.systems.helicopter.prescribed_performance import EnvelopeParams, PrescribedPerformance
-from neuroadapt.params import (check_choice, check_positive, check_range,
-                                           check_size, validate)
 
 
 @dataclass
@@ -57,82 +59,96 @@ class ReferenceParams:
         for name in ("amplitudes_rad", "frequencies_rad_s", "phases_rad", "offsets_rad"):
             check_size(name, getattr(self, name), 3)
 
-
-def _rbf_default():
-    return AdaptiveRbfParams()
+    def at_start(self) -> np.ndarray:
+        """Theta_r(0) [rad]."""
+        return (np.asarray(self.amplitudes_rad, float) * np.sin(np.asarray(self.phases_rad, float))
+                + np.asarray(self.offsets_rad, float))
 
 
 @dataclass
 class Config:
     """The helicopter closed loop (the scenario's ``config:`` mapping).
 
-    period_s : controller period [s] (0.02 = 50 Hz).
-    law : "printed" or "consistent" inertia reading of (67)/(68).
-    use_nn, use_dob : the network (65)/(66) and the DOB (67) in the loop.
-    K_theta, K_omega : diagonals of K_Theta, K_Omega [1/s].
-    eta : DOB gain eta_Omega [1/s] (also the network's output scale eta^-1).
-    dob_error_term : the + z_Omega term of (67).
-    rate_derivative, filter_time_constant_s : how Omega*_dot is formed (stage 1).
+    period_s : controller period [s] (0.02 = 50 Hz) of every controller block.
+    law : ``!Printed {}`` or ``!Consistent {}``, the inertia reading of (67)/(68).
+    virtual_rate : stage 1 (64): K_theta [1/s] and ``rate_derivative``
+        (``!CommandFilter {time_constant_s}``, ``!BackwardDifference {}`` or null).
+    rate_stage : stage 2 (68): K_omega [1/s].
+    eta : DOB gain eta_Omega [1/s], also the network's output scale eta^-1.
+    nn : the RBF network (65)/(66), null = no network (its n_inputs, n_outputs,
+        output_gain and period_s are set by the diagram: 6, 3, 1/eta, period_s).
+    dob : the DOB (67) (``include_error_term``: its + z_Omega term), null = no DOB.
     delay_tau_s, delay_sample_period_s : tau of h and the delay buffer's sampling [s].
     initial_attitude_rad, initial_rates_rad_s : initial state ([phi, theta, psi], [p, q, r]).
-    plant, envelope, reference, nn : the blocks' parameters (nn.period_s and
-        nn.output_gain are set from period_s and eta).
+    plant, performance_bound, reference : the blocks' parameters.
     plant_log_period_s : logging period of the plant and reference (faster than the
-        controller, so the envelope is checked between samples) [s].
+        controller, so the bound is checked between samples) [s].
     controller_log_period_s : logging period of the controller signals [s].
     """
 
     period_s: float = 0.02
-    law: str = "printed"
-    use_nn: bool = True
-    use_dob: bool = True
-    K_theta: list[float] = field(default_factory=lambda: [5.0, 5.0, 5.0])
-    K_omega: list[float] = field(default_factory=lambda: [10.0, 10.0, 10.0])
+    law: Law = field(default_factory=Printed)
+    virtual_rate: VirtualRateParams = field(default_factory=VirtualRateParams)
+    rate_stage: RateStageParams = field(default_factory=RateStageParams)
     eta: float = 6.0
-    dob_error_term: bool = True
-    rate_derivative: str = "filter"
-    filter_time_constant_s: float = 0.1
+    nn: typing.Optional[AdaptiveRbfParams] = field(default_factory=AdaptiveRbfParams)
+    dob: typing.Optional[DobParams] = field(default_factory=DobParams)
     delay_tau_s: float = 0.1
     delay_sample_period_s: float = 0.005
     initial_attitude_rad: list[float] = field(default_factory=lambda: [1.0, 0.0, 0.0])
     initial_rates_rad_s: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
     plant: HelicopterParams = field(default_factory=HelicopterParams)
-    envelope: EnvelopeParams = field(default_factory=EnvelopeParams)
+    performance_bound: PerformanceBound = field(default_factory=PerformanceBound)
     reference: ReferenceParams = field(default_factory=ReferenceParams)
-    nn: AdaptiveRbfParams = field(default_factory=_rbf_default)
     plant_log_period_s: float = 0.005
     controller_log_period_s: float = 0.02
 
     def check(self) -> None:
         check_positive("period_s", self.period_s)
-        check_choice("law", self.law, LAWS)
-        check_choice("rate_derivative", self.rate_derivative, DERIVATIVES)
-        check_positive("filter_time_constant_s", self.filter_time_constant_s)
         check_positive("eta", self.eta)
+        if self.dob is not None and not self.eta * self.period_s < 2.0:
+            raise ValueError(f"eta: must be < 2 / period_s = {2.0 / self.period_s:g} for a "
+                             f"stable discrete observer (got {fmt(self.eta)})")
         check_positive("delay_tau_s", self.delay_tau_s)
-        check_positive("delay_sample_period_s", self.delay_sample_period_s)
         check_size("initial_attitude_rad", self.initial_attitude_rad, 3)
         check_range("initial_attitude_rad[1]", self.initial_attitude_rad[1], -1.5, 1.5)
         check_size("initial_rates_rad_s", self.initial_rates_rad_s, 3)
-        check_positive("plant_log_period_s", self.plant_log_period_s)
-        check_positive("controller_log_period_s", self.controller_log_period_s)
-        if self.envelope.size != 3:
-            raise ValueError(f"envelope.rho0_rad: must be a vector of length 3 (got "
-                             f"{self.envelope.rho0_rad})")
-        if self.nn.n_inputs != 6 or self.nn.n_outputs != 3:
+        b = self.performance_bound
+        if b.size != 3:
+            raise ValueError(f"performance_bound.rho0_rad: must be a vector of length 3 (got "
+                             f"{b.rho0_rad})")
+        if self.nn is not None and (self.nn.n_inputs != 6 or self.nn.n_outputs != 3):
             raise ValueError(f"nn.n_inputs: must be 6 (Theta, Omega) with n_outputs 3 (got "
                              f"{self.nn.n_inputs}, {self.nn.n_outputs})")
+        # the transformation (5) is defined only inside the bound: refuse a start outside it
+        err0 = np.asarray(self.initial_attitude_rad, float) - self.reference.at_start()
+        for j, e in enumerate(err0):
+            lo, hi = -b.alpha_lower[j] * b.rho0_rad[j], b.alpha_upper[j] * b.rho0_rad[j]
+            if not lo < e < hi:
+                raise ValueError(
+                    f"initial_attitude_rad[{j}]: the initial error {fmt(float(e))} rad "
+                    f"(attitude {fmt(self.initial_attitude_rad[j])} - reference "
+                    f"{fmt(float(self.reference.at_start()[j]))}) lies outside the performance "
+                    f"bound (-{fmt(b.alpha_lower[j])}, {fmt(b.alpha_upper[j])}) x rho0_rad[{j}] "
+                    f"= {fmt(b.rho0_rad[j])} rad, where the transformation (5) is undefined")
+
+
+def rate_model(config: Config) -> RateModel:
+    """The controller's model I, A, B of (61), from the plant's parameters."""
+    A, B = rotor_matrices(config.plant)
+    return RateModel(inertia_kg_m2=list(config.plant.inertia_kg_m2), A=A.tolist(), B=B.tolist())
 
 
 def build(config: Config, seed: int = 0) -> ClosedLoop:
-    """The closed loop above (``seed`` is unused: the loop is deterministic)."""
-    validate(config, "config")
+    """The closed loop above (``seed`` is unused: the loop is deterministic).
+
+    ``config`` has been validated by the scenario loader (a block validates its own copy)."""
     dt = config.period_s
-    A, B = rotor_matrices(config.plant)
-    I = list(config.plant.inertia_kg_m2)
+    model = rate_model(config)
     name = {(True, True): "helicopter_ppc", (True, False): "helicopter_ppc_no_dob",
             (False, True): "helicopter_ppc_no_rbf",
-            (False, False): "helicopter_backstepping"}[(config.use_nn, config.use_dob)]
+            (False, False): "helicopter_backstepping"}[(config.nn is not None,
+                                                         config.dob is not None)]
     lb = LoopBuilder(name)
 
     plant = lb.add(HelicopterPlant(config.plant), "helicopter")
@@ -160,21 +176,17 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     ref_rate = sine.get_output_port(1)
 
     att, rates = plant.GetOutputPort("attitude"), plant.GetOutputPort("rates")
-    ppc = lb.add(PrescribedPerformance(config.envelope, dt), "prescribed_performance")
+    ppc = lb.add(PrescribedPerformance(config.performance_bound, dt), "prescribed_performance")
     lb.connect(att, ppc.GetInputPort("output"))
     lb.connect(ref.get_output_port(), ppc.GetInputPort("reference"))
 
-    s1 = lb.add(VirtualRateStage(VirtualRateParams(
-        K_theta=list(config.K_theta), period_s=dt, rate_derivative=config.rate_derivative,
-        filter_time_constant_s=config.filter_time_constant_s)), "virtual_rate_stage")
+    s1 = lb.add(VirtualRateStage(config.virtual_rate, dt), "virtual_rate_stage")
     lb.connect(att, s1.GetInputPort("attitude"))
     lb.connect(ref_rate, s1.GetInputPort("reference_rate"))
     for port in ("transformed_error", "gain", "drift"):
         lb.connect(ppc.GetOutputPort(port), s1.GetInputPort(port))
 
-    s2 = lb.add(RateStage(RateStageParams(
-        K_omega=list(config.K_omega), inertia_kg_m2=I, A=A.tolist(), B=B.tolist(),
-        law=config.law, period_s=dt)), "rate_stage")
+    s2 = lb.add(RateStage(config.rate_stage, model, config.law, dt), "rate_stage")
     lb.connect(rates, s2.GetInputPort("rates"))
     lb.connect(att, s2.GetInputPort("attitude"))
     lb.connect(s1.GetOutputPort("virtual_rate"), s2.GetInputPort("virtual_rate"))
@@ -194,7 +206,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         return zero.get_output_port()
 
     cl = config.controller_log_period_s
-    if config.use_nn:
+    if config.nn is not None:
         nn_p = dataclasses.replace(config.nn, period_s=dt, output_gain=1.0 / config.eta)
         nn = lb.add(AdaptiveRbfNetwork(nn_p), "rbf_network")
         mux = lb.add(Multiplexer([3, 3]), "rbf_input", inputs=["attitude", "rates"],
@@ -204,18 +216,16 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         lb.connect(mux.get_output_port(), nn.GetInputPort("input"))
         lb.connect(s2.GetOutputPort("rate_error"), nn.GetInputPort("error"))
         nn_out = nn.GetOutputPort("output")
-        lb.log("nn_output", nn_out, ["nn_p [-]", "nn_q [-]", "nn_r [-]"], cl)
+        lb.log("nn_output", nn_out, [f"nn_{a} [{config.law.unit}]" for a in "pqr"], cl)
         lb.log("nn_weight_norm", nn.GetOutputPort("weight_norm"), ["weight_norm [-]"], cl)
         systems["rbf_network"] = nn
     else:
         nn_out = zeros()
     lb.connect(nn_out, s2.GetInputPort("nn_output"))
 
-    unit = "N m" if config.law == "printed" else "rad/s^2"
-    if config.use_dob:
-        dob = lb.add(DisturbanceObserver(DobParams(
-            eta=config.eta, inertia_kg_m2=I, A=A.tolist(), B=B.tolist(), law=config.law,
-            include_error_term=config.dob_error_term, period_s=dt)), "dob")
+    unit = config.law.unit
+    if config.dob is not None:
+        dob = lb.add(DisturbanceObserver(config.dob, config.eta, model, config.law, dt), "dob")
         lb.connect(rates, dob.GetInputPort("rates"))
         lb.connect(s2.GetOutputPort("v_c"), dob.GetInputPort("v_c"))
         lb.connect(nn_out, dob.GetInputPort("nn_output"))

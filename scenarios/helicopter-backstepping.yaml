@@ -3,5 +3,5 @@ diagram: helicopter
 base: helicopter-ppc
 description: "Helicopter attitude, backstepping without RBF and without DOB, printed law, 50 Hz, 10 s"
 config:
-  use_nn: false
-  use_dob: false
+  nn: null
+  dob: null

@@ -4,4 +4,4 @@ diagram: helicopter
 base: helicopter-ppc
 description: "Helicopter attitude, full design with the consistent (I^-1) law, 50 Hz, 10 s"
 config:
-  law: consistent
+  law: !Consistent {}

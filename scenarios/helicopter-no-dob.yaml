@@ -3,4 +3,4 @@ diagram: helicopter
 base: helicopter-ppc
 description: "Helicopter attitude, RBF only (no DOB), printed law, 50 Hz, 10 s"
 config:
-  use_dob: false
+  dob: null

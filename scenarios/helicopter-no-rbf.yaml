@@ -3,4 +3,4 @@ diagram: helicopter
 base: helicopter-ppc
 description: "Helicopter attitude, DOB only (no RBF network), printed law, 50 Hz, 10 s"
 config:
-  use_nn: false
+  nn: null

@@ -1,8 +1,11 @@
 """Matplotlib helpers: off-screen figures with labelled, shared time axes.
 
 ``figure`` / ``save`` for hand-made figures; ``finish`` marks a run's events
-("left elevator hardover -10 deg"), its divergence point and puts the legends
-beside the data; ``time_history`` draws a whole figure from a panel spec.
+("left elevator hardover -10 deg", named once per figure), its divergence point and puts
+the legends beside the data.  Declarative specs: a ``Plot`` (file, title, loggers it
+needs) of ``Panel``s (y label, ``Curve``s by logged label or derived series, ``Band``s,
+``Limits`` lines, y range, zoom); ``draw(data, plots, out_dir)`` draws them all and
+``time_history`` one figure.
 """
 from __future__ import annotations
 
@@ -35,22 +38,34 @@ def mark_times(ax, times, label: str) -> None:
         ax.axvline(t, color=EVENT_COLOR, ls=":", lw=1, label=label if i == 0 else None)
 
 
-def mark_events(ax, events, label_first_axis: bool = True) -> None:
-    """A dotted line per event, labelled with what happened."""
+def event_labels(events) -> dict:
+    """One legend text per distinct event label: ``{label: "label (t1, t2 s)"}``."""
+    times: dict = {}
     for e in events:
-        ax.axvline(e.time_s, color=EVENT_COLOR, ls=":", lw=1.2,
-                   label=f"{e.label} ({e.time_s:g} s)" if label_first_axis else None)
+        times.setdefault(e.label, []).append(e.time_s)
+    return {lab: f"{lab} ({', '.join(f'{t:g}' for t in ts)} s)" for lab, ts in times.items()}
+
+
+def mark_events(ax, events, label: bool = True) -> None:
+    """A dotted line per event; with ``label``, one legend entry per distinct event label
+    (six identical events give one entry listing their times, not six)."""
+    texts = event_labels(events) if label else {}
+    for e in events:
+        ax.axvline(e.time_s, color=EVENT_COLOR, ls=":", lw=1.2, label=texts.pop(e.label, None))
 
 
 def finish(fig, axes, data, legend: bool = True) -> None:
-    """Events, divergence point and outside legends on a run's time-history figure."""
+    """Events, divergence point and outside legends on a run's time-history figure.
+
+    The events and the divergence point are drawn on every axis and named once, in the
+    legend of the first axis."""
     for i, ax in enumerate(axes):
-        mark_events(ax, [e for e in data.events if e.time_s <= data.sim_time_s])
+        mark_events(ax, [e for e in data.events if e.time_s <= data.sim_time_s], label=i == 0)
         if data.status == "diverged":
             ax.axvline(data.sim_time_s, color="k", lw=1.5, ls="--",
                        label="diverged" if i == 0 else None)
-        if legend and ax.get_legend_handles_labels()[0]:
-            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+        if legend:
+            legend_outside(ax)
     if data.status != "ok":
         title = fig._suptitle.get_text() if fig._suptitle is not None else data.scenario
         fig.suptitle(f"{title}  -  {data.status.upper()} at t = {data.sim_time_s:.2f} s",
@@ -64,42 +79,169 @@ def save(fig, path: Path) -> Path:
     return Path(path)
 
 
+# ------------------------------------------------------------------ declarative panel specs
+Series = Callable[..., tuple]      # data -> (t, y) or (t, lo, hi); None when not available
+
+
+def _logged(data, logger: str) -> bool:
+    v = data.values.get(logger)
+    return v is not None and v.size > 0
+
+
 @dataclass
 class Curve:
-    """One curve of a panel: ``logger`` column ``signal`` (label prefix), scaled."""
+    """One curve of a panel.
 
-    logger: str
-    signal: str
-    label: str
+    Either logger column ``signal`` (by its label, ``RunData.column``) times ``scale``,
+    or ``series(data) -> (t, y)`` for a derived signal (None: not drawn).
+    label : legend text (None: no entry); style : matplotlib format ("-", "k--", ":");
+    color, lw : colour (None: the axis cycle) and width; step : drawn as a held
+    (zero-order) signal, for sampled controller outputs; alpha : opacity; zorder : drawing
+    order (a larger value is drawn on top; a line that would hide another gets its own
+    style instead, see the helicopter's DOB estimate).
+    """
+
+    logger: str = ""
+    signal: str = ""
+    label: Optional[str] = None
     scale: float = 1.0
     style: str = "-"
+    color: Optional[str] = None
+    lw: float = 1.0
+    step: bool = False
+    alpha: float = 1.0
+    zorder: Optional[float] = None
+    series: Optional[Series] = None
+
+    def xy(self, data):
+        if self.series is not None:
+            return self.series(data)
+        if not _logged(data, self.logger):
+            return None
+        return data.times[self.logger], self.scale * data.column(self.logger, self.signal)
+
+    def draw(self, ax, data) -> None:
+        xy = self.xy(data)
+        if xy is None or len(xy[0]) == 0:
+            return
+        kw = dict(lw=self.lw, label=self.label, alpha=self.alpha)
+        if self.color is not None:
+            kw["color"] = self.color
+        if self.zorder is not None:
+            kw["zorder"] = self.zorder
+        if self.step:
+            ax.step(xy[0], xy[1], self.style, where="post", **kw)
+        else:
+            ax.plot(xy[0], xy[1], self.style, **kw)
+
+
+@dataclass
+class Band:
+    """A shaded band: constant ``lo``..``hi``, or ``series(data) -> (t, lo, hi)``.
+
+    edges : also draw its edges as dashed lines (an envelope the data must stay inside)."""
+
+    lo: Optional[float] = None
+    hi: Optional[float] = None
+    label: Optional[str] = None
+    color: str = "0.9"
+    alpha: float = 1.0
+    edges: bool = False
+    series: Optional[Series] = None
+
+    def draw(self, ax, data) -> None:
+        if self.series is None:
+            ax.axhspan(self.lo, self.hi, color=self.color, alpha=self.alpha, label=self.label,
+                       zorder=0)
+            return
+        tlh = self.series(data)
+        if tlh is None or len(tlh[0]) == 0:
+            return
+        t, lo, hi = tlh
+        ax.fill_between(t, lo, hi, color=self.color, alpha=self.alpha, label=self.label,
+                        zorder=0, lw=0)
+        if self.edges:
+            for y in (lo, hi):
+                ax.plot(t, y, "k--", lw=0.8)
+
+
+@dataclass
+class Limits:
+    """Horizontal limit lines (an actuator limit, a claim's bound), named once."""
+
+    values: Sequence[float]
+    label: Optional[str] = None
+    color: str = "0.35"
+    style: str = "--"
+
+    def draw(self, ax, data) -> None:
+        for i, y in enumerate(self.values):
+            ax.axhline(y, color=self.color, lw=0.9, ls=self.style,
+                       label=self.label if i == 0 else None)
 
 
 @dataclass
 class Panel:
+    """One axis of a time-history figure, drawn bands first, then curves, then limits.
+
+    ylim : (lo, hi), or f(data) -> (lo, hi) or None (autoscale); t_min : the first time
+    shown [s] (a zoom); extra : f(ax, data) for anything the spec cannot say.
+    """
+
     ylabel: str
     curves: list[Curve] = field(default_factory=list)
-    hlines: Sequence[float] = ()
-    extra: Optional[Callable] = None     # f(ax, data) for anything else
+    bands: list[Band] = field(default_factory=list)
+    limits: list[Limits] = field(default_factory=list)
+    ylim: Optional[object] = None
+    t_min: Optional[float] = None
+    extra: Optional[Callable] = None
+
+    def draw(self, ax, data) -> None:
+        for part in (*self.bands, *self.curves, *self.limits):
+            part.draw(ax, data)
+        if self.extra is not None:
+            self.extra(ax, data)
+        lim = self.ylim(data) if callable(self.ylim) else self.ylim
+        if lim is not None:
+            ax.set_ylim(*lim)
+        if self.t_min is not None:
+            ax.set_xlim(left=self.t_min)
+        ax.set_ylabel(self.ylabel)
 
 
 def time_history(data, panels: list[Panel], title: str, path: Path) -> Path:
     """Stacked time histories from a panel spec, with events, legends and status."""
     fig, axes = figure(len(panels), title)
     for ax, panel in zip(axes, panels):
-        for c in panel.curves:
-            if data.values.get(c.logger) is None or data.values[c.logger].size == 0:
-                continue
-            ax.plot(data.times[c.logger], c.scale * data.column(c.logger, c.signal), c.style,
-                    lw=1, label=c.label)
-        for y in panel.hlines:
-            ax.axhline(y, color="0.4", lw=0.8, ls="--")
-        if panel.extra is not None:
-            panel.extra(ax, data)
-        ax.set_ylabel(panel.ylabel)
+        panel.draw(ax, data)
     axes[-1].set_xlabel("time [s]")
     finish(fig, axes, data)
     return save(fig, path)
+
+
+@dataclass
+class Plot:
+    """One figure of a family: ``file`` (PNG name), ``title`` (after "scenario: "),
+    ``panels``; drawn only when every logger in ``needs`` has samples."""
+
+    file: str
+    title: str
+    panels: list[Panel]
+    needs: Sequence[str] = ()
+
+
+def draw(data, plots: Sequence[Plot], out_dir: Path) -> list[Path]:
+    """Every plot of ``plots`` whose loggers have samples; returns the written files.
+
+    The per-family stanza (figure, panels, events, legends, status, save) in one place:
+    a family's ``plots`` returns ``draw(data, its_plots(config), out_dir)``."""
+    out_dir = Path(out_dir)
+    files = []
+    for p in plots:
+        if all(_logged(data, k) for k in p.needs):
+            files.append(time_history(data, p.panels, f"{data.scenario}: {p.title}",
+                                      out_dir / p.file))
+    return files
 
 
 def legend_outside(ax, **kw) -> None:

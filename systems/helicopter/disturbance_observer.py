@@ -3,8 +3,9 @@
 Model of the rate dynamics the observer assumes,  Omega_dot = m(Omega, v_c) + NN + chi,
 with m = (-Omega x (I Omega) + A v_c + B) / D,
 
-* ``law = "printed"``: D = 1 (what (67) prints: f = -Omega x I Omega + B, g = A);
-* ``law = "consistent"``: D = I (the general (44) with f and g premultiplied by I^-1).
+* ``Printed`` law: D = 1 (what (67) prints: f = -Omega x I Omega + B, g = A);
+* ``Consistent`` law: D = I (the general (44) with f and g premultiplied by I^-1)
+  (``systems.helicopter.laws``).
 
 Observer (67):
 
@@ -27,50 +28,23 @@ Then chi_hat_k - chi_hat_{k-1} = eta T (chi~_{k-1} - chi_hat_{k-1}) + T z with t
 chi~_{k-1} = (Omega_k - Omega_{k-1}) / T - m_{k-1} - NN_{k-1}: exactly the continuous law
 with a backward-difference rate derivative. At the first sample chi_hat = 0 (w = -eta Omega_0).
 """
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 from pydrake.systems.framework import LeafSystem
 
-from neuroadapt.params import (check_choice, check_positive, check_shape,
-                                           check_size, validated)
-
-LAWS = ("printed", "consistent")
-
-
-def _cross(a, b) -> np.ndarray:
-    """a x b for 3-vectors (np.cross costs ~20 us of argument handling)."""
-    return np.array([a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
-                     a[0] * b[1] - a[1] * b[0]])
+from neuroadapt.params import check_positive, validated
+from neuroadapt.systems.helicopter.backstepping import RateModel, _cross
+from neuroadapt.systems.helicopter.laws import Law, Printed
 
 
 @dataclass
 class DobParams:
-    """eta : observer gain eta_Omega [1/s]; inertia_kg_m2, A, B : the model of (61)
-    [kg m^2, (N m/rad, N m/rad, m), N m]; law : "printed" or "consistent";
-    include_error_term : the + z_Omega of (67); period_s : sample period [s]."""
+    """The observer (67) in the loop (the scenario's ``dob:``; ``null`` = no observer).
 
-    eta: float = 6.0
-    inertia_kg_m2: list[float] = field(default_factory=lambda: [0.18, 0.34, 0.28])
-    A: list[list[float]] = field(default_factory=lambda: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0],
-                                                          [0.0, 0.0, 1.0]])
-    B: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
-    law: str = "printed"
+    include_error_term : the + z_Omega of (67)."""
+
     include_error_term: bool = True
-    period_s: float = 0.02
-
-    def check(self) -> None:
-        check_positive("eta", self.eta)
-        check_size("inertia_kg_m2", self.inertia_kg_m2, 3)
-        for i, v in enumerate(self.inertia_kg_m2):
-            check_positive(f"inertia_kg_m2[{i}]", v)
-        check_shape("A", self.A, (3, 3))
-        check_size("B", self.B, 3)
-        check_choice("law", self.law, LAWS)
-        check_positive("period_s", self.period_s)
-        if not self.eta * self.period_s < 2.0:
-            raise ValueError(f"eta: must be < 2 / period_s = {2.0 / self.period_s:g} for a "
-                             f"stable discrete observer (got {self.eta})")
 
 
 def model_rate(rates, v_c, p_I, A, B, divisor) -> np.ndarray:
@@ -85,17 +59,27 @@ class DisturbanceObserver(LeafSystem):
     ``nn_output`` (3) eta^-1 W^T S [units of chi]; ``rate_error`` (3) [rad/s] z_Omega.
     Output ports: ``estimate`` (3) chi_hat [N m under the printed law (D = 1 is read as
     torque), rad/s^2 under the consistent law].
+    Constructor arguments set by the diagram: ``eta`` (observer gain eta_Omega [1/s]),
+    ``model`` (I, A, B of (61)), ``law`` (Printed or Consistent), ``period_s`` [s].
     """
 
-    def __init__(self, params: DobParams = None, name: str = "dob"):
+    def __init__(self, params: DobParams = None, eta: float = 6.0, model: RateModel = None,
+                 law: Law = None, period_s: float = 0.02, name: str = "dob"):
         super().__init__()
         self.params = validated(params if params is not None else DobParams())
-        p = self.params
-        self._I = np.asarray(p.inertia_kg_m2, dtype=float)
-        self._A = np.asarray(p.A, dtype=float)
-        self._B = np.asarray(p.B, dtype=float)
-        self._D = self._I if p.law == "consistent" else np.ones(3)
-        self._kz = 1.0 if p.include_error_term else 0.0
+        model = validated(model if model is not None else RateModel())
+        check_positive("eta", eta)
+        check_positive("period_s", period_s)
+        if not eta * period_s < 2.0:
+            raise ValueError(f"eta: must be < 2 / period_s = {2.0 / period_s:g} for a "
+                             f"stable discrete observer (got {eta:g})")
+        self.eta, self.period_s = float(eta), float(period_s)
+        self.law = law if law is not None else Printed()
+        self._I = np.asarray(model.inertia_kg_m2, dtype=float)
+        self._A = np.asarray(model.A, dtype=float)
+        self._B = np.asarray(model.B, dtype=float)
+        self._D = self.law.divisor(self._I)
+        self._kz = 1.0 if self.params.include_error_term else 0.0
         self.set_name(name)
         self._om = self.DeclareVectorInputPort("rates", 3)
         self._v = self.DeclareVectorInputPort("v_c", 3)
@@ -105,10 +89,10 @@ class DisturbanceObserver(LeafSystem):
         self._g_x = self.DeclareDiscreteState(7)
         self._g_est = self.DeclareDiscreteState(3)
         self.DeclareStateOutputPort("estimate", self._g_est)
-        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(self.period_s, 0.0, self._update)
 
     def _update(self, context, ds):
-        eta, T = self.params.eta, self.params.period_s
+        eta, T = self.eta, self.period_s
         om = self._om.Eval(context)
         x = ds.get_mutable_value(self._g_x)
         if x[6] < 0.5:

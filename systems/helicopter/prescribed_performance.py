@@ -1,4 +1,4 @@
-"""Prescribed-performance envelope and error transformation of paper 003, (5)-(8), (63).
+"""Prescribed-performance bound and error transformation of paper 003, (5)-(8), (63).
 
 Performance function (6), per axis j:
 
@@ -21,10 +21,12 @@ e_j = (alpha_up_j exp(2 z_j) - alpha_lo_j) / (1 + exp(2 z_j)). Differentiating (
 The paper's alpha bounds and rho_0, rho_inf, l are not given; the defaults
 (rho_0 = 1.5 rad, rho_inf = 0.05 rad, l = 1 /s, both bounds 1) are the project's
 reading (docs/helicopter.md): the initial roll error of 1 rad starts at
-e = 0.67, inside the envelope. With both bounds 1, z = atanh(e) and M = 1/(rho (1 - e^2)).
+e = 0.67, inside the bound.  (Called the "performance bound" here: the project's
+"envelope" elsewhere is a flight envelope or a campaign map, and the loop's divergence
+checks are "monitors".) With both bounds 1, z = atanh(e) and M = 1/(rho (1 - e^2)).
 
 ``clip_fraction`` keeps e a hair inside (-alpha_lo, alpha_up) so that a sampled error that
-has left the envelope still gives a finite (very large) z instead of NaN; the metrics
+has left the bound still gives a finite (very large) z instead of NaN; the metrics
 report the violation, the controller does not hide it.
 """
 from dataclasses import dataclass, field
@@ -36,10 +38,11 @@ from neuroadapt.params import check_positive, check_range, check_size, validated
 
 
 @dataclass
-class EnvelopeParams:
-    """Per-axis envelope (6) and bounds of (5).
+class PerformanceBound:
+    """Per-axis performance function (6) and bounds of (5) (the scenario's
+    ``performance_bound:``).
 
-    rho0_rad, rho_inf_rad : initial and final envelope half-widths [rad];
+    rho0_rad, rho_inf_rad : initial and final half-widths of the bound [rad];
     decay_rate_per_s : l [1/s]; alpha_lower, alpha_upper : bounds [-];
     clip_fraction : e is clipped to (1 - clip_fraction) of the bounds [-].
     """
@@ -67,7 +70,7 @@ class EnvelopeParams:
         return len(self.rho0_rad)
 
 
-def envelope(t: float, p: EnvelopeParams):
+def performance_bound(t: float, p: PerformanceBound):
     """(rho(t), rho_dot(t)) of (6), arrays of size n."""
     r0, ri, l = (np.asarray(v, dtype=float) for v in (p.rho0_rad, p.rho_inf_rad, p.decay_rate_per_s))
     ex = np.exp(-l * t)
@@ -86,12 +89,12 @@ def inverse_transform(z, rho, a_lo, a_up):
     return rho * (a_up * ez - a_lo) / (1.0 + ez)
 
 
-def transformation_terms(err, t, p: EnvelopeParams):
+def transformation_terms(err, t, p: PerformanceBound):
     """(z, M, N, rho) of (5)-(8) at time t for tracking error z~ = ``err``.
 
     z_dot = M z~_dot - N; M is the diagonal of M_1 (a vector).
     """
-    rho, rho_dot = envelope(t, p)
+    rho, rho_dot = performance_bound(t, p)
     a_lo = np.asarray(p.alpha_lower, dtype=float)
     a_up = np.asarray(p.alpha_upper, dtype=float)
     err = np.asarray(err, dtype=float)
@@ -104,7 +107,8 @@ def transformation_terms(err, t, p: EnvelopeParams):
 
 
 class PrescribedPerformance(LeafSystem):
-    """Envelope rho(t) and error transformation (5)-(8) [(63) for the helicopter], sampled.
+    """Performance bound rho(t) and error transformation (5)-(8) [(63) for the helicopter],
+    sampled.
 
     At each sample t_k it reads the output and its reference, forms z~ = y - y_d and
     publishes (state outputs, held until t_{k+1}):
@@ -112,23 +116,23 @@ class PrescribedPerformance(LeafSystem):
     n = len(rho0_rad), 3 for the helicopter.
     Input ports: ``output`` (n) [rad]; ``reference`` (n) [rad].
     Output ports: ``transformed_error`` (n) [-] z of (5); ``gain`` (n) [1/rad] the
-    diagonal of M of (8); ``drift`` (n) [1/s] N of (8); ``envelope`` (n) [rad] rho(t_k);
+    diagonal of M of (8); ``drift`` (n) [1/s] N of (8); ``bound`` (n) [rad] rho(t_k);
     ``error`` (n) [rad] z~(t_k).
     """
 
-    def __init__(self, params: EnvelopeParams = None, period_s: float = 0.02,
+    def __init__(self, params: PerformanceBound = None, period_s: float = 0.02,
                  name: str = "prescribed_performance"):
         super().__init__()
-        self.params = validated(params if params is not None else EnvelopeParams())
+        self.params = validated(params if params is not None else PerformanceBound())
         check_positive("period_s", period_s)
         n = self.params.size
         self.set_name(name)
         self._y = self.DeclareVectorInputPort("output", n)
         self._yd = self.DeclareVectorInputPort("reference", n)
-        rho0, _ = envelope(0.0, self.params)
+        rho0, _ = performance_bound(0.0, self.params)
         self._g = {}
         for key, init in (("transformed_error", np.zeros(n)), ("gain", 1.0 / rho0),
-                          ("drift", np.zeros(n)), ("envelope", rho0), ("error", np.zeros(n))):
+                          ("drift", np.zeros(n)), ("bound", rho0), ("error", np.zeros(n))):
             self._g[key] = self.DeclareDiscreteState(BasicVector(np.asarray(init, float)))
             self.DeclareStateOutputPort(key, self._g[key])
         p = self.params
@@ -141,7 +145,7 @@ class PrescribedPerformance(LeafSystem):
         self._elo, self._eup = -(1.0 - p.clip_fraction) * self._lo, (1.0 - p.clip_fraction) * self._up
         g = self._g
         self._g_z, self._g_M, self._g_N = g["transformed_error"], g["gain"], g["drift"]
-        self._g_rho, self._g_err = g["envelope"], g["error"]
+        self._g_rho, self._g_err = g["bound"], g["error"]
         self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
 
     def _update(self, context, ds):

@@ -36,7 +36,7 @@ def test_full_design_stays_inside_the_envelope_at_the_plant_rate(ppc):
     # checked at the plant log rate (5 ms), four times per controller sample
     assert sc.config.plant_log_period_s < sc.config.period_s
     assert m["envelope_checked_samples"] >= 4 * round(10.0 / sc.config.period_s)
-    assert all(e < sc.config.envelope.rho_inf_rad[0] for e in m["tracking_error_rms_last5s_rad"])
+    assert all(e < sc.config.performance_bound.rho_inf_rad[0] for e in m["tracking_error_rms_last5s_rad"])
     assert all(math.isfinite(v) for v in m["v_c_max_abs"] + m["dob_estimate_error_rms"])
 
 
@@ -56,8 +56,13 @@ def test_baselines_run_and_the_dob_is_what_earns_its_place(ppc):
 
 def test_printed_backward_difference_diverges_at_50_hz():
     """The reading that Omega*_dot is a plain difference quotient does not survive 50 Hz."""
-    data, m, _ = _run("helicopter-ppc", ["config.rate_derivative=difference", "duration_s=3.0"])
+    data, m, _ = _run("helicopter-ppc", ["config.virtual_rate.rate_derivative=!BackwardDifference {}",
+                                         "duration_s=3.0"])
     assert data.status == "diverged" and m["inside_envelope"] is False
+    # "the last 5 s" is the last 5 s of the scenario's duration: a run that stopped
+    # early has none, and says why
+    assert m["tracking_error_rms_last5s_rad"] is None
+    assert "before the end of the window" in m["null_reasons"]["tracking_error_rms_last5s_rad"]
 
 
 def test_consistent_reading_runs():

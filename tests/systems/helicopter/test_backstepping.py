@@ -6,11 +6,12 @@ from pydrake.systems.analysis import Simulator
 from neuroadapt.plants import helicopter as heli
 from neuroadapt.systems.helicopter import backstepping as hb
 from neuroadapt.systems.helicopter import prescribed_performance as ppc
+from neuroadapt.systems.helicopter.laws import Consistent, Printed
 
 
 def test_virtual_rate_gives_the_designed_error_dynamics():
     """With Omega = Omega*, z_dot = M (R Omega* - Theta_r_dot) - N = -K_Theta z (from (62)-(64))."""
-    p = ppc.EnvelopeParams()
+    p = ppc.PerformanceBound()
     att, ref, ref_rate = np.array([0.4, -0.2, 0.3]), np.array([0.1, 0.05, -0.2]), np.array([0.3, -0.1, 0.2])
     z, M, N, _ = ppc.transformation_terms(att - ref, 0.5, p)
     K = np.array([5.0, 4.0, 3.0])
@@ -20,7 +21,7 @@ def test_virtual_rate_gives_the_designed_error_dynamics():
     assert np.allclose(hb.euler_rate_matrix_inverse(att) @ hb.euler_rate_matrix(att), np.eye(3))
 
 
-@pytest.mark.parametrize("law", ["printed", "consistent"])
+@pytest.mark.parametrize("law", [Printed(), Consistent()], ids=["printed", "consistent"])
 def test_control_law_produces_the_commanded_rate_dynamics(law):
     hp = heli.HelicopterParams()
     A, B = heli.rotor_matrices(hp)
@@ -31,7 +32,7 @@ def test_control_law_produces_the_commanded_rate_dynamics(law):
     v = hb.control_law(om, w, wd, zt, att, nn, chi, K, np.linalg.inv(A), B, I, law)
     torque = -np.cross(om, I * om) + A @ v + B        # I Omega_dot without h, d
     target = -K * (om - w) - heli.euler_rate_matrix(att).T @ zt + wd - nn - chi
-    assert np.allclose(torque if law == "printed" else torque / I, target, atol=1e-12)
+    assert np.allclose(torque if isinstance(law, Printed) else torque / I, target, atol=1e-12)
 
 
 def test_ports_and_sizes():
@@ -50,7 +51,8 @@ def test_ports_and_sizes():
 def _stage1_derivative(mode, ramp=0.7, t_end=1.0):
     """Feed stage 1 an Omega* that ramps (z grows linearly); return the published Omega*_dot."""
     p = hb.VirtualRateParams(K_theta=[1.0, 1.0, 1.0], rate_derivative=mode)
-    s1 = hb.VirtualRateStage(p)
+    period_s = 0.02
+    s1 = hb.VirtualRateStage(p, period_s)
     ctx = s1.CreateDefaultContext()
     for name, v in (("attitude", np.zeros(3)), ("reference_rate", np.zeros(3)),
                     ("gain", np.ones(3)), ("drift", np.zeros(3))):
@@ -60,22 +62,26 @@ def _stage1_derivative(mode, ramp=0.7, t_end=1.0):
     t = 0.0
     while t < t_end - 1e-9:
         port.FixValue(ctx, np.full(3, -ramp * t))      # Omega* = -K z = ramp * t
-        t += p.period_s
+        t += period_s
         sim.AdvanceTo(t)
     return s1.GetOutputPort("virtual_rate_derivative").Eval(ctx)
 
 
 def test_virtual_rate_derivative_modes_recover_a_ramp():
-    assert np.allclose(_stage1_derivative("difference"), 0.7, atol=1e-9)
+    assert np.allclose(_stage1_derivative(hb.BackwardDifference()), 0.7, atol=1e-9)
     # first-order filter: after 10 time constants the lag error is gone
-    assert np.allclose(_stage1_derivative("filter", t_end=1.2), 0.7, rtol=1e-3)
-    assert np.allclose(_stage1_derivative("none"), 0.0)
+    assert np.allclose(_stage1_derivative(hb.CommandFilter(0.1), t_end=1.2), 0.7, rtol=1e-3)
+    # a slower filter has not caught up after 1.2 s (exp(-1.2) of the lag is left)
+    assert not np.allclose(_stage1_derivative(hb.CommandFilter(1.0), t_end=1.2), 0.7, rtol=0.1)
+    assert np.allclose(_stage1_derivative(None), 0.0)
 
 
 def test_bad_parameters():
-    with pytest.raises(ValueError, match="law"):
-        hb.RateStage(hb.RateStageParams(law="x"))
-    with pytest.raises(ValueError, match="A"):
-        hb.RateStage(hb.RateStageParams(A=[[1, 0, 0], [0, 0, 0], [0, 0, 1]]))
-    with pytest.raises(ValueError, match="rate_derivative"):
-        hb.VirtualRateStage(hb.VirtualRateParams(rate_derivative="central"))
+    with pytest.raises(ValueError, match="^A: must be invertible"):
+        hb.RateStage(model=hb.RateModel(A=[[1, 0, 0], [0, 0, 0], [0, 0, 1]]))
+    with pytest.raises(ValueError, match="time_constant_s: must be > 0"):
+        hb.VirtualRateStage(hb.VirtualRateParams(rate_derivative=hb.CommandFilter(0.0)))
+    with pytest.raises(ValueError, match=r"K_omega\[1\]: must be > 0"):
+        hb.RateStage(hb.RateStageParams(K_omega=[1.0, -1.0, 1.0]))
+    with pytest.raises(ValueError, match="period_s"):
+        hb.VirtualRateStage(period_s=0.0)

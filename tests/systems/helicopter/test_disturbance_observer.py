@@ -8,7 +8,9 @@ from pydrake.systems.framework import DiagramBuilder
 from pydrake.systems.primitives import ConstantVectorSource, LogVectorOutput
 
 from neuroadapt.plants import helicopter as heli
+from neuroadapt.systems.helicopter.backstepping import RateModel
 from neuroadapt.systems.helicopter.disturbance_observer import DisturbanceObserver, DobParams
+from neuroadapt.systems.helicopter.laws import Consistent, Printed
 
 
 def _loop(law, d_const):
@@ -21,8 +23,8 @@ def _loop(law, d_const):
     u = b.AddSystem(ConstantVectorSource(heli.hover_trim(hp)))
     zero3 = b.AddSystem(ConstantVectorSource(np.zeros(3)))
     zero6 = b.AddSystem(ConstantVectorSource(np.zeros(6)))
-    dob = b.AddSystem(DisturbanceObserver(DobParams(eta=6.0, inertia_kg_m2=hp.inertia_kg_m2,
-                                                    A=A.tolist(), B=B.tolist(), law=law)))
+    model = RateModel(inertia_kg_m2=hp.inertia_kg_m2, A=A.tolist(), B=B.tolist())
+    dob = b.AddSystem(DisturbanceObserver(DobParams(), eta=6.0, model=model, law=law))
     b.Connect(u.get_output_port(), plant.GetInputPort("v_c"))
     b.Connect(zero6.get_output_port(), plant.GetInputPort("delayed_rates"))
     b.Connect(plant.GetOutputPort("rates"), dob.GetInputPort("rates"))
@@ -42,7 +44,7 @@ def test_ports_and_sizes():
     assert dob.GetOutputPort("estimate").size() == 3
 
 
-@pytest.mark.parametrize("law", ["consistent", "printed"])
+@pytest.mark.parametrize("law", [Consistent(), Printed()], ids=["consistent", "printed"])
 def test_converges_on_a_constant_disturbance(law):
     est, hp = _loop(law, 0.02)
     I = np.asarray(hp.inertia_kg_m2)
@@ -55,7 +57,7 @@ def test_converges_on_a_constant_disturbance(law):
 
 
 def test_bad_parameters():
-    with pytest.raises(ValueError, match="eta"):
-        DisturbanceObserver(DobParams(eta=200.0))
-    with pytest.raises(ValueError, match="law"):
-        DisturbanceObserver(DobParams(law="other"))
+    with pytest.raises(ValueError, match="^eta: must be < 2 / period_s = 100"):
+        DisturbanceObserver(eta=200.0)
+    with pytest.raises(ValueError, match="inertia_kg_m2"):
+        DisturbanceObserver(model=RateModel(inertia_kg_m2=[0.1, 0.0, 0.1]))

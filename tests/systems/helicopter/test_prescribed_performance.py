@@ -1,4 +1,4 @@
-"""Prescribed-performance envelope and transformation (5)-(8) of paper 003."""
+"""Prescribed-performance bound and transformation (5)-(8) of paper 003."""
 import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
@@ -11,25 +11,25 @@ def _p(**kw):
                 decay_rate_per_s=[1.0, 2.0, 0.5], alpha_lower=[1.0, 0.5, 2.0],
                 alpha_upper=[1.0, 1.5, 0.7])
     base.update(kw)
-    return ppc.EnvelopeParams(**base)
+    return ppc.PerformanceBound(**base)
 
 
 def test_envelope_exponent_and_derivative():
     p = _p()
     t = np.linspace(0.0, 6.0, 13)
-    rho = np.array([ppc.envelope(ti, p)[0] for ti in t])
+    rho = np.array([ppc.performance_bound(ti, p)[0] for ti in t])
     frac = (rho - np.array(p.rho_inf_rad)) / (np.array(p.rho0_rad) - np.array(p.rho_inf_rad))
     for j in range(3):
         assert np.polyfit(t, np.log(frac[:, j]), 1)[0] == pytest.approx(-p.decay_rate_per_s[j],
                                                                        rel=1e-9)
     h = 1e-6
-    fd = (ppc.envelope(1.0 + h, p)[0] - ppc.envelope(1.0 - h, p)[0]) / (2 * h)
-    assert np.allclose(fd, ppc.envelope(1.0, p)[1], rtol=1e-6)
+    fd = (ppc.performance_bound(1.0 + h, p)[0] - ppc.performance_bound(1.0 - h, p)[0]) / (2 * h)
+    assert np.allclose(fd, ppc.performance_bound(1.0, p)[1], rtol=1e-6)
 
 
 def test_inverse_transformation():
     p = _p()
-    rho, _ = ppc.envelope(0.7, p)
+    rho, _ = ppc.performance_bound(0.7, p)
     lo, up = np.array(p.alpha_lower), np.array(p.alpha_upper)
     err = np.array([0.3, -0.2, 0.25]) * rho
     z = ppc.transform(err, rho, lo, up)
@@ -55,10 +55,10 @@ def test_M_and_N_are_the_partial_derivatives_of_z():
 
 
 def test_leaf_system_ports_and_one_sample():
-    p = ppc.EnvelopeParams()
+    p = ppc.PerformanceBound()
     sys = ppc.PrescribedPerformance(p, period_s=0.02)
     assert sys.GetInputPort("output").size() == 3 and sys.GetInputPort("reference").size() == 3
-    for name in ("transformed_error", "gain", "drift", "envelope", "error"):
+    for name in ("transformed_error", "gain", "drift", "bound", "error"):
         assert sys.GetOutputPort(name).size() == 3
     ctx = sys.CreateDefaultContext()
     sys.GetInputPort("output").FixValue(ctx, [1.0, 0.1, -0.2])
@@ -69,7 +69,7 @@ def test_leaf_system_ports_and_one_sample():
     _, M, N, rho = ppc.transformation_terms(np.array([1.0, 0.1, -0.2]), 0.0, p)
     assert np.allclose(sys.GetOutputPort("gain").Eval(ctx), M)
     assert np.allclose(sys.GetOutputPort("drift").Eval(ctx), N)
-    assert np.allclose(sys.GetOutputPort("envelope").Eval(ctx), rho)
+    assert np.allclose(sys.GetOutputPort("bound").Eval(ctx), rho)
 
 
 def test_bad_parameters():
