@@ -11,12 +11,14 @@ block reads its upstream neighbour's value of the previous sample (a one-sample 
 stage: omega_c -> omega_d -> M_c, and v_ad, v_rb, s*).  The NN input and xi are formed by
 one C++ MatrixGain from (omega_d, omega_d_dot, x) at the sample time.
 
-``controller: !Nn {...}`` is the paper's design (``robust: false`` = the ablation without
-the robust term: v_rb = 0, psi frozen); ``controller: !Ndi {}`` is the baseline of spec
-4.7 (v_ad = v_rb = 0, same stages and delays).  The controller's model is the plant's
+``controller: !Nn {shl: ..., robust_term: ...}`` is the paper's design (``robust_term:
+null`` = the ablation without the robust term: v_rb = 0); ``controller: !Ndi {}`` is the
+baseline of spec 4.7 (v_ad = v_rb = 0, same stages and delays).  Every controller block
+runs at ``config.period_s``: the stages' periods, the network's sizes (n1 = 9 inputs,
+n3 = 3 outputs) and the robust term's size are set here (constructor arguments).  The controller's model is the plant's
 vehicle data with k = 1 (``RbvNominalModel``): the perturbation is in the plant only.
 """
-import copy
+import dataclasses
 import math
 import typing
 from dataclasses import dataclass, field
@@ -33,18 +35,16 @@ from neuroadapt.systems.rbv import ndi as ndi
 from neuroadapt.systems.networks.shl import ShlNetwork, ShlParams
 from neuroadapt.systems.rbv.rcs import RcsActuator, RcsParams
 from neuroadapt.systems.rbv.robust_term import RobustTerm, RobustTermParams
-from neuroadapt.params import (check_nonnegative, check_positive, check_size, fmt,
-                                           validate)
+from neuroadapt.params import check_positive, check_size, fmt
 
 
 @dataclass
 class Nn:
-    """The paper's controller (YAML ``controller: !Nn {...}``): SHL network (n1 = 9,
-    n3 = 3 are fixed by this diagram) and robust term; ``robust: false`` drops v_rb."""
+    """The paper's controller (YAML ``controller: !Nn {...}``): the SHL network and, if
+    present, the robust term (``robust_term: null``, the default, has none: v_rb = 0)."""
 
     shl: ShlParams = field(default_factory=ShlParams)
-    robust_term: RobustTermParams = field(default_factory=lambda: RobustTermParams(upsilon=0.05))
-    robust: bool = True
+    robust_term: typing.Optional[RobustTermParams] = None
 
 
 @dataclass
@@ -84,10 +84,10 @@ class CommandSchedule:
 class Config:
     """The RBV closed loop (scenario ``config:``).
 
-    controller: ``!Nn {...}`` or ``!Ndi {}``; period_s: controller period [s];
-    plant: vehicle, initial state and moment perturbation (plant only);
-    prefilter, slow_loop, rate_filter, fast_loop: the NDI stages (their ``period_s`` is
-    set from ``period_s``); rcs: moment lag and saturation; command: guidance steps;
+    controller: ``!Nn {...}`` or ``!Ndi {}``; period_s: controller period [s] of every
+    controller block; plant: vehicle, initial state and moment perturbation (plant only);
+    prefilter, slow_loop, rate_filter, fast_loop: the NDI stages; rcs: moment lag and
+    saturation; command: guidance steps;
     log_period_s: logging period [s]; settle_s: each command segment minus its first
     ``settle_s`` seconds is a "settled" window of the metrics (spec 7).
     """
@@ -106,23 +106,19 @@ class Config:
 
     def check(self) -> None:
         check_positive("period_s", self.period_s)
-        check_positive("log_period_s", self.log_period_s)
-        check_nonnegative("settle_s", self.settle_s)
-        if isinstance(self.controller, Nn):
-            s = self.controller.shl
-            if s.n_inputs != 9 or s.n_outputs != 3:
-                raise ValueError("controller.shl.n_inputs, n_outputs: fixed by the diagram "
-                                 f"(9, 3) (got {s.n_inputs}, {s.n_outputs})")
+        if isinstance(self.controller, Nn) and self.controller.shl.n_inputs != NN_INPUTS:
+            raise ValueError(f"controller.shl.input_scale: must have {NN_INPUTS} entries, one per "
+                             f"network input (e_omega, omega_d, omega_d_dot) "
+                             f"(got {self.controller.shl.n_inputs})")
+        for key in ("prefilter", "rate_filter"):
+            try:
+                getattr(self, key).check_period(self.period_s)
+            except ValueError as exc:
+                raise ValueError(f"{key}.{exc}") from None
 
 
-ANGLE_LABELS = ["alpha [rad]", "beta [rad]", "mu [rad]"]
-RATE_LABELS = ["p [rad/s]", "q [rad/s]", "r [rad/s]"]
-MOMENT_LABELS = ["Mx [N m]", "My [N m]", "Mz [N m]"]
-
-
-def _with_period(p, period_s):
-    p.period_s = period_s
-    return p
+NN_INPUTS = 9      # x = [e_omega, omega_d, omega_d_dot] / input_scale
+NN_OUTPUTS = 3     # v_ad (p, q, r)
 
 
 def nn_input_gain() -> np.ndarray:
@@ -139,11 +135,10 @@ def nn_input_gain() -> np.ndarray:
 
 def build(config: Config, seed: int = 0) -> ClosedLoop:
     """The closed loop; ``seed`` offsets the network's V(0) seed (``shl.seed + seed``)."""
-    validate(config, "config")
-    config = copy.deepcopy(config)          # the stage periods are set below
     nn = isinstance(config.controller, Nn)
+    robust = nn and config.controller.robust_term is not None
     dt = config.period_s
-    lb = LoopBuilder(("rbv_nn" if config.controller.robust else "rbv_nn_no_robust") if nn else "rbv_ndi")
+    lb = LoopBuilder(("rbv_nn" if robust else "rbv_nn_no_robust") if nn else "rbv_ndi")
     plant = lb.add(RbvPlant(config.plant), "rbv")
     model_params = RbvParams(**{**vars(config.plant), "moment_scale": [1.0, 1.0, 1.0]})
     model = RbvNominalModel(model_params)
@@ -153,10 +148,10 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         times, vals = np.array([0.0, 1.0]), np.hstack([vals, vals])
     cmd = lb.add(TrajectorySource(PiecewisePolynomial.ZeroOrderHold(
         np.append(times, times[-1] + 1e6), np.hstack([vals, vals[:, -1:]]))), "guidance_command")
-    pre = lb.add(ndi.CommandPrefilter(_with_period(config.prefilter, dt)), "command_prefilter")
-    slow = lb.add(ndi.SlowLoopNdi(_with_period(config.slow_loop, dt), model), "slow_loop_ndi")
-    rf = lb.add(ndi.RateCommandFilter(_with_period(config.rate_filter, dt)), "rate_command_filter")
-    fast = lb.add(ndi.FastLoopNdi(_with_period(config.fast_loop, dt), model), "fast_loop_ndi")
+    pre = lb.add(ndi.CommandPrefilter(config.prefilter, dt), "command_prefilter")
+    slow = lb.add(ndi.SlowLoopNdi(config.slow_loop, model, dt), "slow_loop_ndi")
+    rf = lb.add(ndi.RateCommandFilter(config.rate_filter, dt), "rate_command_filter")
+    fast = lb.add(ndi.FastLoopNdi(config.fast_loop, model, dt), "fast_loop_ndi")
     rcs = lb.add(RcsActuator(config.rcs), "rcs_moment_generator")
 
     state = plant.GetOutputPort("state")
@@ -176,9 +171,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
                "fast_loop": fast, "rcs": rcs}
     if nn:
         c = config.controller
-        shl_p = c.shl
-        shl_p.period_s = dt
-        shl_p.seed = int(shl_p.seed + seed)
+        shl_p = dataclasses.replace(c.shl, seed=int(c.shl.seed + seed))
         mux = lb.add(Multiplexer([3, 3, 12]), "nn_signals",
                      inputs=["omega_d", "omega_d_dot", "state"], outputs=["signals"])
         gain = lb.add(MatrixGain(nn_input_gain()), "nn_input_and_xi")
@@ -189,7 +182,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         lb.connect(state, mux.get_input_port(2))
         lb.connect(mux.get_output_port(), gain.get_input_port())
         lb.connect(gain.get_output_port(), split.get_input_port())
-        net = lb.add(ShlNetwork(shl_p), "shl_network")
+        net = lb.add(ShlNetwork(shl_p, NN_OUTPUTS, dt), "shl_network")
         lb.connect(split.get_output_port(0), net.GetInputPort("input"))
         lb.connect(split.get_output_port(1), net.GetInputPort("xi"))
         lb.connect(net.GetOutputPort("output"), fast.GetInputPort("v_ad"))
@@ -198,10 +191,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
                ["W_norm [-]", "V_norm [-]", "V_drift_norm [-]"], lp)
         lb.log("v_ad", net.GetOutputPort("output"),
                ["v_ad_p [rad/s^2]", "v_ad_q [rad/s^2]", "v_ad_r [rad/s^2]"], lp)
-        if c.robust:
-            rt_p = c.robust_term
-            rt_p.period_s = dt
-            rt = lb.add(RobustTerm(rt_p), "robust_term")
+        if robust:
+            rt = lb.add(RobustTerm(c.robust_term, NN_OUTPUTS, dt), "robust_term")
             lb.connect(split.get_output_port(1), rt.GetInputPort("xi"))
             lb.connect(net.GetOutputPort("s_star"), rt.GetInputPort("s_star"))
             lb.connect(rt.GetOutputPort("v_rb"), fast.GetInputPort("v_rb"))
@@ -231,7 +222,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     lb.monitor(state, 6, math.radians(-15.0), math.radians(30.0), "angle of attack alpha [rad]")
     lb.monitor(state, 7, math.radians(-20.0), math.radians(20.0), "sideslip beta [rad]")
     lb.monitor(state, 2, 1000.0, 1.0e5, "altitude h [m]")
-    for t, a0, a1, what in _command_events(config.command):
+    for t, what in _command_events(config.command):
         lb.event(t, what)
     if config.plant.perturbation_onset_s > 0 and config.plant.moment_scale != [1.0, 1.0, 1.0]:
         lb.event(config.plant.perturbation_onset_s,
@@ -257,5 +248,5 @@ def _command_events(cmd: CommandSchedule):
     for i in range(1, len(cmd.times_s)):
         parts = [f"{n} {fmt(v[i - 1])}->{fmt(v[i])} deg" for n, v in names if v[i] != v[i - 1]]
         if parts:
-            out.append((cmd.times_s[i], None, None, ", ".join(parts)))
+            out.append((cmd.times_s[i], ", ".join(parts)))
     return out

@@ -33,8 +33,7 @@ from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, 
 from neuroadapt.systems.short_period.commands import FilteredPulseCommand, PulseTrainParams
 from neuroadapt.systems.networks import growing_rbf as grbf
 from neuroadapt.systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse
-from neuroadapt.params import (check_finite, check_nonnegative, check_positive, fmt,
-                                           validate)
+from neuroadapt.params import check_finite, check_nonnegative, check_positive, fmt
 
 SURFACES = ("left elevator", "right elevator")
 ALPHA_ENVELOPE_RAD = math.radians(90.0)
@@ -83,10 +82,6 @@ class WindowParams:
     settle_s: float = 100.0
     recovery_s: float = 20.0
 
-    def check(self) -> None:
-        check_nonnegative("settle_s", self.settle_s)
-        check_nonnegative("recovery_s", self.recovery_s)
-
 
 @dataclass
 class Config:
@@ -125,11 +120,9 @@ class Config:
         check_nonnegative("integral_gain", self.integral_gain)
         check_finite("initial_alpha_deg", self.initial_alpha_deg)
         check_finite("initial_q_deg_s", self.initial_q_deg_s)
-        if abs(self.initial_alpha_deg) >= math.degrees(ALPHA_ENVELOPE_RAD):
+        if not abs(self.initial_alpha_deg) < math.degrees(ALPHA_ENVELOPE_RAD):
             raise ValueError(f"initial_alpha_deg: must be inside the +/-90 deg envelope "
                              f"(got {fmt(self.initial_alpha_deg)})")
-        check_positive("log_period_s", self.log_period_s)
-        check_positive("parameter_log_period_s", self.parameter_log_period_s)
         if self.actuator.size != 2:
             raise ValueError(f"actuator.size: must be 2 (left, right elevator) (got {self.actuator.size})")
         for i, net in enumerate(("nn1", "nn2")):
@@ -168,7 +161,6 @@ def inversion_terms(plant: ShortPeriodParams):
 
 def build(config: Config, seed: int = 0) -> ClosedLoop:
     """The closed loop of Fig. 2 (``seed`` is unused: the loop is deterministic)."""
-    validate(config, "config")
     abnc = isinstance(config.controller, Abnc)
     Za, Zq, Zde, Ma, Mq, Mde = inversion_terms(config.plant)
     dt = config.period_s

@@ -41,13 +41,9 @@ def _layer_bases():
 _BASES = _layer_bases()
 
 
-def geopotential_m(h_m: float) -> float:
-    return R0_M * h_m / (R0_M + h_m)
-
-
 def temperature_pressure(h_m: float):
     """(T [K], p [Pa]) at geometric altitude h [m] (h below 0 uses the first layer)."""
-    H = R0_M * h_m / (R0_M + h_m)
+    H = R0_M * h_m / (R0_M + h_m)            # geopotential height [m]
     base = _BASES[0]
     for b in _BASES:
         if H >= b[0]:

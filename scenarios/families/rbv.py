@@ -1,27 +1,31 @@
 """Scenario family ``rbv``: metrics of spec rbv.md Section 7 and the paper's Fig. 8 views."""
-import math
+import dataclasses
 from pathlib import Path
 
 import numpy as np
 
 from neuroadapt.diagrams import rbv as dg
 from neuroadapt.scenarios.family import Family, RunData
-from neuroadapt.scenarios.metrics import rms
-from neuroadapt.scenarios.plotting import figure, finish, legend_outside, save
+from neuroadapt.scenarios.metrics import Window, rms, windowed
+from neuroadapt.scenarios import plotting
+from neuroadapt.scenarios.plotting import figure, save
 
-ANGLES = (("alpha", 0), ("beta", 1), ("bank", 2))
-LAST_S = 10.0
+ANGLES = (("alpha", "alpha"), ("beta", "beta"), ("bank", "mu"))
+LAST_S = 10.0          # weights and psi: the last 10 s of the scenario against before
+FINAL_S = 7.0          # alpha error: the last 7 s of the scenario
+ONSET_S = 5.0          # alpha error: the first 5 s after a perturbation onset
 
 
-def _f(x):
-    return None if x is None else float(x)
+def _columns(data: RunData, logger: str, labels) -> np.ndarray:
+    """The columns ``labels`` of ``logger``, shape (n, len(labels))."""
+    return np.stack([data.column(logger, lab) for lab in labels], axis=1)
 
 
 def attitude_errors(data: RunData, reference: str = "reference"):
     """(t, e (n, 3) [deg]) = Omega_ref - Omega with the bank error wrapped, on the vehicle log."""
     t = data.times["vehicle"]
-    x = data.values["vehicle"][:, 6:9]
-    r = data.values[reference]
+    x = _columns(data, "vehicle", ("alpha", "beta", "mu"))
+    r = data.values[reference]            # (alpha, beta, mu) of the reference or command
     n = min(len(t), len(r))
     e = np.degrees(r[:n] - x[:n])
     e[:, 2] = (e[:, 2] + 180.0) % 360.0 - 180.0
@@ -45,37 +49,65 @@ def _max_abs(x):
     return float(np.max(np.abs(x))) if x.size else None
 
 
+def _rms(x):
+    return rms(x) if x.size else None
+
+
+def _windows(data: RunData, config: dg.Config) -> list[Window]:
+    """The time windows of the metrics, from the scenario: the last 10 s and the time
+    before it (weights), the last 7 s (alpha error), the 5 s after a perturbation onset."""
+    T = data.duration_s
+    wins = [Window("last_10s", T - LAST_S, T), Window("before_last_10s", 0.0, T - LAST_S),
+            Window("last_7s", T - FINAL_S, T)]
+    onset = config.plant.perturbation_onset_s
+    if onset > 0:
+        wins.append(Window("onset_5s", onset, onset + ONSET_S))
+    return wins
+
+
+def _in(data: RunData, out: dict, key: str, w: Window, t, fn, closed: bool = True):
+    """fn(mask) over window ``w`` of the samples ``t`` (half-open [t0, t1) unless
+    ``closed``), or None and a reason when the run did not reach the window's end."""
+    vals, reasons = windowed(key, [w], t, lambda m: fn(m if closed else m & (t < w.t1)),
+                             data.sim_time_s)
+    if reasons:
+        out.setdefault("null_reasons", {}).update(reasons)
+    return vals[f"{key}_{w.name}"]
+
+
 def metrics(data: RunData, config: dg.Config) -> dict:
     out = {}
+    wins = {w.name: w for w in _windows(data, config)}
+    out["windows_s"] = {k: [w.t0, w.t1] for k, w in wins.items()}
     t, e = attitude_errors(data)
-    if t.size == 0:
-        return {"null_reason": "no samples"}
     ms = settled_mask(t, config, data.duration_s)
     _, ec = attitude_errors(data, "command")
-    for name, i in ANGLES:
-        out[f"{name}_error_rms_deg"] = rms(e[:, i])
+    for name, _ in ANGLES:
+        i = [a for a, _ in ANGLES].index(name)
+        out[f"{name}_error_rms_deg"] = _rms(e[:, i])
         out[f"{name}_error_max_deg"] = _max_abs(e[:, i])
         out[f"{name}_error_rms_settled_deg"] = rms(e[ms, i]) if ms.any() else None
         out[f"{name}_error_max_settled_deg"] = _max_abs(e[ms, i]) if ms.any() else None
-        out[f"{name}_error_vs_command_rms_deg"] = rms(ec[:, i])
-    onset = config.plant.perturbation_onset_s
-    if onset > 0:
-        m = (t >= onset) & (t < onset + 5.0)
-        out["alpha_error_max_onset_5s_deg"] = _max_abs(e[m, 0]) if m.any() else None
-        out["alpha_error_mean_abs_onset_5s_deg"] = float(np.mean(np.abs(e[m, 0]))) if m.any() else None
-    m = t >= data.duration_s - 7.0
-    out["alpha_error_mean_abs_last_7s_deg"] = (float(np.mean(np.abs(e[m, 0])))
-                                               if m.any() and data.sim_time_s >= data.duration_s - 1e-9
-                                               else None)
+        out[f"{name}_error_vs_command_rms_deg"] = _rms(ec[:, i])
+    if "onset_5s" in wins:
+        w = wins["onset_5s"]
+        out["alpha_error_max_onset_5s_deg"] = _in(
+            data, out, "alpha_error", w, t, lambda m: _max_abs(e[m, 0]), closed=False)
+        out["alpha_error_mean_abs_onset_5s_deg"] = _in(
+            data, out, "alpha_error", w, t,
+            lambda m: float(np.mean(np.abs(e[m, 0]))) if m.any() else None, closed=False)
+    out["alpha_error_mean_abs_last_7s_deg"] = _in(
+        data, out, "alpha_error", wins["last_7s"], t,
+        lambda m: float(np.mean(np.abs(e[m, 0]))) if m.any() else None)
     # rate loop
-    x = data.values["vehicle"]
-    wd = data.values["rate_reference"]
-    n = min(len(x), len(wd))
-    ew = np.degrees(wd[:n] - x[:n, 9:12])
-    out["rate_error_rms_deg_s"] = [rms(ew[:, i]) for i in range(3)]
+    wd = data.values["rate_reference"]            # (p_d, q_d, r_d)
+    w_body = _columns(data, "vehicle", ("p", "q", "r"))
+    n = min(len(w_body), len(wd))
+    ew = np.degrees(wd[:n] - w_body[:n])
+    out["rate_error_rms_deg_s"] = [_rms(ew[:, i]) for i in range(3)]
     out["rate_error_max_deg_s"] = [_max_abs(ew[:, i]) for i in range(3)]
     # moments
-    Mc = data.values["moment_command"]
+    Mc = data.values["moment_command"]             # (x, y, z)
     tm = data.times["moment_command"]
     lim = np.asarray(config.rcs.max_moment_Nm)
     out["moment_command_max_Nm"] = [_max_abs(Mc[:, i]) for i in range(3)]
@@ -83,39 +115,32 @@ def metrics(data: RunData, config: dg.Config) -> dict:
     out["moment_saturation_time_s"] = ((np.abs(Mc) >= lim).sum(axis=0) * config.log_period_s).tolist()
     out["control_effort_Nm_s"] = (np.trapezoid(np.abs(Mc), tm, axis=0).tolist()
                                   if len(tm) > 1 else None)
-    # network
-    nn = "weight_norms" in data.values
-    last = None
-    if nn:
+    # network and robust term: their last 10 s against the time before
+    last, before = wins["last_10s"], wins["before_last_10s"]
+    series = {}
+    if "weight_norms" in data.values:
         tw = data.times["weight_norms"]
-        W = data.values["weight_norms"]
-        last = tw >= data.duration_s - LAST_S
-        early = tw < data.duration_s - LAST_S
-        for key, i in (("W_norm", 0), ("V_norm", 1), ("V_drift_norm", 2)):
-            out[f"{key}_max"] = _max_abs(W[:, i])
-            out[f"{key}_max_last_10s"] = _max_abs(W[last, i]) if last.any() else None
-            out[f"{key}_max_before_last_10s"] = _max_abs(W[early, i]) if early.any() else None
-            out[f"{key}_final"] = float(W[-1, i]) if W.size else None
-        out["v_ad_max"] = _max_abs(np.linalg.norm(data.values["v_ad"], axis=1))
-    else:
         for key in ("W_norm", "V_norm", "V_drift_norm"):
+            series[key] = (tw, data.column("weight_norms", key))
+    if "psi" in data.values:
+        series["psi"] = (data.times["psi"], data.column("psi", "psi"))
+    for key in ("W_norm", "V_norm", "V_drift_norm", "psi"):
+        if key not in series:
             for suffix in ("max", "max_last_10s", "max_before_last_10s", "final"):
                 out[f"{key}_{suffix}"] = None
-        out["v_ad_max"] = None
-    if "psi" in data.values:
-        tp = data.times["psi"]
-        psi = data.values["psi"][:, 0]
-        lp, ep = tp >= data.duration_s - LAST_S, tp < data.duration_s - LAST_S
-        out["psi_max"] = _max_abs(psi)
-        out["psi_max_last_10s"] = _max_abs(psi[lp]) if lp.any() else None
-        out["psi_max_before_last_10s"] = _max_abs(psi[ep]) if ep.any() else None
-        out["psi_final"] = float(psi[-1]) if psi.size else None
-        out["v_rb_max"] = _max_abs(np.linalg.norm(data.values["v_rb"], axis=1))
-    else:
-        for suffix in ("max", "max_last_10s", "max_before_last_10s", "final"):
-            out[f"psi_{suffix}"] = None
-        out["v_rb_max"] = None
-    if nn and out["W_norm_max_last_10s"] is not None and out["W_norm_max_before_last_10s"] is not None:
+            continue
+        ts, y = series[key]
+        out[f"{key}_max"] = _max_abs(y)
+        out[f"{key}_max_last_10s"] = _in(data, out, f"{key}_max", last, ts,
+                                         lambda m: _max_abs(y[m]))
+        out[f"{key}_max_before_last_10s"] = _in(data, out, f"{key}_max", before, ts,
+                                                lambda m: _max_abs(y[m]), closed=False)
+        out[f"{key}_final"] = float(y[-1]) if y.size else None
+    out["v_ad_max"] = (_max_abs(np.linalg.norm(data.values["v_ad"], axis=1))
+                       if "v_ad" in data.values else None)
+    out["v_rb_max"] = (_max_abs(np.linalg.norm(data.values["v_rb"], axis=1))
+                       if "v_rb" in data.values else None)
+    if out["W_norm_max_last_10s"] is not None and out["W_norm_max_before_last_10s"] is not None:
         grow = out["W_norm_max_last_10s"] > out["W_norm_max_before_last_10s"]
         if out["psi_max_last_10s"] is not None and out["psi_max_before_last_10s"] is not None:
             grow = grow or out["psi_max_last_10s"] > out["psi_max_before_last_10s"]
@@ -123,18 +148,21 @@ def metrics(data: RunData, config: dg.Config) -> dict:
     else:
         out["weights_growing_last_10s"] = None
     # flags (spec 7)
-    alpha = np.degrees(x[:, 6])
-    beta = np.degrees(x[:, 7])
-    air = data.values["air_data"]
+    x = data.values["vehicle"]
+    alpha = np.degrees(data.column("vehicle", "alpha"))
+    beta = np.degrees(data.column("vehicle", "beta"))
+    qbar, mach = data.column("air_data", "qbar"), data.column("air_data", "mach")
+    fit = data.column("air_data", "fit_range_exceeded")
     out["flag_nonfinite"] = bool(not np.all(np.isfinite(x)))
     out["flag_beta_over_5deg"] = bool(np.any(np.abs(beta) > 5.0))
     out["flag_alpha_outside_fit_range"] = bool(np.any((alpha < -1.0) | (alpha > 12.0)))
-    out["flag_mach_outside_3_15"] = bool(np.any((air[:, 1] < 3.0) | (air[:, 1] > 15.0)))
-    out["flag_fit_range_exceeded"] = bool(np.any(air[:, 2] > 0.5))
+    out["flag_mach_outside_3_15"] = bool(np.any((mach < 3.0) | (mach > 15.0)))
+    out["flag_fit_range_exceeded"] = bool(np.any(fit > 0.5))
     out["beta_max_abs_deg"] = _max_abs(beta)
-    out["mach_range"] = [float(air[:, 1].min()), float(air[:, 1].max())]
-    out["qbar_max_Pa"] = float(air[:, 0].max())
-    out["altitude_final_m"] = float(x[-1, 2])
+    out["mach_range"] = [float(mach.min()), float(mach.max())] if mach.size else None
+    out["qbar_max_Pa"] = float(qbar.max()) if qbar.size else None
+    h = data.column("vehicle", "h")
+    out["altitude_final_m"] = float(h[-1]) if h.size else None
     return out
 
 
@@ -142,14 +170,28 @@ def metrics(data: RunData, config: dg.Config) -> dict:
 def attitude_axes(axes, data: RunData, label: str, style="-", with_reference=True):
     """alpha, beta, mu panels: command (dashed), reference (dotted), response."""
     tv = data.times["vehicle"]
-    x = data.values["vehicle"]
-    for i, (ax, sym) in enumerate(zip(axes, (r"\alpha", r"\beta", r"\mu"))):
+    for ax, sym, name in zip(axes, (r"\alpha", r"\beta", r"\mu"), ("alpha", "beta", "mu")):
         if with_reference:
-            ax.plot(data.times["command"], np.degrees(data.values["command"][:, i]), "k--", lw=0.8,
-                    label=f"${sym}_c$ command")
-            ax.plot(data.times["reference"], np.degrees(data.values["reference"][:, i]), ":",
+            ax.plot(data.times["command"], np.degrees(data.column("command", f"{name}_c")), "k--",
+                    lw=0.8, label=f"${sym}_c$ command")
+            ax.plot(data.times["reference"], np.degrees(data.column("reference", f"{name}_d")), ":",
                     color="0.4", lw=1.2, label=f"${sym}_d$ reference")
-        ax.plot(tv, np.degrees(x[:, 6 + i]), style, lw=1, label=f"${sym}$ {label}")
+        ax.plot(tv, np.degrees(data.column("vehicle", name)), style, lw=1, label=f"${sym}$ {label}")
+
+
+def finish(fig, axes, data: RunData) -> None:
+    """plotting.finish with the guidance steps named on the time axis, not in a legend:
+    a dotted line per step on every panel and its text (``alpha_c 2->10 deg``) at the
+    top of the first panel (six legend entries that look alike said nothing)."""
+    events = [e for e in data.events if e.time_s <= data.sim_time_s]
+    plotting.finish(fig, axes, dataclasses.replace(data, events=[]))
+    for ax in axes:
+        for e in events:
+            ax.axvline(e.time_s, color=plotting.EVENT_COLOR, ls=":", lw=1.0)
+    for e in events:
+        axes[0].annotate(e.label, xy=(e.time_s, 1.0), xycoords=("data", "axes fraction"),
+                         xytext=(2, -3), textcoords="offset points", rotation=90, fontsize=6,
+                         va="top", ha="left", color=plotting.EVENT_COLOR)
 
 
 def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
@@ -173,15 +215,16 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
     if nn:
         fig, axes = figure(3, f"{data.scenario}: network weights and robust gain (cf. paper Fig. 8)")
         tw = data.times["weight_norms"]
-        W = data.values["weight_norms"]
-        axes[0].plot(tw, W[:, 0], lw=1, label=r"$\|\hat W\|_F$")
+        W_norm, V_norm, V_drift = (data.column("weight_norms", k)
+                                   for k in ("W_norm", "V_norm", "V_drift_norm"))
+        axes[0].plot(tw, W_norm, lw=1, label=r"$\|\hat W\|_F$")
         axes[0].set_ylabel(r"$\|\hat W\|_F$ [-]")
-        axes[1].plot(tw, W[:, 2], lw=1, color="tab:orange",
+        axes[1].plot(tw, V_drift, lw=1, color="tab:orange",
                      label=r"$\|\hat V - V_0\|_F$" + f"\n" + r"($\|\hat V\|_F$ "
-                     + f"{W[:, 1].min():.3f}...{W[:, 1].max():.3f})")
+                     + f"{V_norm.min():.3f}...{V_norm.max():.3f})")
         axes[1].set_ylabel(r"$\|\hat V - V_0\|_F$ [-]")
         if "psi" in data.values:
-            axes[2].plot(data.times["psi"], data.values["psi"][:, 0], lw=1, label=r"$\psi$")
+            axes[2].plot(data.times["psi"], data.column("psi", "psi"), lw=1, label=r"$\psi$")
         axes[2].plot(data.times["v_ad"], np.linalg.norm(data.values["v_ad"], axis=1), lw=0.8,
                      label=r"$\|v_{ad}\|$ [rad/s$^2$]")
         if "v_rb" in data.values:
@@ -208,16 +251,14 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
     # flight condition
     fig, axes = figure(4, f"{data.scenario}: flight condition")
     tv = data.times["vehicle"]
-    x = data.values["vehicle"]
-    air = data.values["air_data"]
     ta = data.times["air_data"]
-    axes[0].plot(tv, x[:, 2] / 1e3, lw=1, label="h")
+    axes[0].plot(tv, data.column("vehicle", "h") / 1e3, lw=1, label="h")
     axes[0].set_ylabel("altitude [km]")
-    axes[1].plot(tv, x[:, 3], lw=1, label="V")
+    axes[1].plot(tv, data.column("vehicle", "V"), lw=1, label="V")
     axes[1].set_ylabel("speed [m/s]")
-    axes[2].plot(ta, air[:, 1], lw=1, label="Mach")
+    axes[2].plot(ta, data.column("air_data", "mach"), lw=1, label="Mach")
     axes[2].set_ylabel("Mach [-]")
-    axes[3].plot(ta, air[:, 0] / 1e3, lw=1, label=r"$\bar q$")
+    axes[3].plot(ta, data.column("air_data", "qbar") / 1e3, lw=1, label=r"$\bar q$")
     axes[3].set_ylabel("dynamic pressure [kPa]")
     axes[3].set_xlabel("time [s]")
     finish(fig, axes, data)

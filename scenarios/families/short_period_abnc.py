@@ -8,7 +8,7 @@ import numpy as np
 
 from neuroadapt.diagrams import short_period_abnc as dg
 from neuroadapt.scenarios.family import Family, RunData
-from neuroadapt.scenarios.metrics import failure_windows, rms, windowed
+from neuroadapt.scenarios.metrics import WindowSpec, rms, window_values
 from neuroadapt.scenarios.plotting import figure, finish, save
 from neuroadapt.systems.networks import growing_rbf as grbf
 
@@ -25,33 +25,37 @@ def metrics(data: RunData, config: dg.Config) -> dict:
     and after each failure (``config.windows``), extremes and neuron counts."""
     t = data.times["aircraft"]
     alpha = data.column("aircraft", "alpha")
-    alpha_d = np.interp(t, data.times["alpha_command"], data.column("alpha_command", "alpha_d"))
-    elev = data.values["elevators"]
-    wins = failure_windows(data.event_times, data.duration_s, config.windows.settle_s,
-                           config.windows.recovery_s)
+    alpha_d = (np.interp(t, data.times["alpha_command"], data.column("alpha_command", "alpha_d"))
+               if t.size else np.zeros(0))
+    elev = np.concatenate([data.column("elevators", "elevator_left"),
+                           data.column("elevators", "elevator_right")])
+    command = data.column("elevator_command", "delta_e_command")
 
     def nrmse(m):
         den = rms(alpha_d[m])
         return rms(alpha[m] - alpha_d[m]) / den if m.any() and den > 0 else None
 
-    values, reasons = windowed("alpha_nrmse", wins, t, nrmse, data.sim_time_s)
-    out = dict(values)
-    out["windows_s"] = {w.name: [w.t0, w.t1] for w in wins}
-    if reasons:
-        out["null_reasons"] = reasons
+    out: dict = {}
+    window_values(out, "alpha_nrmse", windows(config), data, t, nrmse)
     out.update({
         "alpha_max_abs_deg": math.degrees(float(np.max(np.abs(alpha)))) if alpha.size else None,
         "elevator_max_abs_deg": math.degrees(float(np.max(np.abs(elev)))) if elev.size else None,
-        "elevator_command_max_abs_deg": math.degrees(float(np.max(np.abs(
-            data.values["elevator_command"])))) if elev.size else None,
+        "elevator_command_max_abs_deg": (math.degrees(float(np.max(np.abs(command))))
+                                         if command.size else None),
     })
+    out["neurons"] = {}
     if isinstance(config.controller, dg.Abnc):
-        out["neurons"] = {name: int(data.values[f"{key}_parameters"][-1, 0])
-                          for name, key in (("NN1", "nn1"), ("NN2", "nn2"))
-                          if data.values[f"{key}_parameters"].size}
-    else:
-        out["neurons"] = {}
+        # the first entry of a network's learning state is its active neuron count m
+        out["neurons"] = {name: (int(n[-1]) if n.size else None)
+                          for name, n in (("NN1", data.column("nn1_parameters", "w0")),
+                                          ("NN2", data.column("nn2_parameters", "w0")))}
     return out
+
+
+def windows(config: dg.Config) -> WindowSpec:
+    """The tracking windows: from ``config.windows.settle_s`` to the first failure, then
+    from ``recovery_s`` after each failure to the next (or the end of the scenario)."""
+    return WindowSpec(settle_s=config.windows.settle_s, recovery_s=config.windows.recovery_s)
 
 
 def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
@@ -65,8 +69,12 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
     ax1.plot(t, np.degrees(data.column("aircraft", "alpha")), lw=1, label=r"$\alpha$")
     ax1.set_ylabel("angle of attack [deg]")
     te = data.times["elevators"]
-    ax2.plot(te, np.degrees(data.column("elevators", "elevator_left")), lw=1, label="left elevator")
-    ax2.plot(te, np.degrees(data.column("elevators", "elevator_right")), lw=1, label="right elevator")
+    # the two elevators coincide until the failure: the right one is drawn dashed on top
+    # of a wider left one, so both stay visible where they overlap
+    ax2.plot(te, np.degrees(data.column("elevators", "elevator_left")), "-", color="tab:blue",
+             lw=2.2, alpha=0.6, label="left elevator")
+    ax2.plot(te, np.degrees(data.column("elevators", "elevator_right")), "--", color="tab:orange",
+             lw=1.0, label="right elevator")
     ax2.set_ylabel("elevator [deg]")
     ax2.set_xlabel("time [s]")
     finish(fig, (ax1, ax2), data)

@@ -69,16 +69,16 @@ def initial_weights(n_inputs, n_hidden, n_outputs, init_range, seed):
 class ShlParams:
     """SHL network (spec rbv.md 4.4-4.6; every value [C], reading A15).
 
-    n_inputs n1, n_hidden n2, n_outputs n3; input_scale (n1): x = input / input_scale;
+    n_hidden n2; input_scale (n1 entries, one per input: the input size n1 is its
+    length): x = input / input_scale;
     gamma_V, gamma_W: adaptation gains Gamma = gamma I; lambda_V, lambda_W: the
     e-modification-like leakage towards V0, W0; init_range: V(0) ~ U(-r, r);
-    seed: of V(0); adapt: False freezes the weights (v_ad stays W0^T sigma = 0);
-    period_s: update period (forward Euler).
+    seed: of V(0); adapt: False freezes the weights (v_ad stays W0^T sigma = 0).
+    The output size n3 and the update period (forward Euler) are the diagram's:
+    constructor arguments of ``ShlNetwork``.
     """
 
-    n_inputs: int = 9
     n_hidden: int = 10
-    n_outputs: int = 3
     input_scale: list[float] = field(
         default_factory=lambda: [0.05, 0.05, 0.05, 0.5, 0.5, 0.5, 0.5, 0.5, 0.5])
     gamma_V: float = 10.0
@@ -88,12 +88,15 @@ class ShlParams:
     init_range: float = 0.5
     seed: int = 1
     adapt: bool = True
-    period_s: float = 0.01
+
+    @property
+    def n_inputs(self) -> int:
+        return len(self.input_scale)
 
     def check(self) -> None:
-        check_int("n_inputs", self.n_inputs, lo=1)
         check_int("n_hidden", self.n_hidden, lo=1)
-        check_int("n_outputs", self.n_outputs, lo=1)
+        if len(self.input_scale) < 1:
+            raise ValueError("input_scale: must have at least one entry (got [])")
         check_size("input_scale", self.input_scale, self.n_inputs)
         for i, v in enumerate(self.input_scale):
             check_positive(f"input_scale[{i}]", v)
@@ -105,7 +108,6 @@ class ShlParams:
         check_int("seed", self.seed, lo=0)
         if not isinstance(self.adapt, bool):
             raise ValueError(f"adapt: must be true or false (got {self.adapt!r})")
-        check_positive("period_s", self.period_s)
 
 
 class ShlNetwork(LeafSystem):
@@ -121,10 +123,14 @@ class ShlNetwork(LeafSystem):
     of (44) with the same values.
     """
 
-    def __init__(self, params: ShlParams | None = None, name: str = "shl"):
+    def __init__(self, params: ShlParams | None = None, n_outputs: int = 3,
+                 period_s: float = 0.01, name: str = "shl"):
         super().__init__()
         self.params = p = validated(params if params is not None else ShlParams())
-        self.n1, self.n2, self.n3 = p.n_inputs, p.n_hidden, p.n_outputs
+        check_int("n_outputs", n_outputs, lo=1)
+        check_positive("period_s", period_s)
+        self.period_s = period_s
+        self.n1, self.n2, self.n3 = p.n_inputs, p.n_hidden, n_outputs
         self.V0, self.W0 = initial_weights(self.n1, self.n2, self.n3, p.init_range, p.seed)
         self._nV = self.V0.size
         self._scale = 1.0 / np.asarray(p.input_scale, float)
@@ -141,7 +147,7 @@ class ShlNetwork(LeafSystem):
         self.DeclareStateOutputPort("output", self._gout)
         self.DeclareStateOutputPort("s_star", self._gs)
         self.DeclareStateOutputPort("weight_norms", self._gn)
-        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
         self.set_name(name)
 
     def weights(self, context):
@@ -154,7 +160,7 @@ class ShlNetwork(LeafSystem):
         # (44) by forward Euler, written in place into Drake's discrete-state buffer:
         # V+ = V - h gamma_V [xbar (xi W^T sigma') + lambda_V (V - V0)], same for W.
         p = self.params
-        h = p.period_s
+        h = self.period_s
         n1, n2 = self.n1 + 1, self.n2
         w = context.get_discrete_state(self._gw).get_value()
         V = w[:self._nV].reshape(n1, n2)

@@ -25,7 +25,7 @@ import numpy as np
 from pydrake.systems.framework import Diagram, DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import Demultiplexer, LinearSystem
 
-from neuroadapt.params import check_positive, check_size, validated
+from neuroadapt.params import check_positive, check_size, fmt, validated
 
 ALPHA, BETA, MU = 6, 7, 8
 
@@ -77,19 +77,21 @@ def moment_command(x, omega_d, omega_d_dot, v_ad, v_rb, K_omega, model):
 @dataclass
 class PrefilterParams:
     """Second-order command prefilter (spec 4.1, [C]): natural_frequency_rad_s per channel
-    (alpha, beta, mu), damping zeta, period_s."""
+    (alpha, beta, mu), damping zeta.  The period is the diagram's (a constructor argument)."""
 
     natural_frequency_rad_s: list[float] = field(default_factory=lambda: [1.0, 1.0, 0.8])
     damping: float = 1.0
-    period_s: float = 0.01
 
     def check(self) -> None:
         _check_vec("natural_frequency_rad_s", self.natural_frequency_rad_s)
         check_positive("damping", self.damping)
-        check_positive("period_s", self.period_s)
-        h = self.period_s * max(self.natural_frequency_rad_s)
-        if h > 0.5:
-            raise ValueError(f"period_s: must be <= 0.5 / max natural frequency (got {self.period_s!r})")
+
+    def check_period(self, period_s: float) -> None:
+        """Forward Euler needs period_s * max(w_n) <= 0.5."""
+        check_positive("period_s", period_s)
+        if period_s * max(self.natural_frequency_rad_s) > 0.5:
+            raise ValueError(f"natural_frequency_rad_s: must be <= 0.5 / period_s "
+                             f"({fmt(0.5 / period_s)} rad/s) (got {fmt(self.natural_frequency_rad_s)})")
 
 
 class CommandPrefilter(Diagram):
@@ -104,10 +106,12 @@ class CommandPrefilter(Diagram):
     Omega_d_dot.  ``set_reference`` sets Omega_d(0) (spec: Omega_d(0) = Omega(0)).
     """
 
-    def __init__(self, params: PrefilterParams | None = None, name: str = "prefilter"):
+    def __init__(self, params: PrefilterParams | None = None, period_s: float = 0.01,
+                 name: str = "prefilter"):
         super().__init__()
         self.params = p = validated(params if params is not None else PrefilterParams())
-        h = p.period_s
+        p.check_period(period_s)
+        self.period_s = h = period_s
         wn = np.asarray(p.natural_frequency_rad_s, float)
         I = np.eye(3)
         A = np.block([[I, h * I], [-h * np.diag(wn ** 2), I - h * np.diag(2 * p.damping * wn)]])
@@ -131,15 +135,13 @@ class CommandPrefilter(Diagram):
 # ---------------------------------------------------------------- slow loop
 @dataclass
 class SlowLoopParams:
-    """Slow (attitude) loop: gain_rad_s = K_Omega = omega_s diag (alpha, beta, mu) [1/s],
-    period_s (spec 4.2, [C])."""
+    """Slow (attitude) loop: gain_rad_s = K_Omega = omega_s diag (alpha, beta, mu) [1/s]
+    (spec 4.2, [C]).  The period is the diagram's (a constructor argument)."""
 
     gain_rad_s: list[float] = field(default_factory=lambda: [2.0, 2.0, 2.0])
-    period_s: float = 0.01
 
     def check(self) -> None:
         _check_vec("gain_rad_s", self.gain_rad_s)
-        check_positive("period_s", self.period_s)
 
 
 class SlowLoopNdi(LeafSystem):
@@ -150,9 +152,12 @@ class SlowLoopNdi(LeafSystem):
     Output ports (state): ``rate_command`` (3) [rad/s] omega_c = (p_c, q_c, r_c).
     """
 
-    def __init__(self, params: SlowLoopParams | None, model, name: str = "slow_loop"):
+    def __init__(self, params: SlowLoopParams | None, model, period_s: float = 0.01,
+                 name: str = "slow_loop"):
         super().__init__()
         self.params = p = validated(params if params is not None else SlowLoopParams())
+        check_positive("period_s", period_s)
+        self.period_s = period_s
         self.model = model
         self._K = np.asarray(p.gain_rad_s, float)
         self._x = self.DeclareVectorInputPort("state", 12)
@@ -160,7 +165,7 @@ class SlowLoopNdi(LeafSystem):
         self._r = self.DeclareVectorInputPort("reference_rate", 3)
         self._g = self.DeclareDiscreteState(3)
         self.DeclareStateOutputPort("rate_command", self._g)
-        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
         self.set_name(name)
 
     def _update(self, context, ds):
@@ -172,16 +177,20 @@ class SlowLoopNdi(LeafSystem):
 # ---------------------------------------------------------------- rate-command filter
 @dataclass
 class RateFilterParams:
-    """First-order rate-command filter (spec 4.2, A16): tau_s, period_s."""
+    """First-order rate-command filter (spec 4.2, A16): tau_s.  The period is the
+    diagram's (a constructor argument)."""
 
     tau_s: float = 0.05
-    period_s: float = 0.01
 
     def check(self) -> None:
         check_positive("tau_s", self.tau_s)
-        check_positive("period_s", self.period_s)
-        if self.period_s > self.tau_s:
-            raise ValueError(f"period_s: must be <= tau_s ({self.tau_s}) (got {self.period_s!r})")
+
+    def check_period(self, period_s: float) -> None:
+        """Forward Euler needs period_s <= tau_s."""
+        check_positive("period_s", period_s)
+        if period_s > self.tau_s:
+            raise ValueError(f"tau_s: must be >= the controller period {fmt(period_s)} s "
+                             f"(got {fmt(self.tau_s)})")
 
 
 class RateCommandFilter(Diagram):
@@ -195,10 +204,13 @@ class RateCommandFilter(Diagram):
     ``rate_reference_rate`` (3) [rad/s^2] omega_d_dot over the last step.
     """
 
-    def __init__(self, params: RateFilterParams | None = None, name: str = "rate_filter"):
+    def __init__(self, params: RateFilterParams | None = None, period_s: float = 0.01,
+                 name: str = "rate_filter"):
         super().__init__()
         self.params = p = validated(params if params is not None else RateFilterParams())
-        h, tau = p.period_s, p.tau_s
+        p.check_period(period_s)
+        self.period_s = h = period_s
+        tau = p.tau_s
         I = np.eye(3)
         A = np.block([[(1 - h / tau) * I, np.zeros((3, 3))], [-I / tau, np.zeros((3, 3))]])
         B = np.vstack([h / tau * I, I / tau])
@@ -221,15 +233,13 @@ class RateCommandFilter(Diagram):
 # ---------------------------------------------------------------- fast loop
 @dataclass
 class FastLoopParams:
-    """Fast (rate) loop: gain_rad_s = K_omega = omega_k diag (p, q, r) [1/s], period_s
-    (spec 4.3, [C]).  With A = -K_omega, Q = 2 K_omega, B = I: P = I, xi = e_omega^T."""
+    """Fast (rate) loop: gain_rad_s = K_omega = omega_k diag (p, q, r) [1/s]
+    (spec 4.3, [C]); the period is the diagram's (a constructor argument).  With A = -K_omega, Q = 2 K_omega, B = I: P = I, xi = e_omega^T."""
 
     gain_rad_s: list[float] = field(default_factory=lambda: [10.0, 10.0, 10.0])
-    period_s: float = 0.01
 
     def check(self) -> None:
         _check_vec("gain_rad_s", self.gain_rad_s)
-        check_positive("period_s", self.period_s)
 
 
 class FastLoopNdi(LeafSystem):
@@ -241,9 +251,12 @@ class FastLoopNdi(LeafSystem):
     Output ports (state): ``moment_command`` (3) [N m] M_c about body x, y, z.
     """
 
-    def __init__(self, params: FastLoopParams | None, model, name: str = "fast_loop"):
+    def __init__(self, params: FastLoopParams | None, model, period_s: float = 0.01,
+                 name: str = "fast_loop"):
         super().__init__()
         self.params = p = validated(params if params is not None else FastLoopParams())
+        check_positive("period_s", period_s)
+        self.period_s = period_s
         self.model = model
         self._K = np.asarray(p.gain_rad_s, float)
         self._x = self.DeclareVectorInputPort("state", 12)
@@ -253,7 +266,7 @@ class FastLoopNdi(LeafSystem):
         self._rb = self.DeclareVectorInputPort("v_rb", 3)
         self._g = self.DeclareDiscreteState(3)
         self.DeclareStateOutputPort("moment_command", self._g)
-        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
         self.set_name(name)
 
     def _update(self, context, ds):

@@ -33,26 +33,22 @@ def psi_rate(psi, s_star, xi, upsilon, gamma_psi, lambda_psi, psi0):
 @dataclass
 class RobustTermParams:
     """Robust term gains (spec rbv.md 4.6, all [C]): gamma_psi, lambda_psi, upsilon
-    (Upsilon of (43), in the units of xi [rad/s]), psi0 = psi(0), max_psi (cap, inf = none),
-    size n3, period_s (forward Euler)."""
+    (Upsilon of (43), in the units of xi [rad/s]), psi0 = psi(0), max_psi (cap, inf = none).
+    The size n3 and the period (forward Euler) are the diagram's: constructor arguments."""
 
-    size: int = 3
     gamma_psi: float = 1.0
     lambda_psi: float = 0.1
     upsilon: float = 0.01
     psi0: float = 0.0
     max_psi: float = math.inf
-    period_s: float = 0.01
 
     def check(self) -> None:
-        check_int("size", self.size, lo=1)
         check_nonnegative("gamma_psi", self.gamma_psi)
         check_nonnegative("lambda_psi", self.lambda_psi)
         check_positive("upsilon", self.upsilon)
         check_nonnegative("psi0", self.psi0)
         if not self.max_psi > 0:
             raise ValueError(f"max_psi: must be > 0 (got {self.max_psi!r})")
-        check_positive("period_s", self.period_s)
 
 
 class RobustTerm(LeafSystem):
@@ -64,16 +60,20 @@ class RobustTerm(LeafSystem):
     At each update v_rb is formed with the current psi, then psi takes one Euler step.
     """
 
-    def __init__(self, params: RobustTermParams | None = None, name: str = "robust_term"):
+    def __init__(self, params: RobustTermParams | None = None, size: int = 3,
+                 period_s: float = 0.01, name: str = "robust_term"):
         super().__init__()
         self.params = p = validated(params if params is not None else RobustTermParams())
-        self._xi = self.DeclareVectorInputPort("xi", p.size)
+        check_int("size", size, lo=1)
+        check_positive("period_s", period_s)
+        self.size, self.period_s = size, period_s
+        self._xi = self.DeclareVectorInputPort("xi", size)
         self._s = self.DeclareVectorInputPort("s_star", 1)
-        self._gv = self.DeclareDiscreteState(p.size)
+        self._gv = self.DeclareDiscreteState(size)
         self._gpsi = self.DeclareDiscreteState(BasicVector([p.psi0]))
         self.DeclareStateOutputPort("v_rb", self._gv)
         self.DeclareStateOutputPort("psi", self._gpsi)
-        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
         self.set_name(name)
 
     def _update(self, context, discrete_state):
@@ -82,5 +82,5 @@ class RobustTerm(LeafSystem):
         s = float(self._s.Eval(context)[0])
         xi = self._xi.Eval(context)
         discrete_state.set_value(self._gv, robust_term(psi, s, xi, p.upsilon))
-        psi = psi + p.period_s * psi_rate(psi, s, xi, p.upsilon, p.gamma_psi, p.lambda_psi, p.psi0)
+        psi = psi + self.period_s * psi_rate(psi, s, xi, p.upsilon, p.gamma_psi, p.lambda_psi, p.psi0)
         discrete_state.set_value(self._gpsi, [min(psi, p.max_psi)])

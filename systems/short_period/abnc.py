@@ -57,10 +57,6 @@ class AbncStageParams:
         check_nonnegative("integral_gain", self.integral_gain)
         check_positive("period_s", self.period_s)
 
-    @property
-    def n_network_inputs(self) -> int:
-        return self.n_tracked + self.n_feedback
-
 
 class AbncStage(Diagram):
     """Tracking error, pseudo-control and network input of one ABNC stage.

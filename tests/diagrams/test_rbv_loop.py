@@ -6,6 +6,8 @@ import pytest
 from pydrake.systems.analysis import Simulator
 
 from neuroadapt.diagrams import rbv as dg
+from neuroadapt.params import validate
+from neuroadapt.systems.rbv.robust_term import RobustTermParams
 
 
 def _run(config, T, seed=0):
@@ -27,12 +29,12 @@ def test_nn_input_gain_forms_errors_and_xi():
 
 
 def test_loops_build_and_log_what_the_family_needs():
-    nn = dg.build(dg.Config())
+    nn = dg.build(dg.Config(controller=dg.Nn(robust_term=RobustTermParams(upsilon=0.05))))
     assert {"weight_norms", "psi", "v_ad", "v_rb", "vehicle", "reference", "command",
             "moment_command", "moment", "air_data", "rate_reference"} <= set(nn.loggers)
     base = dg.build(dg.Config(controller=dg.Ndi()))
     assert "weight_norms" not in base.loggers and "psi" not in base.loggers
-    ablation = dg.build(dg.Config(controller=dg.Nn(robust=False)))
+    ablation = dg.build(dg.Config(controller=dg.Nn(robust_term=None)))
     assert "weight_norms" in ablation.loggers and "psi" not in ablation.loggers
     assert [e.time_s for e in nn.events] == [2.0, 10.0, 25.0, 30.0, 45.0, 50.0]
 
@@ -62,10 +64,12 @@ def test_same_seed_is_bit_identical_and_seed_changes_V0():
 def test_bad_config_names_the_field():
     cfg = dg.Config()
     cfg.command.alpha_deg = [2.0]
-    with pytest.raises(ValueError, match="alpha_deg"):
-        dg.build(cfg)
+    with pytest.raises(ValueError, match=r"^config\.command\.alpha_deg: must be a vector of length 7"):
+        validate(cfg, "config")
     cfg = dg.Config()
-    cfg.controller.shl.n_inputs = 4
     cfg.controller.shl.input_scale = [1.0] * 4
-    with pytest.raises(ValueError, match="n_inputs"):
-        dg.build(cfg)
+    with pytest.raises(ValueError, match=r"^config\.controller\.shl\.input_scale: must have 9 entries"):
+        validate(cfg, "config")
+    cfg = dg.Config(period_s=0.1)
+    with pytest.raises(ValueError, match=r"^config\.rate_filter\.tau_s: must be >= the controller period"):
+        validate(cfg, "config")

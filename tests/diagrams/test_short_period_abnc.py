@@ -65,13 +65,15 @@ def test_nn2_reads_nn1_output_one_sample_late():
 
 
 def test_bad_config_values_name_the_field():
+    """Built in Python, a block names its class (the YAML path comes from loading,
+    tests/scenarios/test_bad_input_short_period.py); the failure's limits need the diagram."""
     c = dg.Config()
     c.actuator.tau_s = -0.05
-    with pytest.raises(ValueError, match="config.actuator.tau_s"):
+    with pytest.raises(ValueError, match=r"^ActuatorParams\.tau_s: must be > 0"):
         dg.build(c)
     c = dg.Config()
     c.controller.nn2.r = 2.0
-    with pytest.raises(ValueError, match="config.controller.nn2.r"):
+    with pytest.raises(ValueError, match=r"^GrowingRbfParams\.r: must be in"):
         dg.build(c)
     c = dg.Config()
     c.failures[0].position_deg = -30.0

@@ -86,7 +86,7 @@ def _run(params, x, xi, steps):
     b.Connect(se.get_output_port(), net.GetInputPort("xi"))
     d = b.Build()
     sim = Simulator(d)
-    sim.AdvanceTo(params.period_s * (steps - 0.5))
+    sim.AdvanceTo(0.01 * (steps - 0.5))      # the default period 0.01 s
     return net, net.GetMyContextFromRoot(sim.get_context())
 
 
@@ -107,7 +107,7 @@ def test_system_ports_and_one_euler_step():
         s = 1 + shl.s_w(W, xbar, z, ds)
         Vd, Wd = shl.law_rates(V, W, net.V0, net.W0, xbar, xi, z, sb, ds, p.gamma_V, p.gamma_W,
                                p.lambda_V, p.lambda_W)
-        V, W = V + p.period_s * Vd, W + p.period_s * Wd
+        V, W = V + 0.01 * Vd, W + 0.01 * Wd
     Vs, Ws = net.weights(ctx)
     assert np.allclose(Vs, V) and np.allclose(Ws, W) and np.abs(W).max() > 0
     assert np.allclose(net.GetOutputPort("output").Eval(ctx), v)      # computed before the step
@@ -118,7 +118,7 @@ def test_system_ports_and_one_euler_step():
 
 def test_adaptation_learns_a_constant_disturbance():
     """A scalar error loop e' = -K e + v_ad - d with the W-law: v_ad converges to d."""
-    p = ShlParams(n_inputs=1, n_hidden=4, n_outputs=1, input_scale=[1.0], gamma_W=20.0,
+    p = ShlParams(n_hidden=4, input_scale=[1.0], gamma_W=20.0,
                   gamma_V=0.0, lambda_W=0.0, lambda_V=0.0, seed=2)
     V0, W = shl.initial_weights(1, 4, 1, p.init_range, p.seed)
     V = V0.copy()
@@ -142,7 +142,11 @@ def test_frozen_network_does_not_adapt_and_seed_sets_V0():
 
 
 def test_bad_parameters_name_the_field():
-    with pytest.raises(ValueError, match="input_scale"):
-        ShlNetwork(ShlParams(input_scale=[1.0]))
+    with pytest.raises(ValueError, match=r"input_scale: must have at least one entry"):
+        ShlNetwork(ShlParams(input_scale=[]))
+    with pytest.raises(ValueError, match=r"input_scale\[1\]: must be > 0"):
+        ShlNetwork(ShlParams(input_scale=[1.0, -1.0]))
+    with pytest.raises(ValueError, match="n_outputs: must be >= 1"):
+        ShlNetwork(ShlParams(), n_outputs=0)
     with pytest.raises(ValueError, match="gamma_W"):
         ShlNetwork(ShlParams(gamma_W=-1.0))

@@ -39,7 +39,7 @@ def _run(params, xi, s, steps):
     b.Connect(a.get_output_port(), rt.GetInputPort("xi"))
     b.Connect(c.get_output_port(), rt.GetInputPort("s_star"))
     sim = Simulator(b.Build())
-    sim.AdvanceTo(params.period_s * (steps - 0.5))
+    sim.AdvanceTo(0.01 * (steps - 0.5))      # the default period 0.01 s
     return rt, rt.GetMyContextFromRoot(sim.get_context())
 
 
@@ -53,7 +53,7 @@ def test_system_ports_and_euler_steps():
     psi = 0.1
     for _ in range(3):
         v = robust_term(psi, s, xi, p.upsilon)
-        psi += p.period_s * psi_rate(psi, s, xi, p.upsilon, p.gamma_psi, p.lambda_psi, p.psi0)
+        psi += 0.01 * psi_rate(psi, s, xi, p.upsilon, p.gamma_psi, p.lambda_psi, p.psi0)
     assert rt.GetOutputPort("psi").Eval(ctx)[0] == pytest.approx(psi, rel=1e-12)
     assert np.allclose(rt.GetOutputPort("v_rb").Eval(ctx), v)
 
