@@ -195,6 +195,8 @@ def parser() -> argparse.ArgumentParser:
         add_campaign = None
     if add_campaign is not None:
         add_campaign(sub)
+        from neuroadapt.campaigns.gallery.cli import add_parser as add_gallery
+        add_gallery(sub)
     return ap
 
 

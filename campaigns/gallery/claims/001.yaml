@@ -1,0 +1,128 @@
+# Paper 001: NN robust adaptive dynamic inversion, reusable booster (RBV).
+paper: "001"
+title: "NN robust adaptive dynamic inversion: reusable booster attitude"
+source: "Neural network robust adaptive dynamic inversion of a reusable boosted vehicle (the project's copy prints neither authors nor venue)"
+summary: "Two-time-scale NDI plus a single-hidden-layer network and a robust term, alpha / bank manoeuvre at Mach 6 with a +-30 % aerodynamic moment error unknown to the controller."
+docs: [rbv.md]
+families: [rbv]
+runs:
+  - {name: rbv}
+  - {name: rbv-ndi}
+  - {name: rbv-plus30}
+  - {name: rbv-plus30-ndi}
+  - {name: rbv-minus30, quick: false}
+  - {name: rbv-minus30-ndi, quick: false}
+  - {name: rbv-onset, quick: false}
+  - {name: rbv-onset-ndi, quick: false}
+  - {name: rbv-unstable, quick: false}
+  - {name: rbv-unstable-ndi, quick: false}
+  - {name: rbv-no-robust}
+claims:
+  - where: "Fig. 8, +30 %"
+    claim: "alpha is tracked through the attitude manoeuvre with +30 % moment error"
+    paper: "tracked (plot only)"
+    ours: "rbv-plus30:alpha_error_rms_deg"
+    baseline: "rbv-plus30-ndi:alpha_error_rms_deg"
+    unit: deg
+    rule: {reproduced: "ours <= 0.25 * baseline", partly: "ours < baseline"}
+    why:
+      reproduced: "the network cuts the rms alpha error of the same NDI from {baseline} to {ours} deg (rule: at least 4x)"
+      partly: "the network lowers the rms alpha error only a little: {ours} against {baseline} deg"
+      not_reproduced: "the network does not lower the alpha error: {ours} against {baseline} deg"
+    docs: rbv.md
+  - where: "Sec. 5, -30 %"
+    claim: "the same with -30 % moment error"
+    paper: "tracked"
+    ours: "rbv-minus30:alpha_error_rms_deg"
+    baseline: "rbv-minus30-ndi:alpha_error_rms_deg"
+    unit: deg
+    rule: {reproduced: "ours <= 0.25 * baseline", partly: "ours < baseline"}
+    why:
+      reproduced: "rms alpha error {ours} deg against the NDI's {baseline} deg"
+      partly: "a small gain: {ours} against {baseline} deg"
+      not_reproduced: "no gain: {ours} against {baseline} deg"
+    docs: rbv.md
+  - where: "Sec. 5, onset at 20 s"
+    claim: "the network adapts when the +30 % error appears as a step mid-flight"
+    paper: "tracked"
+    ours: "rbv-onset:alpha_error_rms_deg"
+    baseline: "rbv-onset-ndi:alpha_error_rms_deg"
+    unit: deg
+    rule: {reproduced: "ours <= 0.25 * baseline", partly: "ours < baseline"}
+    why:
+      reproduced: "rms alpha error {ours} deg against the NDI's {baseline} deg"
+      partly: "a small gain: {ours} against {baseline} deg"
+      not_reproduced: "no gain: {ours} against {baseline} deg"
+    docs: rbv.md
+  - where: "Sec. 5, unstable vehicle"
+    claim: "tracking holds for the statically unstable vehicle with +30 % error"
+    paper: "tracked"
+    ours: "rbv-unstable:alpha_error_rms_deg"
+    baseline: "rbv-unstable-ndi:alpha_error_rms_deg"
+    unit: deg
+    rule: {reproduced: "ours <= 0.25 * baseline", partly: "ours < baseline"}
+    why:
+      reproduced: "rms alpha error {ours} deg against the NDI's {baseline} deg"
+      partly: "a small gain: {ours} against {baseline} deg"
+      not_reproduced: "no gain: {ours} against {baseline} deg"
+    docs: rbv.md
+  - where: "Fig. 8, bank"
+    claim: "bank is tracked with +30 % moment error"
+    paper: "tracked (plot only)"
+    ours: "rbv-plus30:bank_error_rms_deg"
+    baseline: "rbv-plus30-ndi:bank_error_rms_deg"
+    unit: deg
+    rule: {reproduced: "ours <= 0.5 * baseline", partly: "ours < baseline"}
+    why:
+      reproduced: "rms bank error {ours} deg against the NDI's {baseline} deg"
+      partly: "the network helps bank only a little: {ours} against {baseline} deg (the NDI already tracks bank)"
+      not_reproduced: "no gain on bank: {ours} against {baseline} deg"
+    docs: rbv.md
+  - where: "Fig. 8, sideslip"
+    claim: "sideslip stays near zero"
+    paper: "near zero (plot only)"
+    ours: "rbv-plus30:beta_error_rms_deg"
+    baseline: "rbv-plus30-ndi:beta_error_rms_deg"
+    unit: deg
+    rule: {reproduced: "ours <= baseline", partly: "ours < 0.01"}
+    why:
+      reproduced: "rms sideslip error {ours} deg, the NDI {baseline} deg"
+      partly: "tiny ({ours} deg) but larger than the NDI's {baseline} deg"
+      not_reproduced: "rms sideslip error {ours} deg"
+    docs: rbv.md
+  - where: "Fig. 8, weights"
+    claim: "the network weights stay bounded"
+    paper: "bounded (Fig. 8)"
+    ours: "rbv-plus30:W_norm_max"
+    values: {growing: "rbv-plus30:weights_growing_last_10s", final: "rbv-plus30:W_norm_final"}
+    rule: {reproduced: "growing == false"}
+    why:
+      reproduced: "||W|| peaks at {ours} and ends at {final}; not growing over the last 10 s"
+      not_reproduced: "||W|| still grows over the last 10 s (max {ours})"
+    docs: rbv.md
+  - where: "Eq. (44), robust term"
+    claim: "the robust term v_rb adds robustness beyond the network"
+    paper: "part of the design"
+    ours: "rbv-plus30:alpha_error_rms_deg"
+    baseline: "rbv-no-robust:alpha_error_rms_deg"
+    unit: deg
+    rule: {reproduced: "ours <= 0.9 * baseline"}
+    why:
+      reproduced: "with the robust term {ours} deg, without it {baseline} deg"
+      not_reproduced: "with the robust term {ours} deg, without it {baseline} deg: the robust term adds nothing measurable here (baseline = the network without it)"
+    docs: rbv.md
+figures:
+  - !Overlay
+    title: "alpha error (alpha - alpha_d), +30 % moment error: NN + robust term, NN only, NDI"
+    runs: [rbv-plus30, rbv-no-robust, rbv-plus30-ndi]
+    y: {logger: vehicle, signal: alpha, minus: alpha_d, minus_logger: reference, scale: 57.29577951308232}
+    ylabel: "alpha error [deg]"
+  - !Images
+    title: "Fig. 8 attitude: NN (left) and NDI baseline (right), +30 %"
+    runs: [rbv-plus30, rbv-plus30-ndi]
+    file: fig8_attitude.png
+  - !Images
+    title: "Fig. 8 weight norms (+30 %)"
+    runs: [rbv-plus30]
+    file: fig8_weights.png
+diagrams: [rbv]
