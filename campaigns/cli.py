@@ -1,12 +1,16 @@
-"""``neuroadapt campaign NAME [--workers N] [--scheduler ADDRESS] [--out DIR] [--samples N] [--resume]``
+"""Run a sweep or Monte Carlo campaign over a scenario.
 
-Expands the campaign (campaigns/NAME.yaml), loads every sample's scenario (a bad
-key or value is exit code 2 with one line naming the campaign field, before
-anything runs), runs the samples on a local process pool (``--workers``, default
-all cores) or on a Dask cluster (``--scheduler ADDRESS``, ``--scheduler local`` for a
-LocalCluster of ``--workers`` processes), and writes results.csv, results.json,
-summary.md, scenarios/ and the plots into ``--out`` (default out/campaigns/NAME).
+Expands the campaign (campaigns/NAME.yaml, or a path to a campaign YAML) into its
+samples and loads every sample's scenario first: a bad key, value or metric name
+is exit code 2 with one line naming the campaign field, before anything runs.
+The samples run on a local process pool (--workers, default all cores) or on a
+Dask cluster (--scheduler ADDRESS; --scheduler local starts a LocalCluster of
+--workers processes; needs the extra: pip install 'neuroadapt[campaigns]').
+Writes results.csv, results.json, summary.md, scenarios/ and the plots into
+--out (default out/campaigns/NAME). 'neuroadapt campaign list' lists the shipped
+campaigns; docs/campaigns.md describes the file.
 """
+import argparse
 import os
 import sys
 import time
@@ -21,6 +25,11 @@ from neuroadapt.scenarios.artifacts import prepare_out_dir
 from neuroadapt.scenarios.loading import ScenarioError
 
 
+def plural(n: int, word: str) -> str:
+    """``1 worker``, ``2 workers``."""
+    return f"{n} {word}" if n == 1 else f"{n} {word}s"
+
+
 @dataclass
 class CampaignRun:
     out: Path
@@ -28,6 +37,7 @@ class CampaignRun:
     info: dict
     files: list = field(default_factory=list)
     interrupted: bool = False
+    name: str = ""
 
 
 def default_workers() -> int:
@@ -68,10 +78,21 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
         raise ScenarioError(f"--workers: must be >= 1 (got {workers})")
     n_draws = len(ex.draws(campaign))
     total = n_draws * len(ex.controllers(campaign))
+    if out is not None and not str(out).strip():
+        raise ScenarioError(f"--out: the folder name is empty (leave --out out for "
+                            f"out/campaigns/{campaign.name})")
     todo = ex.expand(campaign, limit=samples)
     ex.check_samples(campaign, todo)
-    out = prepare_out_dir(Path(out) if out else Path("out") / "campaigns" / campaign.name)
-    journal = execute.Journal(out / "journal.jsonl", resume=resume)
+    # connect before the output folder, the journal and the progress bar: a scheduler
+    # that cannot be reached (or Dask not installed) is one line and leaves nothing behind
+    engine = execute.connect(scheduler, workers) if scheduler else None
+    try:
+        out = prepare_out_dir(Path(out) if out else Path("out") / "campaigns" / campaign.name)
+        journal = execute.Journal(out / "journal.jsonl", resume=resume)
+    except BaseException:
+        if engine is not None:
+            engine.close()
+        raise
     dicts = [s.to_dict() for s in todo]
     skipped = sum(journal.finished(d) is not None for d in dicts)
     prog = None if quiet else execute.Progress(campaign.name, len(todo), skipped=skipped,
@@ -80,14 +101,18 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
     interrupted = False
     try:
         records = execute.execute(dicts, journal, workers=workers, scheduler=scheduler,
-                                  progress=prog, fn=fn, preload=_families(todo), pool=pool)
+                                  progress=prog, fn=fn, preload=_families(todo), pool=pool,
+                                  client=engine)
     except KeyboardInterrupt:
         interrupted = True
         records = {d["index"]: journal.finished(d) for d in dicts if journal.finished(d) is not None}
     finally:
         journal.close()
+        if engine is not None:
+            engine.close()
     info = {"engine": f"dask ({scheduler})" if scheduler else ("in-process" if workers == 1 and not pool else "process pool"),
             "workers": workers, "samples_total": total, "draws": n_draws,
+            "controllers": len(ex.controllers(campaign)),
             "samples_requested": samples, "resumed": skipped,
             "elapsed_s": round(time.perf_counter() - t0, 2), "interrupted": interrupted}
     table = results.rows(campaign, todo, records)
@@ -98,7 +123,7 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
     text = results.summary(campaign, todo, table, info, figs, out)
     (out / "summary.md").write_text(text)
     files += figs + [out / "summary.md"]
-    return CampaignRun(out, table, info, files, interrupted)
+    return CampaignRun(out, table, info, files, interrupted, campaign.name)
 
 
 def _cmd_campaign(args) -> int:
@@ -114,9 +139,9 @@ def _cmd_campaign(args) -> int:
         c = by.setdefault(r["controller"], [0, 0])
         c[0] += 1
         c[1] += bool(r["success"])
-    print(f"{run.out.name}: {len(t)} samples in {run.info['elapsed_s']} s "
-          f"({run.info['engine']}, {run.info['workers']} workers)"
-          + (f", {run.info['resumed']} resumed" if run.info["resumed"] else ""))
+    print(f"{run.name}: {plural(len(t), 'sample')} ({results.draws_text(run.info)}) in "
+          f"{run.info['elapsed_s']} s ({run.info['engine']}, {plural(run.info['workers'], 'worker')})"
+          + (f", {run.info['resumed']} resumed from the journal" if run.info["resumed"] else ""))
     for c, (n, ok) in by.items():
         print(f"  {c}: {ok}/{n} successful")
     print(f"summary: {run.out / 'summary.md'}")
@@ -130,7 +155,8 @@ def _cmd_campaign(args) -> int:
 def add_parser(subparsers) -> None:
     """The ``campaign`` subcommand (called by neuroadapt.cli)."""
     p = subparsers.add_parser("campaign", help="run a sweep / Monte Carlo campaign (docs/campaigns.md)",
-                              description=__doc__)
+                              description=__doc__,
+                              formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("name", help="campaign name (campaigns/NAME.yaml), a path to a campaign YAML, "
                                 "or 'list'")
     p.add_argument("--workers", type=int, default=None, metavar="N",

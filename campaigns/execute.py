@@ -103,7 +103,9 @@ class Journal:
         return rec if rec is not None and rec.get("key") == sample["key"] else None
 
     def write(self, rec: dict) -> None:
-        self._f.write(json.dumps(rec, sort_keys=True) + "\n")
+        # in the record's own key order: a resumed record gives results.csv the same
+        # columns, in the same order, as a fresh one
+        self._f.write(json.dumps(rec) + "\n")
         self._f.flush()
         os.fsync(self._f.fileno())
         self.done[int(rec["index"])] = rec
@@ -235,20 +237,42 @@ def _error_record(s: dict, reason: str) -> dict:
             "cpu_time_s": None}
 
 
+#: how long ``--scheduler ADDRESS`` waits for the scheduler to answer
+CONNECT_TIMEOUT = "10s"
+
+
+class Engine:
+    """A connected Dask client (and the LocalCluster it started, if any)."""
+
+    def __init__(self, client, cluster=None):
+        self.client, self.cluster = client, cluster
+
+    def close(self) -> None:
+        self.client.close()
+        if self.cluster is not None:
+            self.cluster.close()
+
+
+def connect(address: str, workers: int) -> Engine:
+    """Connect to ``--scheduler ADDRESS`` (before anything runs or is written)."""
+    return Engine(*dask_client(address, workers))
+
+
 def dask_client(address: str, workers: int):
     """A Dask client: to a running scheduler, or to a new LocalCluster for ``local``."""
     try:
         from dask.distributed import Client, LocalCluster
     except ImportError:
         from neuroadapt.scenarios.loading import ScenarioError
-        raise ScenarioError("--scheduler: needs Dask (pip install 'neuroadapt[campaigns]')") from None
+        raise ScenarioError(f"--scheduler {address}: needs the optional Dask extra, which is not "
+                            f"installed: pip install 'neuroadapt[campaigns]'") from None
     if address == "local":
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                dashboard_address=None, silence_logs=40,
                                env={v: "1" for v in _THREAD_VARS})
         return Client(cluster), cluster
     try:
-        return Client(address, timeout="10s"), None
+        return Client(address, timeout=CONNECT_TIMEOUT), None
     except (OSError, TimeoutError, ValueError) as exc:
         from neuroadapt.scenarios.loading import ScenarioError
         msg = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
@@ -256,10 +280,13 @@ def dask_client(address: str, workers: int):
                             f"({msg})") from None
 
 
-def _run_dask(todo: list[dict], address: str, workers: int, fn, on_record) -> None:
+def _run_dask(todo: list[dict], address: str, workers: int, fn, on_record,
+              engine: Optional[Engine] = None) -> None:
     from dask.distributed import as_completed
 
-    client, cluster = dask_client(address, workers)
+    own = engine is None
+    engine = connect(address, workers) if own else engine
+    client = engine.client
     try:
         futs = {}
         for s in todo:
@@ -274,18 +301,18 @@ def _run_dask(todo: list[dict], address: str, workers: int, fn, on_record) -> No
                 rec = _error_record(s, f"{type(exc).__name__}: {exc}")
             on_record(rec)
     finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+        if own:
+            engine.close()
 
 
 def execute(samples: Iterable[dict], journal: Journal, *, workers: int = 1,
             scheduler: Optional[str] = None, progress: Optional[Progress] = None,
             fn: Callable[[dict], dict] = run_sample, preload: Sequence[str] = (),
-            pool: bool = False) -> dict[int, dict]:
+            pool: bool = False, client: Optional[Engine] = None) -> dict[int, dict]:
     """Run the samples not yet in the journal; returns {index: record} of all samples.
 
-    One worker runs in this process unless ``pool`` (a one-process pool, for benchmarks)."""
+    One worker runs in this process unless ``pool`` (a one-process pool, for benchmarks).
+    ``client``: an Engine already connected to ``scheduler`` (the caller closes it)."""
     samples = list(samples)
     todo = [s for s in samples if journal.finished(s) is None]
     results = {s["index"]: journal.finished(s) for s in samples if journal.finished(s) is not None}
@@ -303,7 +330,7 @@ def execute(samples: Iterable[dict], journal: Journal, *, workers: int = 1,
     if not todo:
         return results
     if scheduler:
-        _run_dask(todo, scheduler, workers, fn, on_record)
+        _run_dask(todo, scheduler, workers, fn, on_record, client)
     elif workers <= 1 and not pool:
         _worker_init()
         for s in todo:

@@ -16,6 +16,7 @@ Samples.  A sample = (draw, controller); sample index = d * n_controllers + c, s
 ``--samples N`` takes the first draws for all controllers.  Its overrides, in
 order: the campaign's ``set``, the controller's ``set``, the varied keys, the seed.
 """
+import difflib
 import hashlib
 import itertools
 import json
@@ -163,5 +164,66 @@ def check_samples(campaign: Campaign, samples: Sequence[Sample]) -> None:
                 c = ctrl_idx.get(s.controller, 0)
                 field_ = (f"controllers[{c}].scenario" if campaign.spec.controllers
                           and campaign.spec.controllers[c].scenario else "base")
-            raise ScenarioError(f"{campaign.name}: {field_ + ': ' if field_ else ''}sample {s.index} "
+            raise ScenarioError(f"{campaign.path.name}: {field_ + ': ' if field_ else ''}sample {s.index} "
                                 f"(controller {s.controller}, draw {s.drawn}): {msg}") from None
+    check_metric_names(campaign, samples)
+
+
+def metric_names(campaign: Campaign) -> list[tuple[str, str]]:
+    """(campaign field, metric name) of every metric the campaign file names."""
+    spec = campaign.spec
+    out = [(f"metrics[{i}]", m) for i, m in enumerate(spec.metrics)]
+    if spec.success.metric:
+        out.append(("success.metric", spec.success.metric))
+    out += [(f"envelope[{i}].metric", e.metric) for i, e in enumerate(spec.envelope)
+            if e.metric != "success"]
+    return out
+
+
+def _known(name: str, keys) -> bool:
+    """``name`` is a metric key, an element of a list metric (``joint_rms_error_rad[0]``,
+    ``events[2].time_s``: the list's length is known only after a run), or a key inside
+    a metric that an empty run leaves null (``neurons.NN1`` of ``neurons: null``)."""
+    stem = name.split("[", 1)[0]
+    parts = stem.split(".")
+    return name in keys or stem in keys or any(".".join(parts[:i]) in keys
+                                               for i in range(1, len(parts)))
+
+
+def check_metric_names(campaign: Campaign, samples: Sequence[Sample]) -> None:
+    """Every ``metrics:``, ``success.metric`` and ``envelope[].metric`` name must be a metric
+    key of the campaign's scenarios (``artifacts.metric_keys``: the metrics of an empty
+    run, nothing simulated).  A name that no controller's scenario gives is a
+    ScenarioError naming the campaign file and the field, before anything runs."""
+    names = metric_names(campaign)
+    if not names:
+        return
+    from neuroadapt.scenarios.artifacts import metric_keys
+
+    keys: dict[str, set] = {}          # controller -> its metric keys
+    first = {}
+    for s in samples:
+        first.setdefault(s.controller, s)
+    for c, s in first.items():
+        keys[c] = set(metric_keys(load_scenario(s.scenario, s.overrides)))
+    # the scenario's name, overrides and real-time factor are not columns of the table
+    every = set().union(*keys.values()) - {"scenario", "overrides", "real_time_factor"}
+    for field_, name in names:
+        if _known(name, every):
+            continue
+        stem, idx = (name.split("[", 1)[0], "[" + name.split("[", 1)[1]) if "[" in name else (name, "")
+        hint = difflib.get_close_matches(stem, sorted(every), n=1)
+        hint = [hint[0] + idx] if hint else hint
+        listing = sorted(k for k in every if k not in _BASE_KEYS
+                         and not k.startswith(("null_reasons.", "windows_s.")))
+        raise ScenarioError(
+            f"{campaign.path.name}: {field_}: unknown metric {name!r}"
+            + (f" (did you mean {hint[0]!r}?)" if hint else "")
+            + (f"; the metrics of {campaign.spec.base}: {', '.join(listing)}" if len(listing) <= 20
+               else f"; the metrics are the keys of a run's metrics.json, nested ones dotted "
+                    f"({listing[0]}, ...)"))
+
+
+#: metric keys of every run that are not results (a campaign names them in no list)
+_BASE_KEYS = {"scenario", "status", "reason", "seed", "overrides", "wall_time_s",
+              "real_time_factor", "sim_time_s"}

@@ -136,6 +136,21 @@ def write_scenarios(samples: list[Sample], records: dict[int, dict], folder: Pat
             (folder / f"sample-{s.index:05d}.yaml").write_text(rec["scenario_yaml"])
 
 
+def plural(n, word: str) -> str:
+    """``1 worker``, ``2 workers``."""
+    return f"{n} {word}" if n == 1 else f"{n} {word}s"
+
+
+def draws_text(info: dict) -> str:
+    """The campaign's shape in words: ``2 controllers on the same 4 draws``."""
+    d, c = info.get("draws"), info.get("controllers")
+    if c is None or d is None:
+        return plural(d, "draw") if d is not None else ""
+    if c == 1:
+        return f"1 controller, {plural(d, 'draw')}"
+    return f"{c} controllers on the same {plural(d, 'draw')}" if d != 1 else f"{c} controllers on 1 draw"
+
+
 def _fmt(v) -> str:
     if v is None:
         return "-"
@@ -151,13 +166,13 @@ def summary(campaign: Campaign, samples: list[Sample], table: list[dict], info: 
     lines = [f"# Campaign {campaign.name}", "", spec.description, "",
              f"- base scenario: `{spec.base}`; campaign file: `{campaign.path.name}`",
              f"- samples: {len(table)} of {info.get('samples_total')} "
-             f"({info.get('draws')} draws x {len(ctrls)} controllers"
-             + (f", first {info['samples_requested']} requested" if info.get("samples_requested") else "")
+             f"({draws_text({'controllers': len(ctrls), **info})}"
+             + (f"; the first {info['samples_requested']} requested" if info.get("samples_requested") else "")
              + ")",
              f"- varied: " + (", ".join(f"`{v.name}`" for v in spec.vary) or "nothing"),
-             f"- engine: {info.get('engine')}, {info.get('workers')} workers; "
+             f"- engine: {info.get('engine')}, {plural(info.get('workers'), 'worker')}; "
              f"{_fmt(info.get('elapsed_s'))} s wall"
-             + (f" ({info['resumed']} samples resumed from the journal)" if info.get("resumed") else ""),
+             + (f" ({plural(info['resumed'], 'sample')} resumed from the journal)" if info.get("resumed") else ""),
              "- success: status ok" + ((f" and `{spec.success.metric}` true" if is_categorical(table, spec.success.metric)
                                         else f" and `{spec.success.metric}` <= {spec.success.max:g}")
                                        if spec.success.metric else ""),

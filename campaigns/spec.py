@@ -39,6 +39,7 @@ from typing import Optional
 from pydrake.common.schema import Deterministic, Gaussian, Uniform, UniformDiscrete
 from pydrake.common.yaml import yaml_load_typed
 
+from neuroadapt.params import fmt
 from neuroadapt.scenarios.loading import ScenarioError, find_yaml, read_yaml
 
 CAMPAIGN_DIR = Path(__file__).resolve().parent
@@ -131,22 +132,22 @@ def _distribution_check(d, where: str) -> None:
 
     if isinstance(d, Uniform):
         if not (math.isfinite(d.min) and math.isfinite(d.max)):
-            bad("finite min and max", f"min {d.min}, max {d.max}")
+            bad("finite min and max", f"min {fmt(d.min)}, max {fmt(d.max)}")
         if d.min > d.max:
-            bad("!Uniform with min <= max", f"min {d.min}, max {d.max}")
+            bad("!Uniform with min <= max", f"min {fmt(d.min)}, max {fmt(d.max)}")
     elif isinstance(d, Gaussian):
         if not math.isfinite(d.mean):
-            bad("a finite mean", d.mean)
+            bad("a finite mean", fmt(d.mean))
         if not (math.isfinite(d.stddev) and d.stddev >= 0):
-            bad("!Gaussian with stddev >= 0", d.stddev)
+            bad("!Gaussian with stddev >= 0", fmt(d.stddev))
     elif isinstance(d, UniformDiscrete):
         if not d.values:
             bad("!UniformDiscrete with at least one value", "values: []")
         if not all(math.isfinite(v) for v in d.values):
-            bad("finite values", list(d.values))
+            bad("finite values", fmt(list(d.values)))
     elif isinstance(d, Deterministic):
         if not math.isfinite(d.value):
-            bad("a finite value", d.value)
+            bad("a finite value", fmt(d.value))
 
 
 def check_spec(spec: CampaignSpec, where: str) -> None:
@@ -155,7 +156,7 @@ def check_spec(spec: CampaignSpec, where: str) -> None:
         raise ScenarioError(f"{key}: {msg}")
 
     if not spec.base:
-        bad("base", f"missing (the scenario every sample of {where} starts from)")
+        bad("base", "missing (the scenario every sample starts from)")
     if spec.num_samples < 1:
         bad("num_samples", f"must be >= 1 (got {spec.num_samples})")
     if spec.random_seed < 0:
@@ -187,11 +188,11 @@ def check_spec(spec: CampaignSpec, where: str) -> None:
             if lst and len(lst) != len(v.keys):
                 bad(f"{w}.{key}", f"must have one number per key ({len(v.keys)}), got {len(lst)}")
             if not all(math.isfinite(x) for x in lst):
-                bad(f"{w}.{key}", f"must be finite (got {lst})")
+                bad(f"{w}.{key}", f"must be finite (got {fmt(list(lst))})")
         if v.choices and (v.scale or v.offset):
             bad(w, "scale and offset apply to numbers (values or a distribution), not to choices")
         if not all(math.isfinite(x) for x in v.values):
-            bad(f"{w}.values", f"must be finite (got {v.values})")
+            bad(f"{w}.values", f"must be finite (got {fmt(list(v.values))})")
         if v.distribution is not None:
             _distribution_check(v.distribution, f"{w}.distribution")
     for i, e in enumerate(spec.envelope):
@@ -217,8 +218,19 @@ def check_spec(spec: CampaignSpec, where: str) -> None:
 
 
 def load_campaign(name_or_path: str) -> Campaign:
-    """Read and check a campaign file; errors are ScenarioError naming the field."""
+    """Read and check a campaign file; errors are ScenarioError naming the file and the
+    field (``tiny.yaml: vary[0].keys: missing ...``)."""
     path = campaign_path(name_or_path)
+    try:
+        return _load(path)
+    except ScenarioError as exc:
+        msg = str(exc)
+        if msg.startswith(f"{path.name}:"):
+            raise
+        raise ScenarioError(f"{path.name}: {msg}") from None
+
+
+def _load(path: Path) -> Campaign:
     raw = read_yaml(path)
     from neuroadapt.scenarios.loading import check_raw
 
@@ -246,5 +258,5 @@ def load_campaign(name_or_path: str) -> Campaign:
         spec = yaml_load_typed(schema=CampaignSpec, data=path.read_text())
     except RuntimeError as exc:
         raise ScenarioError(f"{path.name}: {str(exc).splitlines()[0]}") from None
-    check_spec(spec, path.stem)
+    check_spec(spec, path.name)
     return Campaign(path.stem, path, spec)

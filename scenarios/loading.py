@@ -160,8 +160,7 @@ def read_yaml(path: Path) -> dict:
         raise ScenarioError(f"{name}: not UTF-8 text (byte 0x{exc.object[exc.start]:02x} on line "
                             f"{line}); save the file as UTF-8") from None
     if not text.strip():
-        raise ScenarioError(f"{name}: the file is empty (expected a mapping of keys, e.g. "
-                            f"'diagram: FAMILY')")
+        raise ScenarioError(f"{name}: the file is empty (expected a YAML mapping of keys)")
     _duplicate_keys(text, name)
     try:
         raw = yaml_load(data=text)
@@ -491,7 +490,10 @@ def load_scenario(name_or_path: str, overrides: Sequence[str] = ()) -> Scenario:
     schema = type(spec)
     overrides = tuple(overrides)
     if overrides:
-        raw = yaml_load(data=yaml_dump_typed(spec, schema=schema))
+        # tagged_yaml keeps every tag and an absent optional part as null (Drake's
+        # yaml_dump_typed drops None, so the override would bring a null network back)
+        from neuroadapt.scenarios import tagged_yaml
+        raw = yaml_load(data=tagged_yaml.dump(spec))
         for ov in overrides:
             key = ov.split("=", 1)[0].strip()
             if key in ("diagram", "base"):
