@@ -16,23 +16,25 @@ Loop (controller blocks discrete at ``config.controller.period_s``):
   disturbance D of (1) is friction, a function of the axis velocity, and s carries
   where the controller wants the axis to go (docs/crane.md: why not (e, ed)).
   Both adapt with W_dot = -eta (h s^T + sigma W) (crane_rbf).
-* ``use_saturation_network: false, use_disturbance_network: false`` is the baseline:
+* ``saturation_network: null, disturbance_network: null`` is the baseline:
   the same sliding-mode law (12) without networks and without compensation; the
-  force is still limited by the actuators (the saturation block is physical).
+  force is still limited by the actuators (the saturation block is physical).  Each
+  network's number of axes (3), inputs per axis (1 and 2) and period (the controller's)
+  are set here, not in the scenario.
 * The controller's model (``model``) is the analytic Lagrangian of plants/crane.py
   with its own parameter set (default: the plant's).
 * Logs at the controller period (forces, for the chatter metric) and at
   ``log_period_s`` (states).  A Meshcat replay (``replay``) records the run; the
   family's ``after_run`` adds the rope and writes ``replay.html``.
 """
-import dataclasses
 import math
+import typing
 from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.geometry import Cylinder
 from pydrake.math import RigidTransform, RotationMatrix
-from pydrake.systems.primitives import Adder, ConstantVectorSource, MatrixGain, Multiplexer
+from pydrake.systems.primitives import Adder, ConstantVectorSource
 
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.diagrams.replay import Replay, ReplayParams
@@ -45,28 +47,33 @@ from neuroadapt.systems.crane.reference import (REFERENCE_LABELS, CraneReference
 from neuroadapt.systems.crane.saturation import ForceSaturation, SaturationParams
 from neuroadapt.systems.crane.sliding import (N_A, N_Q, SLIDING_LABELS, CraneSlidingVariable,
                                               sliding_matrix)
-from neuroadapt.params import (check_finite, check_positive, check_range, check_size,
-                                           fmt, validate)
+from neuroadapt.systems.stacked_gain import StackedGain
+from neuroadapt.params import check_positive, check_range, check_size, fmt
 
 AXES = ("x", "y", "l")
 
 
 def _saturation_network_default() -> AxisRbfParams:
     """Net 1: per axis v_i / 15 N on 9 centres in [-2, 2] (up to twice the limit), b = 0.5."""
-    return AxisRbfParams(n_inputs=1, input_scale=[15.0],
+    return AxisRbfParams(input_scale=[15.0],
                          centres=[-2.0, -1.5, -1.0, -0.5, 0.0, 0.5, 1.0, 1.5, 2.0],
                          width=0.5, eta=1.0, sigma=0.0)
 
 
 def _disturbance_network_default() -> AxisRbfParams:
     """Net 2: per axis (s_i / 0.05 m/s, qd_i / 0.2 m/s) on a 5 x 5 grid in [-1, 1]^2, b = 0.5."""
-    return AxisRbfParams(n_inputs=2, input_scale=[0.05, 0.2],
+    return AxisRbfParams(input_scale=[0.05, 0.2],
                          centres=[-1.0, -0.5, 0.0, 0.5, 1.0], width=0.5, eta=10.0, sigma=0.0)
 
 
+#: inputs per axis of each network: the command v_i; (s_i, qd_i)
+SATURATION_INPUTS, DISTURBANCE_INPUTS = 1, 2
+
+
 @dataclass
-class EnvelopeParams:
-    """Divergence monitors: |swing| <= swing_max_deg, |x|, |y| <= travel_max_m,
+class DivergenceMonitor:
+    """The loop's divergence monitors (the scenario's ``monitor:``; a run that leaves
+    them stops as diverged): |swing| <= swing_max_deg, |x|, |y| <= travel_max_m,
     rope length in [rope_min_m, rope_max_m]."""
 
     swing_max_deg: float = 60.0
@@ -89,14 +96,13 @@ class Config:
 
     plant : the crane (masses, friction reading).
     model : the controller's model parameters (default: the plant's).
-    reference : targets and profile (its ``start_m`` is set from the initial state).
+    reference : targets and profile (the min-jerk path starts at the initial position).
     initial_position_m : [x0, y0, l0] [m]; initial_swing_deg : [phi0, theta0] [deg].
     controller : gamma, period, lambda, alpha (the networks run at the same period).
     saturation : |u_i| <= u_max_N.
-    use_saturation_network, use_disturbance_network : the two RBF networks of (13).
-    saturation_network, disturbance_network : their parameters (n_axes and period_s
-        are set by the diagram).
+    saturation_network, disturbance_network : the two RBF networks of (13), null = off.
     log_period_s : state log period [s]; replay : record a Meshcat replay.
+    monitor : the divergence monitors.
     """
 
     plant: CraneParams = field(default_factory=CraneParams)
@@ -106,14 +112,14 @@ class Config:
     initial_swing_deg: list[float] = field(default_factory=lambda: [0.0, 0.0])
     controller: HjiParams = field(default_factory=lambda: HjiParams(gamma=0.2, period_s=0.002))
     saturation: SaturationParams = field(default_factory=SaturationParams)
-    use_saturation_network: bool = True
-    use_disturbance_network: bool = True
-    saturation_network: AxisRbfParams = field(default_factory=_saturation_network_default)
-    disturbance_network: AxisRbfParams = field(default_factory=_disturbance_network_default)
+    saturation_network: typing.Optional[AxisRbfParams] = field(
+        default_factory=_saturation_network_default)
+    disturbance_network: typing.Optional[AxisRbfParams] = field(
+        default_factory=_disturbance_network_default)
     log_period_s: float = 0.01
     replay: bool = True
     replay_params: ReplayParams = field(default_factory=ReplayParams)
-    envelope: EnvelopeParams = field(default_factory=EnvelopeParams)
+    monitor: DivergenceMonitor = field(default_factory=DivergenceMonitor)
 
     def check(self) -> None:
         check_size("initial_position_m", self.initial_position_m, N_A)
@@ -126,12 +132,13 @@ class Config:
         check_positive("log_period_s", self.log_period_s)
         if self.saturation.size != N_A:
             raise ValueError(f"saturation.size: must be 3 (got {self.saturation.size})")
-        if self.saturation_network.n_inputs != 1:
-            raise ValueError("saturation_network.n_inputs: must be 1 (the command v_i) "
-                             f"(got {self.saturation_network.n_inputs})")
-        if self.disturbance_network.n_inputs != 2:
-            raise ValueError("disturbance_network.n_inputs: must be 2 (s_i, qd_i) "
-                             f"(got {self.disturbance_network.n_inputs})")
+        for name, n, what in (("saturation_network", SATURATION_INPUTS, "the command v_i"),
+                              ("disturbance_network", DISTURBANCE_INPUTS, "s_i, qd_i")):
+            net = getattr(self, name)
+            if net is not None and len(net.input_scale) != n:
+                raise ValueError(f"{name}.input_scale: must have {n} entr"
+                                 f"{'y' if n == 1 else 'ies'} (the network input: {what}) "
+                                 f"(got {net.input_scale})")
 
 
 def initial_state(config: Config) -> np.ndarray:
@@ -140,11 +147,6 @@ def initial_state(config: Config) -> np.ndarray:
     x0[:N_A] = config.initial_position_m
     x0[N_A:N_Q] = np.radians(config.initial_swing_deg)
     return x0
-
-
-def reference_params(config: Config) -> ReferenceParams:
-    """The reference with its start at the initial actuated position."""
-    return dataclasses.replace(config.reference, start_m=list(config.initial_position_m))
 
 
 def disturbance_feature_matrix(config: Config) -> np.ndarray:
@@ -158,17 +160,17 @@ def disturbance_feature_matrix(config: Config) -> np.ndarray:
 
 
 def build(config: Config, seed: int = 0) -> ClosedLoop:
-    """The closed loop of Fig. 2 (``seed`` is unused: the loop is deterministic)."""
-    validate(config, "config")
+    """The closed loop of Fig. 2 (``seed`` is unused: the loop is deterministic).
+
+    ``config`` has been validated by the scenario loader (a block validates its own copy)."""
     dt = config.controller.period_s
     lb = LoopBuilder("crane_hji")
     crane = lb.add(CranePlant(config.plant), "crane")
-    rp = reference_params(config)
+    rp, start = config.reference, list(config.initial_position_m)
     if rp.profile == "step":     # a constant: a C++ source instead of a Python output
-        rp.check()
-        ref = lb.add(ConstantVectorSource(reference(rp, 0.0)), "reference")
+        ref = lb.add(ConstantVectorSource(reference(rp, 0.0, start)), "reference")
     else:
-        ref = lb.add(CraneReference(rp), "reference")
+        ref = lb.add(CraneReference(rp, start), "reference")
     sliding = lb.add(CraneSlidingVariable(config.controller.sliding), "sliding_variable")
     ctl = lb.add(HjiSlidingController(config.controller, CraneLagrangian(config.model)),
                  "hji_controller")
@@ -185,22 +187,21 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     systems = {"plant": crane, "controller": ctl}
     estimates = []
     labels = {"saturation_network": "delta1_hat", "disturbance_network": "delta2_hat"}
-    if config.use_saturation_network:
-        p1 = dataclasses.replace(config.saturation_network, n_axes=N_A, period_s=dt)
-        net1 = lb.add(AxisRbfNetwork(p1), "saturation_network")
+    if config.saturation_network is not None:
+        net1 = lb.add(AxisRbfNetwork(config.saturation_network, N_A, SATURATION_INPUTS, dt),
+                      "saturation_network")
         lb.connect(ctl.GetOutputPort("command"), net1.GetInputPort("features"))
         lb.connect(sliding.GetOutputPort("sliding"), net1.GetInputPort("sliding"))
         estimates.append(("saturation_network", net1))
-    if config.use_disturbance_network:
-        p2 = dataclasses.replace(config.disturbance_network, n_axes=N_A, period_s=dt)
-        net2 = lb.add(AxisRbfNetwork(p2), "disturbance_network")
-        stack = lb.add(Multiplexer([3 * N_A, 2 * N_Q]), "disturbance_features_stack",
-                       inputs=["reference", "state"], outputs=["stacked"])
-        feat = lb.add(MatrixGain(disturbance_feature_matrix(config)), "disturbance_features")
-        lb.connect(ref.get_output_port(), stack.get_input_port(0))
-        lb.connect(state, stack.get_input_port(1))
-        lb.connect(stack.get_output_port(), feat.get_input_port())
-        lb.connect(feat.get_output_port(), net2.GetInputPort("features"))
+    if config.disturbance_network is not None:
+        net2 = lb.add(AxisRbfNetwork(config.disturbance_network, N_A, DISTURBANCE_INPUTS, dt),
+                      "disturbance_network")
+        feat = lb.add(StackedGain([("reference", 3 * N_A), ("state", 2 * N_Q)],
+                                  disturbance_feature_matrix(config), "features"),
+                      "disturbance_features")
+        lb.connect(ref.get_output_port(), feat.GetInputPort("reference"))
+        lb.connect(state, feat.GetInputPort("state"))
+        lb.connect(feat.GetOutputPort("features"), net2.GetInputPort("features"))
         lb.connect(sliding.GetOutputPort("sliding"), net2.GetInputPort("sliding"))
         estimates.append(("disturbance_network", net2))
     if not estimates:
@@ -229,7 +230,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     lb.log("force", sat.GetOutputPort("force"), [f"u_{a} [N]" for a in AXES], dt)
     lb.log("terms", ctl.GetOutputPort("terms"), TERM_LABELS, lp)
 
-    env = config.envelope
+    env = config.monitor
     for i, (what, lo, hi) in enumerate((
             ("bridge travel x [m]", -env.travel_max_m, env.travel_max_m),
             ("trolley travel y [m]", -env.travel_max_m, env.travel_max_m),

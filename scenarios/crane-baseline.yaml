@@ -4,8 +4,8 @@ diagram: crane
 base: crane
 description: "3-D crane, HJI sliding mode (12) without networks, step targets (1, 0.5, 1.5) m, 15 N"
 config:
-  use_saturation_network: false
-  use_disturbance_network: false
+  saturation_network: null
+  disturbance_network: null
   controller: {period_s: 0.001}
 # At 1 kHz (the issue's rate): without the networks the axes stall where Coulomb friction
 # holds them, and that point moves by ~5-7 mm between a 2 ms and a 1 ms controller

@@ -3,8 +3,8 @@ diagram: crane
 base: crane-far
 description: "3-D crane, HJI sliding mode (12) without networks, step targets (1, 1, 3) m, 15 N"
 config:
-  use_saturation_network: false
-  use_disturbance_network: false
+  saturation_network: null
+  disturbance_network: null
   controller: {period_s: 0.001}
 # At 1 kHz (the issue's rate): without the networks the axes stall where Coulomb friction
 # holds them, and that point moves by ~5-7 mm between a 2 ms and a 1 ms controller

@@ -7,7 +7,8 @@ Metrics (metrics.json), from the logs:
 * ``settle_time_s`` : per axis, the time after which |q_a - target| < 1 cm stays (null:
   never);
 * ``swing_max_deg``, ``swing_residual_deg`` : max |phi|, |theta| over the run and over
-  its last 2 s [deg];
+  the last 2 s of the scenario's duration (``TAIL``; null and a reason when the run
+  stopped before its end) [deg];
 * ``u_command_max_abs_N``, ``u_applied_max_abs_N`` : max |v_i| before and |u_i| after the
   saturation [N];
 * ``saturation_time_fraction`` : per axis, fraction of controller samples with
@@ -27,18 +28,25 @@ import numpy as np
 
 from neuroadapt.diagrams import crane as dg
 from neuroadapt.scenarios.family import Family, RunData
-from neuroadapt.scenarios.metrics import settle_time
-from neuroadapt.scenarios.plotting import figure, finish, save
+from neuroadapt.scenarios.metrics import WindowSpec, run_windows, settle_time, windowed
+from neuroadapt.scenarios.plotting import Band, Curve, Limits, Panel, Plot, draw
 
 AXES = ("x", "y", "l")
+SWINGS = ("phi", "theta")
 SETTLE_TOL_M = 0.01
-RESIDUAL_WINDOW_S = 2.0
+#: the last 2 s of the scenario's duration (residual swing)
+TAIL = WindowSpec(tail_s=2.0, failures=False)
 SWING_CLAIM_DEG = 2.0
-NETWORKS = (("saturation", "saturation_network"), ("disturbance", "disturbance_network"))
+NETWORKS = (("saturation", "saturation_network", "delta1_hat"),
+            ("disturbance", "disturbance_network", "delta2_hat"))
 
 
 def _floats(a):
     return [float(v) for v in a]
+
+
+def _columns(data: RunData, logger: str, names) -> np.ndarray:
+    return np.column_stack([data.column(logger, n) for n in names])
 
 
 def _sign_changes_per_s(t, u) -> list:
@@ -54,117 +62,104 @@ def _sign_changes_per_s(t, u) -> list:
 
 def metrics(data: RunData, config: dg.Config) -> dict:
     t = data.times["crane"]
-    x = data.values["crane"]
-    out: dict = {}
-    if t.size == 0:
-        return {"final_error_m": None, "settle_time_s": None, "swing_max_deg": None,
-                "swing_residual_deg": None, "u_command_max_abs_N": None,
-                "u_applied_max_abs_N": None, "targets_reached": False}
+    some = t.size > 0
+    q = _columns(data, "crane", AXES)
     target = np.asarray(config.reference.target_m, dtype=float)
-    err = x[:, :3] - target[None, :]
-    out["final_error_m"] = _floats(np.abs(err[-1]))
-    out["settle_time_s"] = [settle_time(t, err[:, j], SETTLE_TOL_M) for j in range(3)]
-    swing = np.degrees(np.abs(x[:, 3:5]))
-    last = t >= t[-1] - RESIDUAL_WINDOW_S
-    out["swing_max_deg"] = _floats(swing.max(axis=0))
-    out["swing_residual_deg"] = _floats(swing[last].max(axis=0))
-    v, u = data.values["command"], data.values["force"]
+    err = q - target[None, :]
+    swing = np.degrees(np.abs(_columns(data, "crane", SWINGS)))
+    out: dict = {}
+    out["final_error_m"] = _floats(np.abs(err[-1])) if some else None
+    out["settle_time_s"] = [settle_time(t, err[:, j], SETTLE_TOL_M) for j in range(3)] if some else None
+    out["swing_max_deg"] = _floats(swing.max(axis=0)) if some else None
+    window = run_windows(TAIL, data)[-1]
+    values, reasons = windowed("swing_residual_deg", [window], t,
+                               lambda m: _floats(swing[m].max(axis=0)), data.sim_time_s)
+    out["swing_residual_deg"] = next(iter(values.values()))
+    if reasons:
+        out["null_reasons"] = {"swing_residual_deg": next(iter(reasons.values()))}
+    out["windows_s"] = {window.name: [window.t0, window.t1]}
+    v = _columns(data, "command", [f"v_{a}" for a in AXES])
+    u = _columns(data, "force", [f"u_{a}" for a in AXES])
     umax = config.saturation.u_max_N
     out["u_command_max_abs_N"] = _floats(np.abs(v).max(axis=0)) if v.size else None
     out["u_applied_max_abs_N"] = _floats(np.abs(u).max(axis=0)) if u.size else None
     out["saturation_time_fraction"] = _floats((np.abs(v) > umax).mean(axis=0)) if v.size else None
     out["u_sign_changes_per_s"] = _sign_changes_per_s(data.times["force"], u) if u.size else None
     final, peak = {}, {}
-    for short, key in NETWORKS:
-        w = data.values.get(f"{key}_norm")
-        if w is not None and w.size:
-            final[short] = float(w[-1, 0])
-            peak[short] = float(w.max())
+    for short, key, _ in NETWORKS:
+        if getattr(config, key) is None:
+            continue
+        w = data.column(f"{key}_norm", "weight_norm")
+        final[short] = float(w[-1]) if w.size else None
+        peak[short] = float(w.max()) if w.size else None
     out["network_weight_norm_final"] = final
     out["network_weight_norm_max"] = peak
-    d2 = data.values.get("disturbance_network")
-    out["disturbance_estimate_final_N"] = _floats(d2[-1]) if d2 is not None and d2.size else None
-    fr = data.values["friction"]
+    d2 = (_columns(data, "disturbance_network", [f"delta2_hat_{a}" for a in AXES])
+          if config.disturbance_network is not None else np.zeros((0, 3)))
+    out["disturbance_estimate_final_N"] = _floats(d2[-1]) if d2.size else None
+    fr = _columns(data, "friction", [f"D_{a}" for a in AXES])
     out["friction_final_N"] = _floats(fr[-1]) if fr.size else None
-    out["targets_reached"] = bool(data.status == "ok"
+    out["targets_reached"] = bool(data.status == "ok" and some
                                   and max(out["final_error_m"]) < SETTLE_TOL_M)
     out["force_within_limit"] = bool(u.size and np.abs(u).max() <= umax + 1e-9)
-    out["swing_below_2deg"] = bool(max(out["swing_max_deg"]) < SWING_CLAIM_DEG)
+    out["swing_below_2deg"] = bool(some and max(out["swing_max_deg"]) < SWING_CLAIM_DEG)
     return out
 
 
-def _line(ax, y, label=None):
-    ax.axhline(y, color="0.35", lw=0.9, ls="--", label=label)
+# ------------------------------------------------------------------ figures (panel specs)
+def _force_ylim(j, umax):
+    def ylim(data):
+        v = data.values["command"]
+        lo, hi = (np.min(v[:, j]), np.max(v[:, j])) if v.size else (-umax, umax)
+        return max(min(lo, -umax), -3 * umax) - 1.0, min(max(hi, umax), 3 * umax) + 1.0
+    return ylim
+
+
+def figures(config: dg.Config) -> list[Plot]:
+    """The family's figures as panel specs (``plotting.draw`` draws them)."""
+    target = config.reference.target_m
+    umax = config.saturation.u_max_N
+    units = ("x (bridge) [m]", "y (trolley) [m]", "l (rope) [m]")
+    plots = [
+        Plot("positions.png", "actuated coordinates against targets (cf. paper Fig. 3)",
+             [Panel(units[j], curves=[Curve("crane", a, a, lw=1.2),
+                                      Curve("reference", f"{a}_d", f"{a} reference", style="k--",
+                                            lw=0.9)],
+                    bands=[Band(target[j] - SETTLE_TOL_M, target[j] + SETTLE_TOL_M,
+                                "target +/- 1 cm", color="tab:green", alpha=0.2)])
+              for j, a in enumerate(AXES)], needs=("crane",)),
+        Plot("swing.png", "payload swing (cf. paper Fig. 4)",
+             [Panel(f"{name} [deg]",
+                    curves=[Curve("crane", name, label, scale=180.0 / np.pi, lw=1.1)],
+                    limits=[Limits([SWING_CLAIM_DEG, -SWING_CLAIM_DEG], "paper's 2 deg")])
+              for name, label in (("phi", "phi (x-z plane)"), ("theta", "theta (out of plane)"))],
+             needs=("crane",)),
+        Plot("forces.png", "forces before (v) and after (u) the saturation (cf. paper Fig. 5)",
+             [Panel(f"force on {a} [N]",
+                    curves=[Curve("command", f"v_{a}", "command v", color="tab:orange", lw=0.8),
+                            Curve("force", f"u_{a}", "applied u = sat(v)", color="tab:blue")],
+                    limits=[Limits([umax, -umax], f"+/- {umax:g} N limit")],
+                    ylim=_force_ylim(j, umax))
+              for j, a in enumerate(AXES)], needs=("command",)),
+    ]
+    nets = [(short, key, sym) for short, key, sym in NETWORKS if getattr(config, key) is not None]
+    if nets:
+        panels = [Panel(f"on {a} [N]",
+                        curves=[Curve(key, f"{sym}_{a}", f"{sym} ({short} net)")
+                                for short, key, sym in nets]
+                        + [Curve("friction", f"D_{a}", "true friction D", color="0.5", lw=0.7)])
+                  for a in AXES]
+        # delta_hat = W^T h with h dimensionless: the weights, and their norm, are in N
+        panels.append(Panel(r"$\|\hat W\|_F$ [N]",
+                            curves=[Curve(f"{key}_norm", "weight_norm", f"{short} net")
+                                    for short, key, _ in nets]))
+        plots.append(Plot("networks.png", "network outputs and weights (cf. paper Fig. 6)",
+                          panels, needs=tuple(k for _, k, _ in nets)))
+    return plots
 
 
 def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
-    out_dir = Path(out_dir)
-    files = []
-    t = data.times["crane"]
-    x = data.values["crane"]
-    tr, r = data.times["reference"], data.values["reference"]
-    target = config.reference.target_m
-    units = ("x (bridge) [m]", "y (trolley) [m]", "l (rope) [m]")
-    # positions against targets
-    fig, axes = figure(3, f"{data.scenario}: actuated coordinates against targets (cf. paper Fig. 3)")
-    for j, ax in enumerate(axes):
-        ax.plot(t, x[:, j], lw=1.2, label=AXES[j])
-        ax.plot(tr, r[:, j], "k--", lw=0.9, label=f"{AXES[j]} reference")
-        ax.axhspan(target[j] - SETTLE_TOL_M, target[j] + SETTLE_TOL_M, color="tab:green",
-                   alpha=0.2, label="target +/- 1 cm")
-        ax.set_ylabel(units[j])
-    axes[-1].set_xlabel("time [s]")
-    finish(fig, axes, data)
-    files.append(save(fig, out_dir / "positions.png"))
-    # swing angles
-    fig, axes = figure(2, f"{data.scenario}: payload swing (cf. paper Fig. 4)")
-    for j, (ax, name) in enumerate(zip(axes, ("phi (x-z plane)", "theta (out of plane)"))):
-        ax.plot(t, np.degrees(x[:, 3 + j]), lw=1.1, label=name)
-        _line(ax, SWING_CLAIM_DEG, "paper's 2 deg")
-        _line(ax, -SWING_CLAIM_DEG)
-        ax.set_ylabel(f"{name.split()[0]} [deg]")
-    axes[-1].set_xlabel("time [s]")
-    finish(fig, axes, data)
-    files.append(save(fig, out_dir / "swing.png"))
-    # forces
-    tv, v = data.times["command"], data.values["command"]
-    tu, u = data.times["force"], data.values["force"]
-    umax = config.saturation.u_max_N
-    fig, axes = figure(3, f"{data.scenario}: forces before (v) and after (u) the saturation "
-                          "(cf. paper Fig. 5)")
-    for j, ax in enumerate(axes):
-        if v.size:
-            ax.plot(tv, v[:, j], color="tab:orange", lw=0.8, label="command v")
-            ax.plot(tu, u[:, j], color="tab:blue", lw=1.0, label="applied u = sat(v)")
-        _line(ax, umax, f"+/- {umax:g} N limit")
-        _line(ax, -umax)
-        lo, hi = (np.min(v[:, j]), np.max(v[:, j])) if v.size else (-umax, umax)
-        ax.set_ylim(max(min(lo, -umax), -3 * umax) - 1.0, min(max(hi, umax), 3 * umax) + 1.0)
-        ax.set_ylabel(f"force on {AXES[j]} [N]")
-    axes[-1].set_xlabel("time [s]")
-    finish(fig, axes, data)
-    files.append(save(fig, out_dir / "forces.png"))
-    # network outputs
-    nets = [(s, k) for s, k in NETWORKS if k in data.values and data.values[k].size]
-    if nets:
-        fig, axes = figure(4, f"{data.scenario}: network outputs and weights (cf. paper Fig. 6)")
-        tf, fr = data.times["friction"], data.values["friction"]
-        for j in range(3):
-            ax = axes[j]
-            for short, key in nets:
-                ax.plot(data.times[key], data.values[key][:, j], lw=1.0,
-                        label=f"{'delta1_hat' if short == 'saturation' else 'delta2_hat'} "
-                              f"({short} net)")
-            ax.plot(tf, fr[:, j], color="0.5", lw=0.7, label="true friction D")
-            ax.set_ylabel(f"on {AXES[j]} [N]")
-        for short, key in nets:
-            axes[3].plot(data.times[f"{key}_norm"], data.values[f"{key}_norm"][:, 0], lw=1.0,
-                         label=f"{short} net")
-        axes[3].set_ylabel("||W_hat||_F [N]")
-        axes[3].set_xlabel("time [s]")
-        finish(fig, axes, data)
-        files.append(save(fig, out_dir / "networks.png"))
-    return files
+    return draw(data, figures(config), out_dir)
 
 
 def after_run(closed_loop, root_context, data: RunData, config: dg.Config) -> None:

@@ -30,48 +30,49 @@ from neuroadapt.params import (check_int, check_nonnegative, check_positive,
 
 @dataclass
 class AxisRbfParams:
-    """n_axes : number of networks (3); n_inputs : inputs per network;
-    input_scale : divisor per input (units of the input); centres : grid values per
-    (scaled) input; width : b of the Gaussians (scaled units); eta : adaptation gain
-    [N / (m/s) / s]; sigma : leakage [1/s... dimensionless factor on eta]; period_s :
-    update period [s]."""
+    """One RBF network per axis (the scenario's ``saturation_network`` /
+    ``disturbance_network``; null = that network off).
 
-    n_axes: int = 3
-    n_inputs: int = 2
+    input_scale : divisor per input (units of the input; one entry per input);
+    centres : grid values per (scaled) input; width : b of the Gaussians (scaled units);
+    eta : adaptation gain [N / (m/s) / s]; sigma : leakage, a dimensionless factor on
+    eta (0 = the printed law).  The number of axes, of inputs per network and the
+    update period are set by the diagram (constructor arguments of the block)."""
+
     input_scale: list[float] = field(default_factory=lambda: [1.0, 1.0])
     centres: list[float] = field(default_factory=lambda: [-1.0, -0.5, 0.0, 0.5, 1.0])
     width: float = 0.5
     eta: float = 5.0
     sigma: float = 0.0
-    period_s: float = 1e-3
 
     def check(self) -> None:
-        check_int("n_axes", self.n_axes, lo=1)
-        check_int("n_inputs", self.n_inputs, lo=1, hi=3)
-        check_size("input_scale", self.input_scale, self.n_inputs)
         for v in self.input_scale:
             check_positive("input_scale", v)
         if len(self.centres) < 1:
             raise ValueError("centres: must be a non-empty list (got [])")
-        check_size("centres", self.centres, len(self.centres))
         check_positive("width", self.width)
         check_nonnegative("eta", self.eta)
         check_nonnegative("sigma", self.sigma)
-        check_positive("period_s", self.period_s)
 
 
 class RbfBank:
     """Precomputed grid and the pure step of the law (used by the block and tests)."""
 
-    def __init__(self, p: AxisRbfParams):
+    def __init__(self, p: AxisRbfParams, n_axes: int = 3, n_inputs: int = 2,
+                 period_s: float = 1e-3):
+        check_int("n_axes", n_axes, lo=1)
+        check_int("n_inputs", n_inputs, lo=1, hi=3)
+        check_size("input_scale", p.input_scale, n_inputs)
+        check_positive("period_s", period_s)
         self.p = p
-        self.c = rbf_centres(p.centres, p.n_inputs, "grid")      # (n_nodes, n_inputs)
+        self.n_axes, self.n_inputs, self.period_s = n_axes, n_inputs, period_s
+        self.c = rbf_centres(p.centres, n_inputs, "grid")      # (n_nodes, n_inputs)
         self.n_nodes = self.c.shape[0]
         self.scale = np.asarray(p.input_scale, dtype=float)
-        self._shape = (p.n_axes, p.n_inputs)
+        self._shape = (n_axes, n_inputs)
         self._k = -0.5 / (p.width * p.width)
-        self._a = -p.period_s * p.eta                 # W_next = W + a (h s + sigma W)
-        self._decay = 1.0 - p.period_s * p.eta * p.sigma
+        self._a = -period_s * p.eta                 # W_next = W + a (h s + sigma W)
+        self._decay = 1.0 - period_s * p.eta * p.sigma
 
     def features(self, z) -> np.ndarray:
         """h for every axis, shape (n_axes, n_nodes); z is (n_axes * n_inputs,) axis-major
@@ -94,27 +95,31 @@ class AxisRbfNetwork(LeafSystem):
     Input ports: ``features`` (n_axes * n_inputs) z, axis-major [units of the
     inputs, e.g. N or m/s; divided by input_scale inside]; ``sliding`` (n_axes) s [m/s].
     Output ports: ``estimate`` (n_axes) delta_hat [N]; ``weights``
-    (n_axes * n_nodes) W_hat [N], row i = axis i; ``weight_norm`` (1) ||W_hat||_F [N].
+    (n_axes * n_nodes) W_hat [N] (h is dimensionless, so the weights carry the output's
+    unit), row i = axis i; ``weight_norm`` (1) ||W_hat||_F [N].
+    Constructor arguments set by the diagram: ``n_axes``, ``n_inputs`` (inputs per
+    network), ``period_s`` (update period [s]).
     """
 
-    def __init__(self, params: AxisRbfParams = AxisRbfParams()):
+    def __init__(self, params: AxisRbfParams = AxisRbfParams(), n_axes: int = 3,
+                 n_inputs: int = 2, period_s: float = 1e-3):
         super().__init__()
         self.params = validated(params)
-        self.bank = RbfBank(self.params)
-        p, nn = self.params, self.bank.n_nodes
-        self._z = self.DeclareVectorInputPort("features", p.n_axes * p.n_inputs)
-        self._s = self.DeclareVectorInputPort("sliding", p.n_axes)
-        self._iw = self.DeclareDiscreteState(p.n_axes * nn)
-        self._ie = self.DeclareDiscreteState(p.n_axes)
+        self.bank = RbfBank(self.params, n_axes, n_inputs, period_s)
+        nn = self.bank.n_nodes
+        self.n_axes = n_axes
+        self._z = self.DeclareVectorInputPort("features", n_axes * n_inputs)
+        self._s = self.DeclareVectorInputPort("sliding", n_axes)
+        self._iw = self.DeclareDiscreteState(n_axes * nn)
+        self._ie = self.DeclareDiscreteState(n_axes)
         self._in = self.DeclareDiscreteState(1)
-        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
         self.DeclareStateOutputPort("estimate", self._ie)
         self.DeclareStateOutputPort("weights", self._iw)
         self.DeclareStateOutputPort("weight_norm", self._in)
 
     def _update(self, ctx, dstate):
-        p = self.params
-        w = ctx.get_discrete_state(self._iw).get_value().reshape(p.n_axes, self.bank.n_nodes)
+        w = ctx.get_discrete_state(self._iw).get_value().reshape(self.n_axes, self.bank.n_nodes)
         w_next, est = self.bank.step(w, self._z.Eval(ctx), self._s.Eval(ctx))
         flat = w_next.ravel()
         dstate.get_mutable_vector(self._iw).SetFromVector(flat)

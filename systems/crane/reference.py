@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from neuroadapt.params import check_choice, check_positive, check_size, validated
+from neuroadapt.params import check_choice, check_positive, check_size, fmt, validated
 
 N_A = 3
 PROFILES = ("step", "min_jerk")
@@ -30,20 +30,21 @@ PEAK = 10.0 / np.sqrt(3.0)   # max |d^2/dtau^2 (10 tau^3 - 15 tau^4 + 6 tau^5)|
 
 @dataclass
 class ReferenceParams:
-    """target_m : [x_f, y_f, l_f] [m]; start_m : [x0, y0, l0] [m] (the crane's initial
-    actuated position, used by ``min_jerk``); profile : "step" or "min_jerk";
-    max_accel_m_s2 : peak reference acceleration per axis [m/s^2] (min_jerk);
-    min_duration_s : shortest min-jerk duration [s]."""
+    """target_m : [x_f, y_f, l_f] [m] (the rope length l_f > 0); profile : "step" or
+    "min_jerk"; max_accel_m_s2 : peak reference acceleration per axis [m/s^2] (min_jerk);
+    min_duration_s : shortest min-jerk duration [s].  The start q0 of the min-jerk path
+    is the crane's initial actuated position, a constructor argument set by the diagram."""
 
     target_m: list[float] = field(default_factory=lambda: [1.0, 0.5, 1.5])
-    start_m: list[float] = field(default_factory=lambda: [0.0, 0.0, 1.0])
     profile: str = "step"
     max_accel_m_s2: list[float] = field(default_factory=lambda: [0.2, 0.2, 0.3])
     min_duration_s: float = 1.0
 
     def check(self) -> None:
         check_size("target_m", self.target_m, N_A)
-        check_size("start_m", self.start_m, N_A)
+        if not self.target_m[2] > 0:
+            raise ValueError(f"target_m: the rope length (third entry) must be > 0 "
+                             f"(got {fmt(self.target_m[2])})")
         check_choice("profile", self.profile, PROFILES)
         check_size("max_accel_m_s2", self.max_accel_m_s2, N_A)
         for v in self.max_accel_m_s2:
@@ -51,9 +52,12 @@ class ReferenceParams:
         check_positive("min_duration_s", self.min_duration_s)
 
 
-def durations(p: ReferenceParams) -> np.ndarray:
-    """Min-jerk duration per axis [s]."""
-    dist = np.abs(np.asarray(p.target_m, float) - np.asarray(p.start_m, float))
+DEFAULT_START_M = (0.0, 0.0, 1.0)
+
+
+def durations(p: ReferenceParams, start=DEFAULT_START_M) -> np.ndarray:
+    """Min-jerk duration per axis [s] from ``start`` [m] to the target."""
+    dist = np.abs(np.asarray(p.target_m, float) - np.asarray(start, float))
     return np.maximum(np.sqrt(PEAK * dist / np.asarray(p.max_accel_m_s2, float)),
                       p.min_duration_s)
 
@@ -61,12 +65,12 @@ def durations(p: ReferenceParams) -> np.ndarray:
 class _Profile:
     """Precomputed arrays of a ReferenceParams (keeps the per-sample cost small)."""
 
-    def __init__(self, p: ReferenceParams):
+    def __init__(self, p: ReferenceParams, start):
         self.step = p.profile == "step"
         self.qf = np.asarray(p.target_m, dtype=float)
-        self.q0 = np.asarray(p.start_m, dtype=float)
+        self.q0 = np.asarray(start, dtype=float)
         self.d = self.qf - self.q0
-        self.T = durations(p)
+        self.T = durations(p, start)
         self.const = np.concatenate([self.qf, np.zeros(2 * N_A)])
 
     def __call__(self, t: float) -> np.ndarray:
@@ -80,9 +84,9 @@ class _Profile:
         return np.concatenate([self.q0 + self.d * s, self.d * ds, self.d * dds])
 
 
-def reference(p: ReferenceParams, t: float) -> np.ndarray:
-    """[q_ad, qd_ad, qdd_ad] at t, shape (9,) [m, m/s, m/s^2]."""
-    return _Profile(p)(t).copy()
+def reference(p: ReferenceParams, t: float, start=DEFAULT_START_M) -> np.ndarray:
+    """[q_ad, qd_ad, qdd_ad] at t, shape (9,) [m, m/s, m/s^2], from ``start`` [m]."""
+    return _Profile(p, start)(t).copy()
 
 
 class CraneReference(LeafSystem):
@@ -90,12 +94,15 @@ class CraneReference(LeafSystem):
 
     Output ports: ``reference`` (9) [x_d, y_d, l_d, xd_d, yd_d, ld_d, xdd_d, ydd_d,
     ldd_d] [m, m, m, m/s, m/s, m/s, m/s^2, m/s^2, m/s^2].
+    ``start`` : [x0, y0, l0] [m], where the min-jerk path starts (the diagram passes the
+    crane's initial actuated position).
     """
 
-    def __init__(self, params: ReferenceParams = ReferenceParams()):
+    def __init__(self, params: ReferenceParams = ReferenceParams(), start=DEFAULT_START_M):
         super().__init__()
         self.params = validated(params)
-        prof = _Profile(self.params)
+        check_size("start", list(start), N_A)
+        prof = _Profile(self.params, start)
         self.DeclareVectorOutputPort(
             "reference", BasicVector(3 * N_A),
             lambda ctx, out: out.SetFromVector(prof(ctx.get_time())))
