@@ -20,7 +20,6 @@ and the DOB; ``dob: null`` feeds a zero disturbance estimate. ``law`` picks the
 inertia reading of (67)/(68) for both stage 2 and the DOB (``!Printed {}`` or
 ``!Consistent {}``).
 """
-import dataclasses
 import math
 import typing
 from dataclasses import dataclass, field
@@ -75,8 +74,8 @@ class Config:
         (``!CommandFilter {time_constant_s}``, ``!BackwardDifference {}`` or null).
     rate_stage : stage 2 (68): K_omega [1/s].
     eta : DOB gain eta_Omega [1/s], also the network's output scale eta^-1.
-    nn : the RBF network (65)/(66), null = no network (its n_inputs, n_outputs,
-        output_gain and period_s are set by the diagram: 6, 3, 1/eta, period_s).
+    nn : the RBF network (65)/(66), null = no network (its sizes, output gain and
+        period are set by the diagram: 6 inputs (Theta, Omega), 3 outputs, 1/eta, period_s).
     dob : the DOB (67) (``include_error_term``: its + z_Omega term), null = no DOB.
     delay_tau_s, delay_sample_period_s : tau of h and the delay buffer's sampling [s].
     initial_attitude_rad, initial_rates_rad_s : initial state ([phi, theta, psi], [p, q, r]).
@@ -117,9 +116,6 @@ class Config:
         if b.size != 3:
             raise ValueError(f"performance_bound.rho0_rad: must be a vector of length 3 (got "
                              f"{b.rho0_rad})")
-        if self.nn is not None and (self.nn.n_inputs != 6 or self.nn.n_outputs != 3):
-            raise ValueError(f"nn.n_inputs: must be 6 (Theta, Omega) with n_outputs 3 (got "
-                             f"{self.nn.n_inputs}, {self.nn.n_outputs})")
         # the transformation (5) is defined only inside the bound: refuse a start outside it
         err0 = np.asarray(self.initial_attitude_rad, float) - self.reference.at_start()
         for j, e in enumerate(err0):
@@ -207,8 +203,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
 
     cl = config.controller_log_period_s
     if config.nn is not None:
-        nn_p = dataclasses.replace(config.nn, period_s=dt, output_gain=1.0 / config.eta)
-        nn = lb.add(AdaptiveRbfNetwork(nn_p), "rbf_network")
+        nn = lb.add(AdaptiveRbfNetwork(config.nn, n_inputs=6, n_outputs=3,
+                                       output_gain=1.0 / config.eta, period_s=dt), "rbf_network")
         mux = lb.add(Multiplexer([3, 3]), "rbf_input", inputs=["attitude", "rates"],
                      outputs=["input"])
         lb.connect(att, mux.get_input_port(0))

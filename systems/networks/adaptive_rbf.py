@@ -31,24 +31,18 @@ from neuroadapt.params import (check_finite, check_int, check_nonnegative,
 
 @dataclass
 class AdaptiveRbfParams:
-    """n_inputs, n_outputs : sizes; centres : one scalar per neuron (repeated on every
-    input) [input units]; widths : c_i [input units^2]; gamma : diagonal of Gamma [-];
-    sigma : sigma-modification rate [1/s]; error_gain : k_z [-]; output_gain : g [-];
-    period_s : sample period [s]."""
+    """centres : one scalar per neuron (repeated on every input) [input units];
+    widths : c_i [input units^2]; gamma : diagonal of Gamma [-]; sigma :
+    sigma-modification rate [1/s]; error_gain : k_z [-].  The sizes, the output gain g
+    and the period are set by the diagram (constructor arguments of the block)."""
 
-    n_inputs: int = 6
-    n_outputs: int = 3
     centres: list[float] = field(default_factory=lambda: [-3.0, -2.0, -1.0, 0.0, 1.0, 2.0, 3.0])
     widths: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0, 1.0, 1.0, 2.0, 3.0])
     gamma: list[float] = field(default_factory=lambda: [0.1] * 7)
     sigma: float = 10.0
     error_gain: float = 1.0
-    output_gain: float = 1.0 / 6.0
-    period_s: float = 0.02
 
     def check(self) -> None:
-        check_int("n_inputs", self.n_inputs, lo=1)
-        check_int("n_outputs", self.n_outputs, lo=1)
         n = len(self.centres)
         if n < 1:
             raise ValueError("centres: must hold at least one neuron (got [])")
@@ -61,17 +55,15 @@ class AdaptiveRbfParams:
             check_positive(f"gamma[{i}]", v)
         check_nonnegative("sigma", self.sigma)
         check_finite("error_gain", self.error_gain)
-        check_finite("output_gain", self.output_gain)
-        check_positive("period_s", self.period_s)
 
     @property
     def n_neurons(self) -> int:
         return len(self.centres)
 
 
-def centre_matrix(p: AdaptiveRbfParams) -> np.ndarray:
+def centre_matrix(p: AdaptiveRbfParams, n_inputs: int) -> np.ndarray:
     """(N, n_inputs) centres: scalar mu_i on every input."""
-    return np.repeat(np.asarray(p.centres, dtype=float)[:, None], p.n_inputs, axis=1)
+    return np.repeat(np.asarray(p.centres, dtype=float)[:, None], n_inputs, axis=1)
 
 
 def basis(x, centres, widths) -> np.ndarray:
@@ -111,31 +103,41 @@ class AdaptiveRbfNetwork(LeafSystem):
     Output ports: ``output`` (n_outputs; 3) g W^T S(x_k) [units of the compensated term,
     N m under the printed law]; ``weights`` (N * n_outputs; 21) [-] W row-major;
     ``weight_norm`` (1) [-] ||W||_F.
+    Constructor arguments set by the diagram: ``n_inputs``, ``n_outputs`` (sizes),
+    ``output_gain`` (g [-]; eta^-1 for the helicopter), ``period_s`` (sample period [s]).
     """
 
-    def __init__(self, params: AdaptiveRbfParams = None, name: str = "adaptive_rbf"):
+    def __init__(self, params: AdaptiveRbfParams = None, n_inputs: int = 6, n_outputs: int = 3,
+                 output_gain: float = 1.0 / 6.0, period_s: float = 0.02,
+                 name: str = "adaptive_rbf"):
         super().__init__()
         self.params = validated(params if params is not None else AdaptiveRbfParams())
         p = self.params
-        self._C = centre_matrix(p)
+        check_int("n_inputs", n_inputs, lo=1)
+        check_int("n_outputs", n_outputs, lo=1)
+        check_finite("output_gain", output_gain)
+        check_positive("period_s", period_s)
+        self.n_inputs, self.n_outputs = n_inputs, n_outputs
+        self.output_gain, self.period_s = float(output_gain), float(period_s)
+        self._C = centre_matrix(p, n_inputs)
         self._c = np.asarray(p.widths, dtype=float)
         self._gamma = np.asarray(p.gamma, dtype=float)
-        self._shape = (p.n_neurons, p.n_outputs)
+        self._shape = (p.n_neurons, n_outputs)
         # step() with its constants folded: W <- decay W + (k k_z Gamma S) z^T
-        self._decay = float(np.exp(-p.sigma * p.period_s))
-        k = (1.0 - self._decay) / p.sigma if p.sigma > 0 else p.period_s
+        self._decay = float(np.exp(-p.sigma * period_s))
+        k = (1.0 - self._decay) / p.sigma if p.sigma > 0 else period_s
         self._kg = k * p.error_gain * self._gamma
-        self._og = float(p.output_gain)
+        self._og = float(output_gain)
         self.set_name(name)
-        self._x = self.DeclareVectorInputPort("input", p.n_inputs)
-        self._e = self.DeclareVectorInputPort("error", p.n_outputs)
-        self._g_w = self.DeclareDiscreteState(p.n_neurons * p.n_outputs)
-        self._g_y = self.DeclareDiscreteState(p.n_outputs)
+        self._x = self.DeclareVectorInputPort("input", n_inputs)
+        self._e = self.DeclareVectorInputPort("error", n_outputs)
+        self._g_w = self.DeclareDiscreteState(p.n_neurons * n_outputs)
+        self._g_y = self.DeclareDiscreteState(n_outputs)
         self._g_n = self.DeclareDiscreteState(1)
         self.DeclareStateOutputPort("output", self._g_y)
         self.DeclareStateOutputPort("weights", self._g_w)
         self.DeclareStateOutputPort("weight_norm", self._g_n)
-        self.DeclarePeriodicDiscreteUpdateEvent(p.period_s, 0.0, self._update)
+        self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
 
     def _update(self, context, ds):
         d = self._C - self._x.Eval(context)

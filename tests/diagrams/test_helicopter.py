@@ -27,8 +27,9 @@ def test_the_law_and_the_network_size_come_from_the_config():
     assert isinstance(cl.systems["rate_stage"].law, Consistent)
     assert isinstance(cl.systems["dob"].law, Consistent)
     assert cl.signals["dob_estimate"][0] == "chi_p [rad/s^2]"
-    nn = cl.systems["rbf_network"].params
+    nn = cl.systems["rbf_network"]
     assert (nn.period_s, nn.output_gain) == (0.02, pytest.approx(1.0 / 6.0))
+    assert nn.GetInputPort("input").size() == 6
 
 
 def test_smoke_run_follows_the_reference_and_the_delay_feeds_the_plant():

@@ -10,16 +10,16 @@ from neuroadapt.systems.networks import adaptive_rbf as arbf
 def _setup(seed=3):
     rng = np.random.default_rng(seed)
     p = arbf.AdaptiveRbfParams()
-    W = rng.normal(size=(p.n_neurons, p.n_outputs))
-    x = rng.normal(scale=0.8, size=p.n_inputs)
-    z = rng.normal(size=p.n_outputs)
-    S = arbf.basis(x, arbf.centre_matrix(p), np.asarray(p.widths))
+    W = rng.normal(size=(p.n_neurons, 3))
+    x = rng.normal(scale=0.8, size=6)
+    z = rng.normal(size=3)
+    S = arbf.basis(x, arbf.centre_matrix(p, 6), np.asarray(p.widths))
     return p, W, S, z, x
 
 
 def test_basis_values():
     p = arbf.AdaptiveRbfParams()
-    C, c = arbf.centre_matrix(p), np.asarray(p.widths)
+    C, c = arbf.centre_matrix(p, 6), np.asarray(p.widths)
     S = arbf.basis(np.full(6, 2.0), C, c)        # at the centre mu = 2 on every input
     assert S[5] == pytest.approx(1.0)
     assert S[4] == pytest.approx(np.exp(-6.0 / 1.0))  # ||(2..2) - (1..1)||^2 = 6, width 1
@@ -44,8 +44,9 @@ def test_output_gradient_by_finite_differences():
     h = 1e-6
     Wp = W.copy()
     Wp[3, 1] += h
-    d = (arbf.output(Wp, S, p.output_gain) - arbf.output(W, S, p.output_gain)) / h
-    assert d[1] == pytest.approx(p.output_gain * S[3], rel=1e-5) and abs(d[0]) < 1e-9
+    g = 1.0 / 6.0
+    d = (arbf.output(Wp, S, g) - arbf.output(W, S, g)) / h
+    assert d[1] == pytest.approx(g * S[3], rel=1e-5) and abs(d[0]) < 1e-9
 
 
 def test_step_is_exact_for_held_inputs():
@@ -60,7 +61,7 @@ def test_step_is_exact_for_held_inputs():
 
 def test_leaf_system_ports_and_update():
     p, _, _, z, x = _setup(9)
-    net = arbf.AdaptiveRbfNetwork(p)
+    net = arbf.AdaptiveRbfNetwork(p, n_inputs=6, n_outputs=3, output_gain=0.25, period_s=0.02)
     assert net.GetInputPort("input").size() == 6 and net.GetInputPort("error").size() == 3
     assert net.GetOutputPort("output").size() == 3
     assert net.GetOutputPort("weights").size() == 21 and net.GetOutputPort("weight_norm").size() == 1
@@ -68,9 +69,9 @@ def test_leaf_system_ports_and_update():
     net.GetInputPort("input").FixValue(ctx, x)
     net.GetInputPort("error").FixValue(ctx, z)
     Simulator(net, ctx).AdvanceTo(0.001)
-    S = arbf.basis(x, arbf.centre_matrix(p), np.asarray(p.widths))
-    W = arbf.step(np.zeros((7, 3)), S, z, np.asarray(p.gamma), p.sigma, p.period_s)
-    assert np.allclose(net.GetOutputPort("output").Eval(ctx), p.output_gain * W.T @ S)
+    S = arbf.basis(x, arbf.centre_matrix(p, 6), np.asarray(p.widths))
+    W = arbf.step(np.zeros((7, 3)), S, z, np.asarray(p.gamma), p.sigma, 0.02)
+    assert np.allclose(net.GetOutputPort("output").Eval(ctx), 0.25 * W.T @ S)
     assert net.GetOutputPort("weight_norm").Eval(ctx)[0] == pytest.approx(np.linalg.norm(W))
 
 
@@ -79,3 +80,5 @@ def test_bad_parameters():
         arbf.AdaptiveRbfNetwork(arbf.AdaptiveRbfParams(widths=[1.0, 2.0]))
     with pytest.raises(ValueError, match="sigma"):
         arbf.AdaptiveRbfNetwork(arbf.AdaptiveRbfParams(sigma=-1.0))
+    with pytest.raises(ValueError, match="period_s"):
+        arbf.AdaptiveRbfNetwork(period_s=0.0)
