@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from neuroadapt.params import check_int, check_nonnegative, check_positive, validated
+from neuroadapt.params import check_int, check_nonnegative, check_positive, fmt, validated
 
 
 def robust_term(psi, s_star, xi, upsilon):
@@ -48,7 +48,7 @@ class RobustTermParams:
         check_positive("upsilon", self.upsilon)
         check_nonnegative("psi0", self.psi0)
         if not self.max_psi > 0:
-            raise ValueError(f"max_psi: must be > 0 (got {self.max_psi!r})")
+            raise ValueError(f"max_psi: must be > 0 (got {fmt(self.max_psi)})")
 
 
 class RobustTerm(LeafSystem):
