@@ -1,8 +1,13 @@
-"""The bad-input catalogue: every case is exit code 2 and one plain line naming the field.
+"""The bad-input catalogue, generic part and campaigns: every case is exit code 2 and
+one plain line naming the field (the YAML path the user wrote, or the option).
 
 Each case runs the CLI in-process (``cli.main``) on a short run. It must fail before
 simulating, with one line on stderr that names the YAML path (``config.rbf_width``,
-not ``width``), shows plain numbers (no numpy reprs) and no traceback.
+not ``width``), shows plain numbers (no numpy reprs) and no traceback.  The helpers
+are in tests/scenarios/bad_input.py; each family's own cases are in
+tests/scenarios/test_bad_input_<family>.py.  The last tests check the other side of
+the exit codes: a bug (an exception that is not an input error) is exit 1, says
+"internal error" and keeps its traceback.
 """
 import subprocess
 import sys
@@ -12,10 +17,12 @@ import pytest
 
 from neuroadapt import cli
 from neuroadapt.scenarios import runner
-from tests.scenarios.bad_input import assert_one_line_error, case_ids, run_bad
+from tests.scenarios.bad_input import (assert_one_line_error, case_ids, run_bad, run_bad_file,
+                                      write_yaml)
 
 SP = "short-period"
 MAN = "manipulator-rbf"
+BASE_SP = "diagram: short_period_abnc\nbase: short-period\n"
 
 # (scenario, --set overrides, expected text in the error)
 CASES = [
@@ -66,6 +73,23 @@ CASES = [
     (SP, ["diagram=manipulator"], "diagram: cannot be overridden"),
     (SP, ["base=short-period-ndi"], "base: cannot be overridden"),
     ("short-perod", [], "unknown scenario 'short-perod' (did you mean 'short-period'?)"),
+    # the duration limit, and one wording for every non-finite number (scalar, list, 1e400)
+    (SP, ["duration_s=1e12"], "duration_s: must be <= 100000 s (the longest run accepted"),
+    (SP, ["duration_s=100001"], "duration_s: must be <= 100000 s"),
+    (SP, ["duration_s=1e400"], "duration_s: must be > 0 and finite (got inf)"),
+    (SP, ["check_interval_s=nan"], "check_interval_s: must be > 0 and finite (got nan)"),
+    (SP, ["config.initial_alpha_deg=1e400"], "config.initial_alpha_deg: must be finite (got inf)"),
+    (SP, ["config.initial_alpha_deg=-inf"], "config.initial_alpha_deg: must be finite (got -inf)"),
+    (SP, ["config.controller.nn1.Omega=[inf]"], "config.controller.nn1.Omega: must be finite (got [inf])"),
+    (SP, ["config.controller.nn1.Omega=[nan]"], "config.controller.nn1.Omega: must be finite (got [nan])"),
+    (SP, ["config.controller.nn1.Omega=[1e400]"], "config.controller.nn1.Omega: must be finite (got [inf])"),
+    (SP, ["config.plant.A=[[0.1, inf], [0.2, 0.3]]"], "config.plant.A: must be finite"),
+    (SP, ["config.controller.nn1.n_max=1e400"], "config.controller.nn1.n_max: expected a whole number, got '1e400'"),
+    (SP, ["integrator.start_time=1"], "integrator.start_time: must be 0 (runs start at t = 0) (got 1)"),
+    (SP, ["integrator.target_realtime_rate=-1"], "integrator.target_realtime_rate: must be >= 0 and finite"),
+    (SP, ["config.nn1=5"], "config.nn1: unknown key"),
+    (SP, ["config.failures=5"], "config.failures: expected a list of"),
+    (SP, ["config.failures[0]=5"], "config.failures[0]: expected a mapping"),
     (MAN, ["config.controller.K=[1]"], "config.controller.K: must be a vector of length 2 (got [1])"),
     (MAN, ["config.log_period_s=0.003"], "config.log_period_s: must be a positive multiple of the controller period"),
     (MAN, ["config.reference.prefilter_rate_per_s=-1"], "config.reference.prefilter_rate_per_s: must be >= 0"),
@@ -86,10 +110,7 @@ def test_bad_override(scenario, overrides, expected, capsys, tmp_path):
     run_bad(capsys, tmp_path, scenario, overrides, expected)
 
 
-def _yaml(tmp_path, name, text):
-    p = tmp_path / name
-    p.write_text(text)
-    return str(p)
+_yaml = write_yaml
 
 
 FILE_CASES = [
@@ -102,19 +123,52 @@ FILE_CASES = [
     ("badfamily.yaml", "diagram: short_period\n", "diagram: unknown family 'short_period' (did you mean"),
     ("topkey.yaml", "diagram: short_period_abnc\nduraton_s: 10\n", "duraton_s: unknown key (did you mean 'duration_s'?)"),
     ("list.yaml", "- a\n- b\n", "list.yaml: expected a mapping of scenario keys"),
+    ("number.yaml", "5\n", "number.yaml: expected a mapping of scenario keys"),
+    ("empty.yaml", "", "empty.yaml: the file is empty"),
+    ("blank.yaml", "\n   \n\n", "blank.yaml: the file is empty"),
+    ("comments.yaml", "# only a comment\n", "comments.yaml: the file holds no keys (only comments)"),
+    ("latin1.yaml", "diagram: short_period_abnc\ndescription: café\n".encode("latin-1"),
+     "latin1.yaml: not UTF-8 text (byte 0xe9 on line 2); save the file as UTF-8"),
+    ("utf16.yaml", "diagram: short_period_abnc\n".encode("utf-16"), "utf16.yaml: not UTF-8 text (byte 0xff on line 1)"),
+    ("big.yaml", f"{BASE_SP}duration_s: 1e400\n", "duration_s: must be > 0 and finite (got inf)"),
+    ("long.yaml", f"{BASE_SP}duration_s: 1.0e12\n", "duration_s: must be <= 100000 s"),
+    ("scalar_inf.yaml", f"{BASE_SP}config: {{initial_alpha_deg: inf}}\n",
+     "config.initial_alpha_deg: must be finite (got inf)"),
+    ("scalar_dotinf.yaml", f"{BASE_SP}config: {{initial_alpha_deg: .inf}}\n",
+     "config.initial_alpha_deg: must be finite (got inf)"),
+    ("list_inf.yaml", f"{BASE_SP}config: {{controller: {{nn1: {{Omega: [inf]}}}}}}\n",
+     "config.controller.nn1.Omega: must be finite (got [inf])"),
+    ("list_nan.yaml", f"{BASE_SP}config: {{controller: {{nn1: {{Omega: [.nan]}}}}}}\n",
+     "config.controller.nn1.Omega: must be finite (got [nan])"),
+    ("list_big.yaml", f"{BASE_SP}config: {{controller: {{nn1: {{Omega: [1e400]}}}}}}\n",
+     "config.controller.nn1.Omega: must be finite (got [inf])"),
+    ("base_unknown.yaml", "diagram: short_period_abnc\nbase: short-perod\n",
+     "unknown scenario 'short-perod' (did you mean 'short-period'?)"),
+    ("base_family.yaml", "diagram: manipulator\nbase: short-period\n",
+     "base_family.yaml: base: 'short-period' is a 'short_period_abnc' scenario, this one is 'manipulator'"),
 ]
 
 
 @pytest.mark.parametrize("name,text,expected", FILE_CASES, ids=[c[0] for c in FILE_CASES])
 def test_bad_yaml_file(name, text, expected, capsys, tmp_path):
-    path = _yaml(tmp_path, name, text)
-    _check_one_line(capsys, cli.main(["run", path, "--quiet", "--out", str(tmp_path / "o")]), expected)
+    run_bad_file(capsys, tmp_path, name, text, expected)
+    assert not (tmp_path / "o" / "metrics.json").exists()
 
 
 def test_base_cycle_and_missing_file(capsys, tmp_path):
     a = _yaml(tmp_path, "a.yaml", "diagram: short_period_abnc\nbase: a\n")
-    _check_one_line(capsys, cli.main(["show", a]), "makes a cycle")
+    _check_one_line(capsys, cli.main(["show", a]), "a.yaml: base: 'a' makes a cycle (a.yaml -> a.yaml)")
     _check_one_line(capsys, cli.main(["run", str(tmp_path / "none.yaml")]), "none.yaml: no such scenario file")
+
+
+def test_two_file_base_cycle_is_named(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    _yaml(tmp_path, "a.yaml", "diagram: short_period_abnc\nbase: b.yaml\n")
+    _yaml(tmp_path, "b.yaml", "diagram: short_period_abnc\nbase: a.yaml\n")
+    _check_one_line(capsys, cli.main(["show", "a.yaml"]),
+                    "b.yaml: base: 'a.yaml' makes a cycle (a.yaml -> b.yaml -> a.yaml)")
+    _check_one_line(capsys, cli.main(["run", "b.yaml", "--out", "o"]),
+                    "a.yaml: base: 'b.yaml' makes a cycle (b.yaml -> a.yaml -> b.yaml)")
 
 
 def test_output_folder_is_checked_before_the_run(capsys, tmp_path):
@@ -164,5 +218,220 @@ def test_output_into_a_closed_pipe_is_quiet():
     assert "Traceback" not in p.stderr and "BrokenPipe" not in p.stderr, p.stderr
 
 
+# ---------------------------------------------------------------- options of run / diagram
+OPTION_CASES = [
+    (["run", SP, "--out", ""], "--out: the folder name is empty (leave --out out for out/short-period)"),
+    (["run", SP, "--out", "  "], "--out: the folder name is empty"),
+    (["diagram", SP, "--out", ""], "--out: the folder name is empty"),
+    (["diagram", SP, "--depth", "0"], "--depth: must be >= 1 (got 0"),
+    (["diagram", SP, "--depth", "-1"], "--depth: must be >= 1 (got -1"),
+    (["show", "nowhere/none.yaml"], "nowhere/none.yaml: no such scenario file"),
+    (["diagram", SP, "--set", "config.nn1.n_max=3"], "config.nn1: unknown key"),
+]
+
+
+@pytest.mark.parametrize("argv,expected", OPTION_CASES, ids=[" ".join(c[0]) for c in OPTION_CASES])
+def test_bad_option(argv, expected, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    _check_one_line(capsys, cli.main(argv), expected)
+    assert not (tmp_path / "out").exists()              # nothing written in the default folder
+
+
+# ---------------------------------------------------------------- exit codes: bugs are not input
+def _internal(capsys, rc, text):
+    err = capsys.readouterr().err
+    assert rc == 1, err
+    assert "Traceback (most recent call last)" in err, err
+    last = err.strip().splitlines()[-1]
+    assert last.startswith("neuroadapt: internal error: ") and text in last, err
+    assert "neuroadapt: error:" not in err
+
+
+def _family(name="short_period_abnc"):
+    from neuroadapt.scenarios import families
+    return families.load(name)
+
+
+def test_a_bug_inside_the_build_is_an_internal_error(capsys, tmp_path, monkeypatch):
+    def build(config, seed):
+        raise ValueError("shapes (2,) and (3,) not aligned")   # numpy's words, a bug
+    monkeypatch.setattr(_family(), "build", build)
+    _internal(capsys, cli.main(["run", SP, "--quiet", "--out", str(tmp_path)]),
+              "ValueError: shapes (2,) and (3,) not aligned")
+
+
+def test_a_parameter_check_inside_the_build_is_bad_input(capsys, tmp_path, monkeypatch):
+    from neuroadapt.params import check_positive
+
+    def build(config, seed):
+        check_positive("tau_s", -0.05)                 # a block's validated() copy refuses it
+    monkeypatch.setattr(_family(), "build", build)
+    _check_one_line(capsys, cli.main(["run", SP, "--quiet", "--out", str(tmp_path)]),
+                    "config: tau_s: must be > 0 (got -0.05)")
+
+
+def test_a_bug_after_the_simulation_is_an_internal_error(capsys, tmp_path, monkeypatch):
+    from neuroadapt.scenarios import artifacts
+
+    def metrics(scenario, data):
+        raise ValueError("array of sample points is empty")
+    monkeypatch.setattr(artifacts, "run_metrics", metrics)
+    _internal(capsys, cli.main(["run", SP, "--quiet", "--set", "duration_s=1", "--out", str(tmp_path)]),
+              "ValueError: array of sample points is empty")
+
+
+def test_a_key_error_in_a_family_is_an_internal_error(capsys, tmp_path, monkeypatch):
+    def build(config, seed):
+        return {}["plant"]
+    monkeypatch.setattr(_family(), "build", build)
+    _internal(capsys, cli.main(["diagram", SP, "--out", str(tmp_path)]), "KeyError: 'plant'")
+
+
+# ---------------------------------------------------------------- campaigns
+CAMPAIGN = """\
+description: "bad-input catalogue: a small valid campaign, edited by each case"
+base: manipulator-nominal
+set: [duration_s=0.3, check_interval_s=0.1]
+controllers:
+  - {name: nominal}
+  - {name: rbf, scenario: manipulator-rbf}
+vary:
+  - {name: model_scale, keys: [config.model_scale], values: [0.4, 0.8]}
+  - {name: d, keys: [config.disturbance.d1], distribution: !Uniform {min: 0.5, max: 3.0}}
+  - {name: k, keys: [config.disturbance.d2], values: [1, 2]}
+metrics: ["joint_rms_error_rad[0]", settle_time_s]
+success: {metric: settle_time_s, max: 15.0}
+envelope:
+  - {x: model_scale, y: d, metric: success, by: k}
+"""
+
+# (replace this, by that, expected text after "c.yaml: ")
+CAMPAIGN_CASES = [
+    # names of metrics and varied quantities, checked before anything runs
+    ("settle_time_s]", "settle_tim_s]",
+     "metrics[1]: unknown metric 'settle_tim_s' (did you mean 'settle_time_s'?)"),
+    ('"joint_rms_error_rad[0]"', '"joint_rms_eror_rad[0]"',
+     "metrics[0]: unknown metric 'joint_rms_eror_rad[0]' (did you mean 'joint_rms_error_rad[0]'?)"),
+    ('"joint_rms_error_rad[0]"', "settle_time", "metrics[0]: unknown metric 'settle_time'"),
+    ("metric: settle_time_s,", "metric: settle_time,",
+     "success.metric: unknown metric 'settle_time' (did you mean 'settle_time_s'?)"),
+    ("metric: success, by", "metric: joint_rms, by",
+     "envelope[0].metric: unknown metric 'joint_rms' (did you mean 'joint_rms_error_rad'?)"),
+    ("{x: model_scale,", "{x: model_scal,", "envelope[0].x: unknown varied name 'model_scal' (did you mean 'model_scale'?)"),
+    ("y: d,", "y: dd,", "envelope[0].y: unknown varied name 'dd'"),
+    ("by: k}", "by: kk}", "envelope[0].by: unknown varied name 'kk'"),
+    ("y: d, metric: success, by: k", "y: k, metric: success, by: d", "envelope[0].by: 'd' is drawn from a distribution"),
+    ("y: d,", "y: model_scale,", "envelope[0]: x and y must be two different varied names"),
+    # values of the campaign itself
+    ("values: [0.4, 0.8]", "values: [0.4, inf]", "vary[0].values: must be finite (got [0.4, inf])"),
+    ("values: [0.4, 0.8]", "values: [0.4, 1e400]", "vary[0].values: must be finite (got [0.4, inf])"),
+    ("values: [0.4, 0.8]", "values: [0.4, .nan]", "vary[0].values: must be finite (got [0.4, nan])"),
+    ("min: 0.5, max: 3.0", "min: 3.0, max: 0.5", "vary[1].distribution: must be !Uniform with min <= max (got min 3, max 0.5)"),
+    ("min: 0.5, max: 3.0", "min: 0.5, max: .inf", "vary[1].distribution: must be finite min and max (got min 0.5, max inf)"),
+    ("!Uniform", "!Unifrm", "vary[1].distribution: expected one of !Uniform, !Gaussian, !UniformDiscrete, !Deterministic, got tag !Unifrm (did you mean !Uniform?)"),
+    ("keys: [config.model_scale]", "keys: []", "vary[0].keys: missing"),
+    ("values: [0.4, 0.8]}", "values: [0.4, 0.8], choices: [a]}", "vary[0]: needs exactly one of values, choices, distribution (got values, choices)"),
+    ("{name: k, keys: [config.disturbance.d2], values: [1, 2]}",
+     "{name: k, keys: [config.disturbance.d2], scale: [1, 2], values: [1, 2]}", "vary[2].scale: must have one number per key (1), got 2"),
+    ("{name: k,", "{name: status,", "vary[2].name: 'status' is a column of the results table"),
+    ("{name: k,", "{name: d,", "vary[2].name: duplicate varied name 'd'"),
+    ("{name: rbf, scenario", "{name: nominal, scenario", "controllers[1].name: duplicate controller 'nominal'"),
+    ("{name: rbf, scenario", "{scenario", "controllers[1].name: missing"),
+    ("metrics:", "num_samples: 0\nmetrics:", "num_samples: must be >= 1 (got 0)"),
+    ("metrics:", "random_seed: -1\nmetrics:", "random_seed: must be >= 0 (got -1)"),
+    ("metrics:", "num_samples: many\nmetrics:", "num_samples: expected a whole number, got 'many'"),
+    ("success: {metric: settle_time_s, max: 15.0}", "success: {metric: settle_time_s, max: .nan}", "success.max: must be a number"),
+    ("success:", "sucess:", "sucess: unknown key (did you mean 'success'?)"),
+    ("base: manipulator-nominal\n", "", "base: missing (the scenario every sample starts from)"),
+    # what the samples set, named by the campaign field it came from
+    ("base: manipulator-nominal", "base: manipulator-nominl", "base: sample 0"),
+    ("scenario: manipulator-rbf", "scenario: manipulator-rbff", "controllers[1].scenario: sample 1"),
+    ("keys: [config.model_scale]", "keys: [config.model_scal]", "vary[0].keys[0] (model_scale): sample 0"),
+    ("set: [duration_s=0.3,", "set: [duration_s=1e12,", "set[0]: sample 0 (controller nominal"),
+    ("set: [duration_s=0.3,", "set: [duration_s=0.3, duration=3,", "set[1]: sample 0"),
+    ("{name: nominal}", "{name: nominal, set: [config.model_scal=1]}", "controllers[0].set[0]: sample 0"),
+]
+
+
+@pytest.mark.parametrize("old,new,expected", CAMPAIGN_CASES, ids=[c[2][:40] for c in CAMPAIGN_CASES])
+def test_bad_campaign(old, new, expected, capsys, tmp_path):
+    assert old in CAMPAIGN
+    path = _yaml(tmp_path, "c.yaml", CAMPAIGN.replace(old, new, 1))
+    _check_one_line(capsys, cli.main(["campaign", path, "--out", str(tmp_path / "o")]),
+                    f"c.yaml: {expected}")
+    assert not (tmp_path / "o").exists()                 # nothing ran, nothing was written
+
+
+def test_the_catalogue_campaign_itself_is_valid(tmp_path):
+    from neuroadapt.campaigns import expand as ex
+    from neuroadapt.campaigns.spec import load_campaign
+
+    c = load_campaign(_yaml(tmp_path, "c.yaml", CAMPAIGN))
+    samples = ex.expand(c)
+    assert len(samples) == 2 * 2 * 2
+    ex.check_samples(c, samples)                         # the cases above fail by their edit only
+
+
+CAMPAIGN_FILE_CASES = [
+    ("empty.yaml", "", "empty.yaml: the file is empty"),
+    ("latin1.yaml", "description: café\nbase: short-period\n".encode("latin-1"), "latin1.yaml: not UTF-8 text"),
+    ("list.yaml", "- base\n", "list.yaml: expected a mapping"),
+    ("syntax.yaml", "base: [short-period\n", "syntax.yaml: not valid YAML"),
+    ("dup.yaml", "base: short-period\nbase: short-period-ndi\n", "dup.yaml: line 2: duplicate key 'base'"),
+    ("vary.yaml", "base: short-period\nvary: 5\n", "vary.yaml: vary: expected a list of varied entries"),
+]
+
+
+@pytest.mark.parametrize("name,text,expected", CAMPAIGN_FILE_CASES, ids=[c[0] for c in CAMPAIGN_FILE_CASES])
+def test_bad_campaign_file(name, text, expected, capsys, tmp_path):
+    path = _yaml(tmp_path, name, text)
+    _check_one_line(capsys, cli.main(["campaign", path, "--out", str(tmp_path / "o")]), expected)
+    assert not (tmp_path / "o").exists()
+
+
+CAMPAIGN_OPTION_CASES = [
+    (["--workers", "0"], "--workers: must be >= 1 (got 0)"),
+    (["--samples", "0"], "--samples: must be >= 1 (got 0)"),
+    (["--out", ""], "--out: the folder name is empty"),
+]
+
+
+@pytest.mark.parametrize("options,expected", CAMPAIGN_OPTION_CASES, ids=[c[1][:20] for c in CAMPAIGN_OPTION_CASES])
+def test_bad_campaign_option(options, expected, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    path = _yaml(tmp_path, "c.yaml", CAMPAIGN)
+    _check_one_line(capsys, cli.main(["campaign", path] + options), expected)
+    assert not (tmp_path / "out").exists()
+
+
+def test_unknown_campaign_name(capsys):
+    _check_one_line(capsys, cli.main(["campaign", "short-period-envelop"]),
+                    "unknown campaign 'short-period-envelop' (did you mean 'short-period-envelope'?)")
+
+
+def test_unreachable_scheduler_is_one_line_and_leaves_nothing(capsys, tmp_path, monkeypatch):
+    pytest.importorskip("dask.distributed")
+    from neuroadapt.campaigns import execute
+    monkeypatch.setattr(execute, "CONNECT_TIMEOUT", "1s")
+    path = _yaml(tmp_path, "c.yaml", CAMPAIGN)
+    _check_one_line(capsys, cli.main(["campaign", path, "--out", str(tmp_path / "o"),
+                                      "--scheduler", "tcp://127.0.0.1:9"]),
+                    "--scheduler tcp://127.0.0.1:9: cannot connect to a Dask scheduler there")
+    assert not (tmp_path / "o").exists()                 # no progress bar, no empty journal.jsonl
+
+
+def test_scheduler_without_dask_names_the_extra(capsys, tmp_path, monkeypatch):
+    monkeypatch.setitem(sys.modules, "dask", None)        # import dask fails as if not installed
+    monkeypatch.setitem(sys.modules, "dask.distributed", None)
+    path = _yaml(tmp_path, "c.yaml", CAMPAIGN)
+    _check_one_line(capsys, cli.main(["campaign", path, "--out", str(tmp_path / "o"),
+                                      "--scheduler", "local"]),
+                    "--scheduler local: needs the optional Dask extra, which is not installed: "
+                    "pip install 'neuroadapt[campaigns]'")
+    assert not (tmp_path / "o").exists()
+
+
 def test_catalogue_is_large_enough():
-    assert len(CASES) + len(FILE_CASES) + 6 >= 40
+    campaign = (len(CAMPAIGN_CASES) + len(CAMPAIGN_FILE_CASES) + len(CAMPAIGN_OPTION_CASES) + 3)
+    assert campaign >= 12
+    assert len(CASES) + len(FILE_CASES) + len(OPTION_CASES) + campaign >= 100
