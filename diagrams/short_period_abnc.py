@@ -36,6 +36,9 @@ from neuroadapt.systems.networks.rbf_system import GrowingRbfNetwork, LinearInve
 from neuroadapt.params import check_finite, check_nonnegative, check_positive, fmt
 
 SURFACES = ("left elevator", "right elevator")
+# GrowingRbfParams' own period: the value a scenario leaves alone (the diagram sets the
+# networks' period to config.period_s; the field cannot leave the class yet, docs/abnc.md)
+_UNSET_PERIOD_S = grbf.GrowingRbfParams().period_s
 ALPHA_ENVELOPE_RAD = math.radians(90.0)
 
 
@@ -132,6 +135,9 @@ class Config:
                                  f"(got {params.n_inputs})")
             if params is not None and params.n_outputs != 1:
                 raise ValueError(f"controller.{net}.n_outputs: must be 1 (got {params.n_outputs})")
+            if params is not None and params.period_s != _UNSET_PERIOD_S:
+                raise ValueError(f"controller.{net}.period_s: set by the diagram (config.period_s); "
+                                 f"leave it out (got {fmt(params.period_s)})")
 
 
 def failure_label(f: FailureSpec, surfaces=SURFACES) -> str:

@@ -18,6 +18,8 @@ CASES = [
     (SP, "config.controller.nn1.freeze_at_s=-1", "config.controller.nn1.freeze_at_s: must be >= 0 (got -1)"),
     (SP, "config.controller.nn1.min_width=0", "config.controller.nn1.min_width: must be > 0 (got 0)"),
     (SP, "config.controller.nn1.eps_max=nan", "config.controller.nn1.eps_max: must be finite (got nan)"),
+    (SP, "config.controller.nn1.period_s=0.01",
+     "config.controller.nn1.period_s: set by the diagram (config.period_s); leave it out (got 0.01)"),
     (SP, "config.controller.nn1=null", "config.controller.nn1: expected a mapping (GrowingRbfParams), got null"),
     (NDI, "config.controller.nn1.r=0.5", "config.controller.nn1: unknown key"),
     (SP, "config.Gamma_alpha=0", "config.Gamma_alpha: must be > 0 (got 0)"),
