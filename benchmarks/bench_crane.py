@@ -65,8 +65,8 @@ def bench_rates(names) -> None:
     print(f"\n{'scenario':26s} {'period':>7s} {'max |d final_error| [mm]':>25s} "
           f"{'max |d swing| [deg]':>20s} {'max |d settle| [s]':>19s}")
     for name in names:
-        _, m0, sc = _run(name, ["config.replay=false"])
-        _, m1, _ = _run(name, ["config.replay=false", "config.controller.period_s=0.001",
+        _, m0, sc = _run(name, ["config.replay=null"])
+        _, m1, _ = _run(name, ["config.replay=null", "config.controller.period_s=0.001",
                                "integrator.max_step_size=0.001"])
         dl = 1e3 * max(_diff(m0[k], m1[k]) for k in LENGTH_KEYS)
         da = max(_diff(m0[k], m1[k]) for k in ANGLE_KEYS)

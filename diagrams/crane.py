@@ -24,7 +24,7 @@ Loop (controller blocks discrete at ``config.controller.period_s``):
 * The controller's model (``model``) is the analytic Lagrangian of plants/crane.py
   with its own parameter set (default: the plant's).
 * Logs at the controller period (forces, for the chatter metric) and at
-  ``log_period_s`` (states).  A Meshcat replay (``replay``) records the run; the
+  ``log_period_s`` (states).  A Meshcat replay (``replay``, null = none) records the run; the
   family's ``after_run`` adds the rope and writes ``replay.html``.
 """
 import math
@@ -38,8 +38,8 @@ from pydrake.systems.primitives import Adder, ConstantVectorSource
 
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
 from neuroadapt.diagrams.replay import Replay, ReplayParams
-from neuroadapt.plants.crane import (PIVOT_HEIGHT_M, STATE_LABELS, CraneLagrangian, CraneParams,
-                                     CranePlant, payload_position)
+from neuroadapt.plants.crane import (PIVOT_HEIGHT_M, STATE_LABELS, Coulomb, CraneLagrangian,
+                                     CraneParams, CranePlant, Friction, payload_position)
 from neuroadapt.systems.crane.hji import TERM_LABELS, HjiParams, HjiSlidingController
 from neuroadapt.systems.crane.rbf import AxisRbfNetwork, AxisRbfParams
 from neuroadapt.systems.crane.reference import (REFERENCE_LABELS, CraneReference, ReferenceParams,
@@ -94,18 +94,22 @@ class DivergenceMonitor:
 class Config:
     """The crane closed loop (the scenario's ``config:`` mapping).
 
-    plant : the crane (masses, friction reading).
+    plant : the crane's masses.
+    friction : the friction D on x, y, l: ``!Coulomb {force_N}`` (F sgn(qd), default),
+        ``!PositionSign {force_N}`` (the printed F sgn(q)) or null (none).
     model : the controller's model parameters (default: the plant's).
     reference : targets and profile (the min-jerk path starts at the initial position).
     initial_position_m : [x0, y0, l0] [m]; initial_swing_deg : [phi0, theta0] [deg].
     controller : gamma, period, lambda, alpha (the networks run at the same period).
     saturation : |u_i| <= u_max_N.
     saturation_network, disturbance_network : the two RBF networks of (13), null = off.
-    log_period_s : state log period [s]; replay : record a Meshcat replay.
+    log_period_s : state log period [s]; replay : the Meshcat replay's parameters, null =
+        no replay (campaigns switch it off: it opens a local port).
     monitor : the divergence monitors.
     """
 
     plant: CraneParams = field(default_factory=CraneParams)
+    friction: Friction = field(default_factory=Coulomb)
     model: CraneParams = field(default_factory=CraneParams)
     reference: ReferenceParams = field(default_factory=ReferenceParams)
     initial_position_m: list[float] = field(default_factory=lambda: [0.0, 0.0, 1.0])
@@ -117,8 +121,7 @@ class Config:
     disturbance_network: typing.Optional[AxisRbfParams] = field(
         default_factory=_disturbance_network_default)
     log_period_s: float = 0.01
-    replay: bool = True
-    replay_params: ReplayParams = field(default_factory=ReplayParams)
+    replay: typing.Optional[ReplayParams] = field(default_factory=ReplayParams)
     monitor: DivergenceMonitor = field(default_factory=DivergenceMonitor)
 
     def check(self) -> None:
@@ -165,7 +168,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     ``config`` has been validated by the scenario loader (a block validates its own copy)."""
     dt = config.controller.period_s
     lb = LoopBuilder("crane_hji")
-    crane = lb.add(CranePlant(config.plant), "crane")
+    crane = lb.add(CranePlant(config.plant, config.friction), "crane")
     rp, start = config.reference, list(config.initial_position_m)
     if rp.profile == "step":     # a constant: a C++ source instead of a Python output
         ref = lb.add(ConstantVectorSource(reference(rp, 0.0, start)), "reference")
@@ -239,13 +242,15 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
             ("swing theta [rad]", -math.radians(env.swing_max_deg), math.radians(env.swing_max_deg)))):
         lb.monitor(state, i, lo, hi, what)
 
-    replay = Replay(lb.builder, crane.GetOutputPort("query"), config.replay_params) \
-        if config.replay else None
+    replay = Replay(lb.builder, crane.GetOutputPort("query"), config.replay) \
+        if config.replay is not None else None
     if replay is not None:
         systems["replay"] = replay
-        tgt = np.asarray(config.reference.target_m, dtype=float)
-        mid = np.array([0.5 * tgt[0], 0.5 * tgt[1], PIVOT_HEIGHT_M - 0.5 * max(tgt[2], 1.0)])
-        replay.look_at(mid + np.array([-3.0, -4.0, 1.5]), mid)
+        tgt, q0 = np.asarray(config.reference.target_m, dtype=float), initial_state(config)[:3]
+        replay.add_marker("target", f"payload target (x, y, l) = ({tgt[0]:g}, {tgt[1]:g}, "
+                          f"{tgt[2]:g}) m", [tgt[0], tgt[1], PIVOT_HEIGHT_M - tgt[2]])
+        replay.frame([min(0.0, q0[0], tgt[0]) - 0.4, -1.2, PIVOT_HEIGHT_M - max(q0[2], tgt[2]) - 0.2],
+                     [max(0.0, q0[0], tgt[0]) + 0.4, 1.2, PIVOT_HEIGHT_M + 0.2])
     x0 = initial_state(config)
 
     def set_initial_conditions(root_context):

@@ -27,10 +27,10 @@ and C in Christoffel form, C_kj = sum_i 1/2 (dM_kj/dq_i + dM_ki/dq_j - dM_ij/dq_
 (so Mdot - 2C is skew-symmetric), from the analytic partial derivatives of M
 (``lagrangian_terms``; the printed C is not used).  D is the friction on x, y, l:
 
-* ``friction_reading = "velocity"`` (default, the physical reading): Coulomb friction
+* ``Coulomb`` (``!Coulomb {force_N}``, default, the physical reading): Coulomb friction
   D_i = F sgn(qd_i), F = 3 N, sgn(0) = 0;
-* ``"position"``: the printed D_i = F sgn(q_i);
-* ``"none"``: D = 0.
+* ``PositionSign`` (``!PositionSign {force_N}``): the printed D_i = F sgn(q_i);
+* ``None`` (``null``): D = 0.
 
 MultibodyPlant (``build_crane_plant``): world -[prismatic ``x``, along world x]->
 ``bridge`` (m_b) -[prismatic ``y``]-> ``trolley`` (m_t) -[revolute ``phi``, about
@@ -54,9 +54,9 @@ bridge beam, trolley, payload sphere; the rope is drawn by the replay (its lengt
 varies).
 """
 
-from dataclasses import dataclass
-
 import math
+import typing
+from dataclasses import dataclass
 
 import numpy as np
 from pydrake.geometry import Box, SceneGraph, Sphere
@@ -68,7 +68,7 @@ from pydrake.systems.framework import Diagram, DiagramBuilder
 from pydrake.systems.primitives import Adder, Gain, MatrixGain, Saturation
 
 from neuroadapt.plants.multibody_terms import MultibodyTerms, joint_order
-from neuroadapt.params import (check_choice, check_nonnegative, check_positive,
+from neuroadapt.params import (check_nonnegative, check_positive,
                                            validated)
 
 COORDINATES = ["x", "y", "l", "phi", "theta"]
@@ -76,21 +76,18 @@ N_Q = 5
 N_A = 3  # actuated: x, y, l
 STATE_LABELS = ["x [m]", "y [m]", "l [m]", "phi [rad]", "theta [rad]",
                 "xd [m/s]", "yd [m/s]", "ld [m/s]", "phid [rad/s]", "thetad [rad/s]"]
-FRICTION_READINGS = ("velocity", "position", "none")
 
 
 @dataclass
 class CraneParams:
-    """Masses and friction of the 3-D overhead crane (paper 004, Sec. 4).
+    """Masses of the 3-D overhead crane (paper 004, Sec. 4); the plant's and the
+    controller's model (the friction is the plant's own, ``Friction``).
 
     m_c_kg : payload (cargo) point mass [kg] (0.8).
     m_t_kg : trolley mass [kg] (3).
     m_b_kg : bridge mass [kg] (5).
     m_l_kg : hoist equivalent mass, acts on l only [kg] (2).
     g_m_s2 : gravitational acceleration [m/s^2] (9.8065).
-    friction_N : Coulomb level F of D_i = F sgn(.) on x, y, l [N] (3).
-    friction_reading : "velocity" (F sgn(qd_i), default), "position" (printed F sgn(q_i))
-        or "none".
     """
 
     m_c_kg: float = 0.8
@@ -98,15 +95,35 @@ class CraneParams:
     m_b_kg: float = 5.0
     m_l_kg: float = 2.0
     g_m_s2: float = 9.8065
-    friction_N: float = 3.0
-    friction_reading: str = "velocity"
 
     def check(self) -> None:
         for name in ("m_c_kg", "m_t_kg", "m_b_kg", "m_l_kg"):
             check_positive(name, getattr(self, name))
         check_nonnegative("g_m_s2", self.g_m_s2)
-        check_nonnegative("friction_N", self.friction_N)
-        check_choice("friction_reading", self.friction_reading, FRICTION_READINGS)
+
+
+@dataclass
+class Coulomb:
+    """D_i = F sgn(qd_i) on x, y, l (the physical reading): force_N : F [N] (3)."""
+
+    force_N: float = 3.0
+
+    def check(self) -> None:
+        check_nonnegative("force_N", self.force_N)
+
+
+@dataclass
+class PositionSign:
+    """D_i = F sgn(q_i) on x, y, l (the printed reading): force_N : F [N] (3)."""
+
+    force_N: float = 3.0
+
+    def check(self) -> None:
+        check_nonnegative("force_N", self.force_N)
+
+
+#: the crane's friction D: ``!Coulomb {}``, ``!PositionSign {}`` or null (none)
+Friction = typing.Optional[typing.Union[Coulomb, PositionSign]]
 
 
 # --------------------------------------------------------------------------- Lagrangian
@@ -175,12 +192,12 @@ def gravity(p: CraneParams, q) -> np.ndarray:
     return np.array([0.0, 0.0, -w * cp * ct, w * l * sp * ct, w * l * cp * st])
 
 
-def friction(p: CraneParams, q, qd) -> np.ndarray:
-    """D_1..3 [N] on x, y, l (see module docstring), sgn(0) = 0."""
-    if p.friction_reading == "none" or p.friction_N == 0.0:
+def friction(f: Friction, q, qd) -> np.ndarray:
+    """D_1..3 [N] on x, y, l for the friction ``f`` (module docstring), sgn(0) = 0."""
+    if f is None or f.force_N == 0.0:
         return np.zeros(N_A)
-    arg = qd if p.friction_reading == "velocity" else q
-    return p.friction_N * np.sign(np.asarray(arg, dtype=float)[:N_A])
+    arg = qd if isinstance(f, Coulomb) else q
+    return f.force_N * np.sign(np.asarray(arg, dtype=float)[:N_A])
 
 
 def lagrangian_terms(p: CraneParams, q, qd):
@@ -336,14 +353,14 @@ def state_permutation(plant: MultibodyPlant) -> np.ndarray:
 FRICTION_SIGN_BAND = 1e-9   # [m/s or m]: sgn(a) is realised as clip(a / band, -1, 1)
 
 
-def friction_matrix(p: CraneParams) -> np.ndarray:
-    """K with clip(K state, -F, F) = D: selects qd_a (velocity) or q_a (position) and
+def friction_matrix(f: Friction) -> np.ndarray:
+    """K with clip(K state, -F, F) = D: selects qd_a (Coulomb) or q_a (PositionSign) and
     scales by F / FRICTION_SIGN_BAND, shape (3, 10)."""
     k = np.zeros((N_A, 2 * N_Q))
-    if p.friction_reading == "none" or p.friction_N == 0.0:
+    if f is None or f.force_N == 0.0:
         return k
-    off = N_Q if p.friction_reading == "velocity" else 0
-    k[:, off:off + N_A] = np.eye(N_A) * (p.friction_N / FRICTION_SIGN_BAND)
+    off = N_Q if isinstance(f, Coulomb) else 0
+    k[:, off:off + N_A] = np.eye(N_A) * (f.force_N / FRICTION_SIGN_BAND)
     return k
 
 
@@ -352,19 +369,20 @@ class CraneFriction(Diagram):
 
     Input ports: ``state`` (10) [x, y, l, phi, theta, xd, yd, ld, phid, thetad]
     [m, m, m, rad, rad, m/s, m/s, m/s, rad/s, rad/s].
-    Output ports: ``friction`` (3) D = F sgn(qd_1..3) or F sgn(q_1..3) [N].
+    Output ports: ``friction`` (3) D = F sgn(qd_1..3) (Coulomb), F sgn(q_1..3)
+    (PositionSign) or 0 (None) [N].
 
     Built from Drake primitives (MatrixGain, Saturation; C++, it is evaluated at every
     integrator stage): D = clip(F a / band, -F, F) with band = 1e-9, i.e. F sgn(a)
     except for |a| < 1e-9 m/s (or m), where it is linear through zero.
     """
 
-    def __init__(self, params: CraneParams):
+    def __init__(self, friction: Friction = None):
         super().__init__()
-        self.params = validated(params)
-        f = float(self.params.friction_N) if self.params.friction_reading != "none" else 0.0
+        self.friction = validated(friction) if friction is not None else None
+        f = float(self.friction.force_N) if self.friction is not None else 0.0
         b = DiagramBuilder()
-        gain = b.AddNamedSystem("select_and_scale", MatrixGain(friction_matrix(self.params)))
+        gain = b.AddNamedSystem("select_and_scale", MatrixGain(friction_matrix(self.friction)))
         sat = b.AddNamedSystem("sign", Saturation(np.full(N_A, -f), np.full(N_A, f)))
         b.Connect(gain.get_output_port(), sat.get_input_port())
         b.ExportInput(gain.get_input_port(), "state")
@@ -380,16 +398,18 @@ class CranePlant(Diagram):
     [m, m, m, rad, rad, m/s, m/s, m/s, rad/s, rad/s]; ``friction`` (3) D [N];
     ``query`` (abstract) the SceneGraph query object [-].
     The MultibodyPlant (subsystem ``crane``) is driven by U - D (eq. 1).
+    ``friction`` : D, ``Coulomb`` (default), ``PositionSign`` or None.
     """
 
-    def __init__(self, params: CraneParams):
+    def __init__(self, params: CraneParams, friction: Friction = Coulomb()):
         super().__init__()
         self.params = validated(params)
+        self.friction = validated(friction) if friction is not None else None
         b = DiagramBuilder()
         plant, scene_graph = build_crane_plant(self.params, visual=True, builder=b)
         perm = b.AddNamedSystem("to_q_order", MatrixGain(state_permutation(plant)))
         b.Connect(plant.get_state_output_port(), perm.get_input_port())
-        fric = b.AddNamedSystem("friction", CraneFriction(self.params))
+        fric = b.AddNamedSystem("friction", CraneFriction(self.friction))
         b.Connect(perm.get_output_port(), fric.get_input_port())
         neg = b.AddNamedSystem("minus_friction", Gain(-1.0, N_A))
         net = b.AddNamedSystem("net_force", Adder(2, N_A))

@@ -4,4 +4,4 @@ diagram: crane
 base: crane
 description: "3-D crane, adaptive HJI + 2 RBF nets, printed friction 3 sgn(q), step targets (1, 0.5, 1.5) m"
 config:
-  plant: {friction_reading: position}
+  friction: !PositionSign {}

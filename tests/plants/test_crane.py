@@ -2,9 +2,10 @@
 import numpy as np
 import pytest
 
-from neuroadapt.plants.crane import (CraneLagrangian, CraneParams, CranePlant, coriolis_matrix,
-                                     friction, gravity, lagrangian_terms, mass_matrix,
-                                     mass_matrix_partials, multibody_terms, payload_position)
+from neuroadapt.plants.crane import (Coulomb, CraneLagrangian, CraneParams, CranePlant,
+                                     PositionSign, coriolis_matrix, friction, gravity,
+                                     lagrangian_terms, mass_matrix, mass_matrix_partials,
+                                     multibody_terms, payload_position)
 
 P = CraneParams()
 RNG = np.random.default_rng(11)
@@ -61,8 +62,8 @@ def test_kinetic_energy_of_the_payload_point_matches_m():
 
 
 def test_plant_ports_derivatives_and_friction():
-    for reading in ("velocity", "position", "none"):
-        plant = CranePlant(CraneParams(friction_reading=reading))
+    for reading, fr in (("velocity", Coulomb()), ("position", PositionSign()), ("none", None)):
+        plant = CranePlant(CraneParams(), fr)
         assert plant.GetInputPort("force").size() == 3
         assert plant.GetOutputPort("state").size() == 10
         assert plant.GetOutputPort("friction").size() == 3
@@ -72,7 +73,7 @@ def test_plant_ports_derivatives_and_friction():
         u = np.array([2.0, -1.0, -7.0])
         plant.GetInputPort("force").FixValue(ctx, u)
         assert np.allclose(plant.GetOutputPort("state").Eval(ctx), x0)
-        d = friction(plant.params, x0[:5], x0[5:])
+        d = friction(plant.friction, x0[:5], x0[5:])
         assert np.allclose(plant.GetOutputPort("friction").Eval(ctx), d)
         expect = {"velocity": [-3, 3, 0], "position": [3, 3, 3], "none": [0, 0, 0]}[reading]
         assert np.allclose(d, expect)
@@ -89,5 +90,7 @@ def test_lagrangian_model_object_and_validation():
     assert np.allclose(c, coriolis_matrix(P, q, qd) @ qd)
     with pytest.raises(ValueError, match="m_c_kg"):
         CranePlant(CraneParams(m_c_kg=-1.0))
-    with pytest.raises(ValueError, match="friction_reading"):
-        CraneLagrangian(CraneParams(friction_reading="viscous"))
+    with pytest.raises(ValueError, match="force_N"):
+        CranePlant(CraneParams(), Coulomb(force_N=-1.0))
+    # the level scales D: F = 1.5 N gives half the default's friction
+    assert np.allclose(friction(Coulomb(1.5), np.zeros(5), [0.2, -0.1, 0, 0, 0]), [1.5, -1.5, 0])

@@ -34,7 +34,10 @@ CASES = [
     (C, ["config.controller.sliding.lambda_per_s=[0.9, -1, 1.1]"], "config.controller.sliding.lambda_per_s: must be > 0"),
     (C, ["config.initial_swing_deg=[85, 0]"], "config.initial_swing_deg: must be in [-80"),
     (C, ["config.log_period_s=0"], "config.log_period_s: must be > 0 (got 0)"),
-    (C, ["config.plant.friction_reading=viscous"], "config.plant.friction_reading: must be one of"),
+    (C, ["config.friction=!Viscous {}"], "config.friction: unknown type tag !Viscous; one of !Coulomb, !PositionSign"),
+    (C, ["config.friction.force_N=-3"], "config.friction.force_N: must be >= 0 (got -3)"),
+    (C, ["config.plant.friction_reading=position"], "config.plant.friction_reading: unknown key"),
+    (C, ["config.replay=false"], "config.replay: expected"),
     (C, ["config.plant.m_c_kg=-0.8"], "config.plant.m_c_kg: must be > 0 (got -0.8)"),
     (C, ["config.saturation_network=5"], "config.saturation_network: expected"),
 ]

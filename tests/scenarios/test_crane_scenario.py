@@ -40,7 +40,7 @@ def test_short_crane_run_writes_artifacts_and_replay(tmp_path):
 
 
 def test_baseline_has_no_networks_and_runs():
-    data, m, _ = _run("crane-baseline", ["duration_s=2.0", "config.replay=false"])
+    data, m, _ = _run("crane-baseline", ["duration_s=2.0", "config.replay=null"])
     assert data.status == "ok"
     assert m["network_weight_norm_final"] == {}
     assert max(m["u_applied_max_abs_N"]) <= 15.0 + 1e-9
@@ -50,7 +50,7 @@ def test_baseline_has_no_networks_and_runs():
 @pytest.mark.skipif(not FULL, reason="full 20 s crane runs: NEUROADAPT_FULL=1")
 @pytest.mark.parametrize("name", ["crane", "crane-far"])
 def test_targets_within_1cm_and_force_within_15N(name):
-    data, m, _ = _run(name, ["config.replay=false"])
+    data, m, _ = _run(name, ["config.replay=null"])
     assert data.status == "ok"
     assert max(m["final_error_m"]) < 0.01
     assert max(m["u_applied_max_abs_N"]) <= 15.0 + 1e-9
@@ -59,22 +59,22 @@ def test_targets_within_1cm_and_force_within_15N(name):
 @pytest.mark.reproduction
 @pytest.mark.skipif(not FULL, reason="full 20 s crane runs: NEUROADAPT_FULL=1")
 def test_smooth_reference_keeps_swing_below_2deg_and_networks_beat_baseline():
-    _, smooth, _ = _run("crane-smooth", ["config.replay=false"])
+    _, smooth, _ = _run("crane-smooth", ["config.replay=null"])
     assert max(smooth["swing_max_deg"]) < 2.0
     assert max(smooth["final_error_m"]) < 0.01
-    _, base, _ = _run("crane-baseline", ["config.replay=false"])
-    _, nets, _ = _run("crane", ["config.replay=false"])
+    _, base, _ = _run("crane-baseline", ["config.replay=null"])
+    _, nets, _ = _run("crane", ["config.replay=null"])
     assert max(nets["final_error_m"]) < max(base["final_error_m"])
 
 
 @pytest.mark.parametrize("override, field", [
     ("config.initial_position_m=[0.0, 0.0, -1.0]", "initial_position_m"),
     ("config.controller.gamma=0.0", "gamma"),
-    ("config.plant.friction_reading=viscous", "friction_reading"),
+    ("config.friction=!Viscous {}", "friction"),
     ("config.reference.profile=cubic", "profile"),
     ("config.disturbance_network.width=-1.0", "width"),
 ])
 def test_bad_config_names_the_field(override, field):
     with pytest.raises(Exception, match=field):
-        sc = loading.load_scenario("crane", [override, "config.replay=false"])
+        sc = loading.load_scenario("crane", [override, "config.replay=null"])
         simulation.build(sc)
