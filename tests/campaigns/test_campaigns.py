@@ -248,3 +248,47 @@ def test_samples_option_and_progress_line(tmp_path):
     assert "[########################] 3/3 done, 0 failed" in last and "ETA 0s" in last
     with pytest.raises(ScenarioError, match="--samples: must be >= 1"):
         run_campaign(TINY, tmp_path, samples=0)
+
+
+def _header(path):
+    return (Path(path) / "results.csv").read_text().splitlines()[0].split(",")
+
+
+def test_resume_keeps_the_column_order(reference, tmp_path):
+    """A resumed record comes from the journal; results.csv has the same columns, in the
+    same order, as the run that never stopped."""
+    out = tmp_path / "part"
+    out.mkdir()
+    lines = (reference.out / "journal.jsonl").read_text().splitlines()
+    (out / "journal.jsonl").write_text("\n".join(lines[:3]) + "\n")
+    run = run_campaign(TINY, out, workers=1, quiet=True, resume=True)
+    assert run.info["resumed"] == 3
+    assert _header(out) == _header(reference.out)
+
+
+def test_summaries_count_in_plain_words(reference, tmp_path, capsys):
+    import shutil
+
+    from neuroadapt import cli
+
+    summ = (reference.out / "summary.md").read_text()
+    assert "- samples: 8 of 8 (2 controllers on the same 4 draws)" in summ
+    assert "- engine: in-process, 1 worker;" in summ
+    out = tmp_path / "again"
+    shutil.copytree(reference.out, out)
+    assert cli.main(["campaign", TINY, "--workers", "1", "--resume", "--out", str(out)]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first.startswith("tiny: 8 samples (2 controllers on the same 4 draws) in ")
+    assert first.endswith("(in-process, 1 worker), 8 resumed from the journal")
+    assert results.draws_text({"draws": 1, "controllers": 1}) == "1 controller, 1 draw"
+
+
+def test_campaign_help_is_plain_text(capsys):
+    from neuroadapt import cli
+
+    with pytest.raises(SystemExit):
+        cli.main(["campaign", "--help"])
+    text = capsys.readouterr().out
+    assert "--scheduler" in text and "pip install 'neuroadapt[campaigns]'" in text
+    for markup in ("``", ":class:", ":func:", ".. "):
+        assert markup not in text

@@ -154,3 +154,46 @@ def test_rendered_short_period_diagram_is_at_most_three_to_one(tmp_path):
     w, h = map(float, re.search(r'width="([\d.]+)pt" height="([\d.]+)pt"', svg).groups())
     # left to right (issue 17) with the legend above: 3.06 to 1 measured; not a strip
     assert len(files) == 2 and w <= 3.5 * h, (w, h)
+
+
+# ---------------------------------------------------------------- what `run` prints
+def test_run_prints_a_short_summary_not_the_metrics_json(tmp_path, capsys):
+    out = tmp_path / "sp"
+    assert cli.main(["run", "short-period", "--set", "duration_s=20", "--out", str(out)]) == 0
+    cap = capsys.readouterr()
+    lines = cap.out.strip().splitlines()
+    assert lines[0].startswith("short-period: ok; 20 s simulated in ")
+    body = "\n".join(lines[1:])
+    assert "alpha_max_abs_deg" in body and " deg" in body                  # value with its unit
+    assert "alpha_nrmse_all" in body and "null (window 100-20 s is empty)" in body
+    assert "more in report.md: neurons" in body                           # groups left to the report
+    assert lines[-1].startswith(f"files: {out}/")
+    assert "{" not in cap.out and len(lines) <= 12
+    # the failure at 300 s is after this run: one warning line, on stderr
+    assert "neuroadapt: warning: left elevator hardover" in cap.err
+
+
+def test_json_prints_the_metrics(tmp_path, capsys):
+    out = tmp_path / "sp"
+    assert cli.main(["run", "short-period", "--set", "duration_s=2", "--json", "--out", str(out)]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    assert printed == json.loads((out / "metrics.json").read_text())
+
+
+def test_quiet_silences_the_analysis_block(tmp_path, capsys):
+    assert cli.main(["run", "f16-trim", "--set", "duration_s=1", "--out", str(tmp_path / "a")]) == 0
+    loud = capsys.readouterr().out
+    assert "| condition |" in loud                                        # the trim table
+    assert cli.main(["run", "f16-trim", "--set", "duration_s=1", "--quiet", "--out", str(tmp_path / "b")]) == 0
+    quiet = capsys.readouterr().out.strip().splitlines()
+    assert len(quiet) == 2 and quiet[0].startswith("f16-trim: ok") and quiet[1].startswith("files: ")
+    assert (tmp_path / "b" / "analysis.md").exists()                      # still written
+
+
+def test_out_folder_of_another_scenario_is_a_printed_warning(tmp_path, capsys):
+    assert cli.main(["run", "short-period", "--set", "duration_s=1", "--quiet", "--out", str(tmp_path)]) == 0
+    capsys.readouterr()
+    assert cli.main(["diagram", "manipulator-rbf", "--out", str(tmp_path)]) == 0
+    err = capsys.readouterr().err
+    assert (f"neuroadapt: warning: --out {tmp_path}: holds the artifacts of scenario "
+            f"'short-period'") in err
