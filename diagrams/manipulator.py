@@ -169,7 +169,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     replay = None
     if c.replay is not None:
         replay = systems["replay"] = Replay(lb.builder, plant.GetOutputPort("query"), c.replay)
-        replay.look_at([0.7, 0.3, 3.4], [0.7, 0.8, 0.0])   # above the x-y plane of motion
+        reach = c.arm.l1 + c.arm.l2                        # above the x-y plane of motion
+        replay.frame([-0.3, -0.3, -0.1], [reach, reach, 0.1], view_from=(0.0, -0.35, 1.0))
 
     def set_ic(ctx):
         plant.set_state(ctx, x0)

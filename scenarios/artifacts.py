@@ -14,6 +14,7 @@ from typing import Optional
 import numpy as np
 
 from neuroadapt.diagrams.graphviz import readable_dot
+from neuroadapt.diagrams.replay import retitle
 from neuroadapt.scenarios import legend
 from neuroadapt.scenarios.family import RunData
 from neuroadapt.params import fmt
@@ -399,6 +400,8 @@ def write_all(scenario, closed_loop, data: RunData, metrics: dict, out: Path,
     files += [Path(f) for f in scenario.family.plots(data, scenario.config, out)]
     for name, content in sorted(data.files.items()):
         p = out / os.path.basename(name)
+        if p.name == "replay.html" and isinstance(content, str):
+            content = retitle(content, f"{scenario.name}: 3-D replay")
         if isinstance(content, bytes):
             p.write_bytes(content)
         else:

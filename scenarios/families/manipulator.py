@@ -227,6 +227,12 @@ def after_run(closed_loop, context, data: RunData, config: dg.Config) -> None:
     """The Meshcat recording of the arm as ``replay.html`` (when ``config.replay``)."""
     replay = closed_loop.systems.get("replay")
     if replay is not None:
+        q = data.values["command"][:, :2]           # the paper's q_d; tip by forward kinematics
+        a, l1, l2 = q[:, 0], config.arm.l1, config.arm.l2
+        tip = np.column_stack([l1 * np.cos(a) + l2 * np.cos(a + q[:, 1]),
+                               l1 * np.sin(a) + l2 * np.sin(a + q[:, 1]), np.zeros(len(q))])
+        replay.add_moving_marker("reference", "reference q_d: tip position and its path",
+                                 data.times["command"], tip)
         data.files["replay.html"] = replay.html()
 
 
