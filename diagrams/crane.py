@@ -46,8 +46,7 @@ from neuroadapt.systems.crane.reference import (REFERENCE_LABELS, CraneReference
                                                 reference)
 from neuroadapt.systems.crane.saturation import ForceSaturation, SaturationParams
 from neuroadapt.systems.crane.sliding import (N_A, N_Q, SLIDING_LABELS, CraneSlidingVariable,
-                                              sliding_matrix)
-from neuroadapt.systems.stacked_gain import StackedGain
+                                              DisturbanceFeatures)
 from neuroadapt.params import check_positive, check_range, check_size, fmt
 
 AXES = ("x", "y", "l")
@@ -152,16 +151,6 @@ def initial_state(config: Config) -> np.ndarray:
     return x0
 
 
-def disturbance_feature_matrix(config: Config) -> np.ndarray:
-    """F with [s_1, xd_1, s_2, yd_2, s_3, ld_3] = F [reference (9); state (10)]."""
-    s = sliding_matrix(config.controller.sliding)
-    f = np.zeros((2 * N_A, s.shape[1]))
-    for i in range(N_A):
-        f[2 * i] = s[i]
-        f[2 * i + 1, 3 * N_A + N_Q + i] = 1.0
-    return f
-
-
 def build(config: Config, seed: int = 0) -> ClosedLoop:
     """The closed loop of Fig. 2 (``seed`` is unused: the loop is deterministic).
 
@@ -199,9 +188,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     if config.disturbance_network is not None:
         net2 = lb.add(AxisRbfNetwork(config.disturbance_network, N_A, DISTURBANCE_INPUTS, dt),
                       "disturbance_network")
-        feat = lb.add(StackedGain([("reference", 3 * N_A), ("state", 2 * N_Q)],
-                                  disturbance_feature_matrix(config), "features"),
-                      "disturbance_features")
+        feat = lb.add(DisturbanceFeatures(config.controller.sliding), "disturbance_features")
         lb.connect(ref.get_output_port(), feat.GetInputPort("reference"))
         lb.connect(state, feat.GetInputPort("state"))
         lb.connect(feat.GetOutputPort("features"), net2.GetInputPort("features"))

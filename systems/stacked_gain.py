@@ -27,12 +27,15 @@ class StackedGain(Diagram):
         (default: the stacking order); only the port indices depend on it.
     gain_name : name of the inner MatrixGain (it shows in the block diagram).
 
-    Input ports: one per entry of ``inputs`` (its size, its units).
-    Output ports: ``output`` (m) D [u_1; ...; u_n].
+    Input ports: one per entry of ``inputs``, with its size and units; with the defaults
+    (the identity on one signal) ``u`` (1) [any unit].
+    Output ports: ``output`` (m) D [u_1; ...; u_n]; with the defaults ``y`` (1) [the unit
+    of u].
     """
 
-    def __init__(self, inputs: Sequence[tuple[str, int]], matrix, output: str,
-                 export_order: Sequence[str] | None = None, gain_name: str = "gain"):
+    def __init__(self, inputs: Sequence[tuple[str, int]] = (("u", 1),), matrix=((1.0,),),
+                 output: str = "y", export_order: Sequence[str] | None = None,
+                 gain_name: str = "gain"):
         super().__init__()
         names = [n for n, _ in inputs]
         sizes = [int(k) for _, k in inputs]

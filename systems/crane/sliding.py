@@ -74,3 +74,30 @@ class CraneSlidingVariable(StackedGain):
         super().__init__([("reference", 3 * N_A), ("state", 2 * N_Q)], sliding_matrix(params),
                          "sliding", export_order=["state", "reference"], gain_name="s")
         self.params = params
+
+
+def disturbance_feature_matrix(p: SlidingParams) -> np.ndarray:
+    """F with [s_1, xd_1, s_2, yd_2, s_3, ld_3] = F [reference (9); state (10)], shape (6, 19):
+    per axis the sliding variable s_i and the axis velocity, the disturbance network's inputs."""
+    s = sliding_matrix(p)
+    f = np.zeros((2 * N_A, s.shape[1]))
+    for i in range(N_A):
+        f[2 * i] = s[i]
+        f[2 * i + 1, 3 * N_A + N_Q + i] = 1.0
+    return f
+
+
+class DisturbanceFeatures(StackedGain):
+    """The disturbance network's inputs per axis, (s_i, qd_i), feedthrough.
+
+    Input ports: ``state`` (10) [q (m, m, m, rad, rad); qd (m/s, m/s, m/s, rad/s,
+    rad/s)]; ``reference`` (9) [q_ad (m); qd_ad (m/s); qdd_ad (m/s^2)].
+    Output ports: ``features`` (6) [s_x, xd, s_y, yd, s_l, ld] [m/s], axis-major.
+    """
+
+    def __init__(self, params: SlidingParams = SlidingParams()):
+        params = validated(params)
+        super().__init__([("reference", 3 * N_A), ("state", 2 * N_Q)],
+                         disturbance_feature_matrix(params), "features",
+                         export_order=["state", "reference"], gain_name="gain")
+        self.params = params

@@ -31,3 +31,10 @@ def test_bad_shapes_are_refused():
         StackedGain([("a", 1), ("a", 2)], np.ones((2, 3)), "y")
     with pytest.raises(ValueError, match="export_order"):
         StackedGain([("a", 1), ("b", 2)], np.ones((2, 3)), "y", export_order=["a"])
+
+
+def test_the_default_is_the_identity_on_one_signal():
+    blk = StackedGain()
+    ctx = blk.CreateDefaultContext()
+    blk.GetInputPort("u").FixValue(ctx, [2.5])
+    np.testing.assert_allclose(blk.GetOutputPort("y").Eval(ctx), [2.5])

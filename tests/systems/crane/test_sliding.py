@@ -3,7 +3,8 @@ import numpy as np
 import pytest
 from pydrake.systems.framework import DiagramBuilder
 
-from neuroadapt.systems.crane.sliding import CraneSlidingVariable, SlidingParams, sliding_variable
+from neuroadapt.systems.crane.sliding import (CraneSlidingVariable, DisturbanceFeatures,
+                                              SlidingParams, sliding_variable)
 from tests.systems.crane.helpers import REF, X
 
 
@@ -24,3 +25,15 @@ def test_sliding_variable_block_matches_eq_6():
     assert np.allclose(sliding_variable(sp, X, REF), expect)
     with pytest.raises(ValueError, match="lambda_per_s"):
         CraneSlidingVariable(SlidingParams(lambda_per_s=[0.9, -1.0, 1.1]))
+
+
+def test_disturbance_features_are_s_and_the_axis_velocity():
+    sp = SlidingParams()
+    blk = DisturbanceFeatures(sp)
+    assert blk.GetInputPort("state").size() == 10 and blk.GetInputPort("reference").size() == 9
+    ctx = blk.CreateDefaultContext()
+    blk.GetInputPort("state").FixValue(ctx, X)
+    blk.GetInputPort("reference").FixValue(ctx, REF)
+    s = sliding_variable(sp, X, REF)
+    expect = np.array([s[0], X[5], s[1], X[6], s[2], X[7]])
+    np.testing.assert_allclose(blk.GetOutputPort("features").Eval(ctx), expect, atol=1e-14)
