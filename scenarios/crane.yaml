@@ -7,9 +7,8 @@
 diagram: crane
 description: "3-D crane, adaptive HJI sliding mode + 2 RBF nets, step targets (1, 0.5, 1.5) m, 15 N (paper 004 Figs. 3-6)"
 duration_s: 20.0
-seed: 0
-# Fixed 2 ms RK3 step aligned with the 500 Hz controller holds; 1 kHz gives the same
-# metrics to 1 mm and 0.1 deg (benchmarks/bench_crane.py --rates).
-integrator: {integration_scheme: runge_kutta3, max_step_size: 0.002, use_error_control: false}
+# Fixed 2 ms step (Drake's default RK3) aligned with the 500 Hz controller holds; 1 kHz gives
+# the same metrics to 1 mm and 0.1 deg (benchmarks/bench_crane.py --rates).
+integrator: {max_step_size: 0.002, use_error_control: false}
 check_interval_s: 0.5
 config: {}
