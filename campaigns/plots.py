@@ -5,7 +5,10 @@ when the entry names one).  When both axes are grid entries the panel is
 a heat map over the grid cells: for ``metric: success`` the cell is the success
 rate over the samples in it (the other varied names), otherwise the median of the
 metric over its runs with status ok (stable, whether or not they pass a success
-threshold on a metric); a cell with no such run is grey and marked "x".  When
+threshold on a metric).  A cell with no sample at all (an interrupted or partial
+campaign, or a ``by`` level without that cell) is hatched and says "not run"; a cell
+whose samples all diverged or failed (no value to take the median of) is dark grey
+and marked "x"; a legend under the panels says which is which.  When
 either axis is drawn from a distribution the panel is a scatter: successful
 samples in green (``success``) or runs with status ok coloured by the metric, the
 others as black crosses.
@@ -54,10 +57,13 @@ def _norm(vmin: float, vmax: float, success: bool):
 
 
 def _grid_values(table, ctrl, env, xs, ys, success):
+    """(values, samples): the cell's value (nan if none) and how many samples it holds."""
     Z = np.full((len(ys), len(xs)), np.nan)
+    N = np.zeros((len(ys), len(xs)), dtype=int)
     for iy, yv in enumerate(ys):
         for ix, xv in enumerate(xs):
             rs = [r for r in table if r["controller"] == ctrl and r.get(env.x) == xv and r.get(env.y) == yv]
+            N[iy, ix] = len(rs)
             if not rs:
                 continue
             if success:
@@ -67,10 +73,40 @@ def _grid_values(table, ctrl, env, xs, ys, success):
                 vals = [v for v in vals if v is not None]
                 if vals:
                     Z[iy, ix] = float(np.median(vals))
-    return Z
+    return Z, N
+
+
+NOT_RUN = {"facecolor": "white", "edgecolor": "0.55", "hatch": "///", "linewidth": 0.0}
+NO_VALUE_GREY = "0.45"
+
+
+def _missing_legend(fig, not_run: bool, no_value: bool, success: bool) -> None:
+    """The legend of the cells without a value, under the panels."""
+    from matplotlib.patches import Patch
+
+    handles = []
+    if not_run:
+        handles.append(Patch(**{**NOT_RUN, "linewidth": 0.8},
+                             label="not run: no sample in this cell (campaign interrupted "
+                                   "or partial)"))
+    if no_value:
+        handles.append(Patch(facecolor=NO_VALUE_GREY, edgecolor="0.3",
+                             label="x: run, but no run with status ok (all diverged, failed "
+                                   "or null)"))
+    if handles:
+        fig.legend(handles=handles, loc="outside lower center", ncol=1, fontsize=8,
+                   frameon=False)
 
 
 def envelope(campaign: Campaign, table: list[dict], env, path: Path) -> Path:
+    fig = envelope_figure(campaign, table, env)
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return Path(path)
+
+
+def envelope_figure(campaign: Campaign, table: list[dict], env):
+    """The envelope figure (module docstring), not yet saved."""
     ctrls = list(dict.fromkeys(r["controller"] for r in table))
     n = max(1, len(ctrls))
     by_levels = [None]
@@ -99,27 +135,38 @@ def envelope(campaign: Campaign, table: list[dict], env, path: Path) -> Path:
         return table if lev is None else [r for r in table if r.get(env.by) == lev]
 
     if is_map:
-        grids = {(k, c): _grid_values(rows_of(lev), c, env, xs, ys, success)
+        cells = {(k, c): _grid_values(rows_of(lev), c, env, xs, ys, success)
                  for k, lev in enumerate(by_levels) for c in ctrls}
+        grids = {key: z for key, (z, _) in cells.items()}
         finite = np.concatenate([g[np.isfinite(g)] for g in grids.values()])
         vmin, vmax = (0.0, 1.0) if success or finite.size == 0 else (float(finite.min()), float(finite.max()))
         if vmax <= vmin:
             vmax = vmin + 1e-12
         cmap = plt.get_cmap("RdYlGn" if success else "viridis_r").copy()
-        cmap.set_bad("0.75")
+        cmap.set_bad(NO_VALUE_GREY)
         norm = _norm(vmin, vmax, success)
         im = None
+        any_not_run = any_no_value = False
+        from matplotlib.patches import Rectangle
         for k, lev in enumerate(by_levels):
             for ax, c in zip(axes[k], ctrls):
-                Z = grids[(k, c)]
+                Z, N = cells[(k, c)]
                 im = ax.imshow(np.ma.masked_invalid(Z), origin="lower", aspect="auto", cmap=cmap,
                                norm=norm)
                 frac = np.asarray(norm(np.where(np.isfinite(Z), Z, vmin)))
                 for iy in range(len(ys)):
                     for ix in range(len(xs)):
                         z = Z[iy, ix]
+                        if N[iy, ix] == 0:
+                            any_not_run = True
+                            ax.add_patch(Rectangle((ix - 0.5, iy - 0.5), 1, 1, **NOT_RUN))
+                            ax.text(ix, iy, "not run", ha="center", va="center", fontsize=7,
+                                    color="0.3", bbox={"facecolor": "white", "edgecolor": "none",
+                                                       "pad": 0.5})
+                            continue
+                        any_no_value |= not np.isfinite(z)
                         txt = "x" if not np.isfinite(z) else (f"{100 * z:.0f}%" if success else f"{z:.3g}")
-                        white = not success and np.isfinite(z) and frac[iy, ix] > 0.6
+                        white = not np.isfinite(z) or (not success and frac[iy, ix] > 0.6)
                         ax.text(ix, iy, txt, ha="center", va="center", fontsize=7,
                                 color="w" if white else "k")
                 ax.set_xticks(range(len(xs)), [_cell(v) for v in xs], fontsize=8)
@@ -130,8 +177,8 @@ def envelope(campaign: Campaign, table: list[dict], env, path: Path) -> Path:
             ax.set_xlabel(env.x)
         if im is not None:
             cb = fig.colorbar(im, ax=axes, fraction=0.03, pad=0.02)
-            cb.set_label("success rate" if success else f"{env.metric} (grey, x: no run with status ok)",
-                         fontsize=8)
+            cb.set_label("success rate" if success else env.metric, fontsize=8)
+        _missing_legend(fig, any_not_run, any_no_value, success)
     else:
         allv = [numeric(r.get(env.metric)) for r in table if r["status"] == "ok"] if not success else []
         allv = [v for v in allv if v is not None]
@@ -161,9 +208,7 @@ def envelope(campaign: Campaign, table: list[dict], env, path: Path) -> Path:
         if sc is not None:
             cb = fig.colorbar(sc, ax=axes, fraction=0.03, pad=0.02)
             cb.set_label(env.metric, fontsize=8)
-    fig.savefig(path, dpi=100)
-    plt.close(fig)
-    return Path(path)
+    return fig
 
 
 def ecdfs(campaign: Campaign, table: list[dict], metrics: list[str], path: Path) -> Path:
