@@ -81,6 +81,11 @@ def _img(src: str, alt: str, caption: str = "", cls: str = "") -> str:
             + (f"<figcaption>{caption}</figcaption>" if caption else "") + "</figure>")
 
 
+def _rule_html(c) -> str:
+    parts = [f"reproduced if {c.rule.reproduced}"] + ([f"partly if {c.rule.partly}"] if c.rule.partly else [])
+    return f'<div class="rule">{"; ".join(e(x) for x in parts)}</div>'
+
+
 def _claims_table(paper, g, assets, docs_cache, run_ids) -> tuple[str, list]:
     rows, data = [], []
     for i, c in enumerate(paper.claims, 1):
@@ -92,7 +97,7 @@ def _claims_table(paper, g, assets, docs_cache, run_ids) -> tuple[str, list]:
             f'<tr class="v-{cls}"><td>{i}</td><td>{e(c.where)}</td><td>{e(c.claim)}</td>'
             f"<td>{e(c.paper)}</td><td>{_ref_html(v.ours, c.unit, run_ids)}{extra}</td>"
             f"<td>{_ref_html(v.baseline, c.unit, run_ids) if v.baseline else '-'}</td>"
-            f'<td><span class="badge {cls}">{e(v.verdict)}</span></td>'
+            f'<td><span class="badge {cls}">{e(v.verdict)}</span>{_rule_html(c)}</td>'
             f'<td>{e(v.why)} {_docs_link(assets, c.docs, docs_cache)}</td></tr>')
         data.append({"where": c.where, "claim": c.claim, "paper": c.paper, "verdict": v.verdict,
                      "why": v.why, "ours": {"ref": v.ours.ref, "value": v.ours.value},
@@ -383,10 +388,10 @@ beside it hold the full outputs. <code>gallery.json</code> has the verdicts as d
 </body></html>
 """
     page = html_head + body_html + footer
-    size = assets.size() + len(page.encode())
-    page = page.replace("PAGE_SIZE_MB", f"{size / 1e6:.1f}")
+    page = page.replace("PAGE_SIZE_MB", f"{(assets.size() + len(page.encode())) / 1e6:.1f}")
     path = out / "index.html"
     path.write_text(page)
+    size = page_bytes(out)
     data.update({"commit": prov["commit"], "made": g.started_utc, "command": g.command,
                  "quick": g.quick, "elapsed_s": round(elapsed, 1), "page_bytes": size,
                  "machine": {k: prov[k] for k in ("cores", "cpu", "load_start")},

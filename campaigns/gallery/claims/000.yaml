@@ -35,8 +35,8 @@ claims:
     unit: "(rms error / rms command)"
     rule: {reproduced: "ours <= 0.3", partly: "ours <= 0.6"}
     why:
-      reproduced: "rms tracking error {ours} of the command's (rule: <= 0.3 reads as tracking); the exact linear inverse of this perfectly known model gets {baseline}"
-      partly: "tracks loosely: rms error {ours} of the command's (rule for tracking: <= 0.3)"
+      reproduced: "rms tracking error {ours} of the command's; the exact linear inverse of this perfectly known model gets {baseline}"
+      partly: "tracks loosely: rms error {ours} of the command's"
       not_reproduced: "rms error {ours} of the command's: it does not track"
     docs: abnc.md
   - where: "Fig. 3a, 300-500 s"

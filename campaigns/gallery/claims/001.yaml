@@ -26,7 +26,7 @@ claims:
     unit: deg
     rule: {reproduced: "ours <= 0.25 * baseline", partly: "ours < baseline"}
     why:
-      reproduced: "the network cuts the rms alpha error of the same NDI from {baseline} to {ours} deg (rule: at least 4x)"
+      reproduced: "the network cuts the rms alpha error of the same NDI from {baseline} to {ours} deg"
       partly: "the network lowers the rms alpha error only a little: {ours} against {baseline} deg"
       not_reproduced: "the network does not lower the alpha error: {ours} against {baseline} deg"
     docs: rbv.md

@@ -20,11 +20,11 @@ claims:
     ours: "manipulator-rbf-paper:settle_time_s"
     baseline: "manipulator-nominal:settle_time_s"
     values: {status: "manipulator-rbf-paper:status", remedied: "manipulator-rbf:settle_time_s"}
-    unit: s
+    unit: "s to settle (errors < 0.01 rad for good)"
     rule: {reproduced: "ours < 15", partly: "remedied < 15"}
     why:
-      reproduced: "the law as printed settles below 0.01 rad at {ours} s; the nominal controller never settles"
-      partly: "the law as printed: {status}; with a reference prefilter (manipulator-rbf) it settles below 0.01 rad at {remedied} s; the nominal controller never settles"
+      reproduced: "the law as printed settles at {ours} s; the nominal controller never settles"
+      partly: "the law as printed: {status}; with a reference prefilter (manipulator-rbf) it settles at {remedied} s; the nominal controller never settles"
       not_reproduced: "neither the printed law ({status}) nor the prefiltered one settles"
     docs: manipulator.md
   - where: "Figs. 6-9"
@@ -33,10 +33,10 @@ claims:
     ours: "manipulator-elman-paper:settle_time_s"
     baseline: "manipulator-nominal:settle_time_s"
     values: {rms: "manipulator-elman-paper:joint_rms_error_rad[0]", tuned: "manipulator-elman:settle_time_s"}
-    unit: s
+    unit: "s to settle (errors < 0.01 rad for good)"
     rule: {reproduced: "ours < 15", partly: "tuned < 15"}
     why:
-      reproduced: "the printed gains settle below 0.01 rad at {ours} s"
+      reproduced: "the printed gains settle at {ours} s"
       partly: "with the printed gain 20 it never settles (joint-1 rms {rms} rad); with gain 1000 (manipulator-elman) it settles at {tuned} s"
       not_reproduced: "it does not settle, printed gain or raised"
     docs: manipulator.md
