@@ -7,6 +7,10 @@ import pytest
 from neuroadapt import cli
 from neuroadapt.scenarios import runner
 
+#: the short-period failure is at 300 s: a test that shortens the run expects the warning
+SHORTENED = pytest.mark.filterwarnings("ignore:left elevator hardover -10 deg at t = 300 s is "
+                                       "after the end of the run:UserWarning")
+
 
 def test_list_shows_the_short_period_scenarios(capsys):
     assert cli.main(["list"]) == 0
@@ -21,9 +25,9 @@ def test_unknown_scenario_suggests_the_closest():
 
 
 def test_mistyped_yaml_key_is_named(tmp_path):
-    src = (runner.SCENARIO_DIR / "short-period.yaml").read_text()
     bad = tmp_path / "bad.yaml"
-    bad.write_text(src.replace("eps_max: 0.002", "eps_mx: 0.002", 1))
+    bad.write_text("diagram: short_period_abnc\nbase: short-period\n"
+                   "config:\n  controller:\n    nn1: {eps_mx: 0.002}\n")
     with pytest.raises(runner.ScenarioError, match=r"config\.controller\.nn1\.eps_mx: unknown key.*eps_max"):
         runner.load_scenario(str(bad))
 
@@ -79,6 +83,7 @@ def test_run_writes_every_artifact(tmp_path):
     assert list(ts["aircraft/labels"]) == ["alpha [rad]", "q [rad/s]"]
 
 
+@SHORTENED
 def test_same_scenario_same_numbers():
     a = runner.run("short-period", ["duration_s=15"], progress=None)
     b = runner.run("short-period", ["duration_s=15"], progress=None)
@@ -88,8 +93,10 @@ def test_same_scenario_same_numbers():
 def test_divergence_stops_the_run_keeps_partial_logs(tmp_path):
     # NN1's update gain with the wrong sign: the pitch-unstable aircraft departs
     out = tmp_path / "div"
-    res = runner.run("short-period", ["config.controller.nn1.Lambda=[70.0]", "duration_s=200",
-                                      "check_interval_s=0.5"], out, progress=None)
+    with pytest.warns(UserWarning, match=r"hardover -10 deg at t = 300 s is after the end of the run "
+                                         r"\(duration_s = 200 s\)"):
+        res = runner.run("short-period", ["config.controller.nn1.Lambda=[70.0]", "duration_s=200",
+                                          "check_interval_s=0.5"], out, progress=None)
     m = res.metrics
     assert m["status"] == "diverged"
     assert "detected at t =" in m["reason"] and "look every 0.5 s" in m["reason"]
@@ -106,6 +113,7 @@ def test_diagram_command_writes_dot(tmp_path, capsys):
     assert "NN1_q_to_elevator" in dot and "elevator_failures" in dot
 
 
+@SHORTENED
 def test_ctrl_c_stops_cleanly_and_writes_partial_artifacts(tmp_path):
     """A KeyboardInterrupt during the run (here raised by the progress callback at
     t >= 2 s, as Ctrl-C would arrive) ends it as ``interrupted`` with its logs."""
