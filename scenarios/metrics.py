@@ -123,6 +123,22 @@ def window_values(out: dict, prefix: str, spec: WindowSpec, data, t, fn) -> dict
     return out
 
 
+def tail_value(out: dict, key: str, spec: WindowSpec, data, t, fn) -> dict:
+    """``out[key]`` = fn(mask) over the tail window of ``spec`` (the last ``tail_s`` of the
+    scenario's duration), for a metric whose key is not ``{prefix}_{window}`` (an existing
+    name such as ``tracking_error_rms_last5s_rad``).  Null and ``out["null_reasons"][key]``
+    when the run did not reach the window's end, as in ``window_values``.  Returns ``out``."""
+    if spec.tail_s is None:
+        raise ValueError("tail_value: the WindowSpec has no tail_s")
+    window = run_windows(spec, data)[-1]
+    values, reasons = windowed(key, [window], t, fn, data.sim_time_s)
+    out[key] = next(iter(values.values()))
+    if reasons:
+        out.setdefault("null_reasons", {})[key] = next(iter(reasons.values()))
+    out.setdefault("windows_s", {})[window.name] = [window.t0, window.t1]
+    return out
+
+
 def windowed(prefix: str, windows: list[Window], t, fn, sim_time_s: float):
     """{prefix_window: fn(mask)} with a null and a reason where a window cannot be judged.
 

@@ -28,7 +28,7 @@ import numpy as np
 
 from neuroadapt.diagrams import crane as dg
 from neuroadapt.scenarios.family import Family, RunData
-from neuroadapt.scenarios.metrics import WindowSpec, run_windows, settle_time, windowed
+from neuroadapt.scenarios.metrics import WindowSpec, settle_time, tail_value
 from neuroadapt.scenarios.plotting import Band, Curve, Limits, Panel, Plot, draw
 
 AXES = ("x", "y", "l")
@@ -71,13 +71,7 @@ def metrics(data: RunData, config: dg.Config) -> dict:
     out["final_error_m"] = _floats(np.abs(err[-1])) if some else None
     out["settle_time_s"] = [settle_time(t, err[:, j], SETTLE_TOL_M) for j in range(3)] if some else None
     out["swing_max_deg"] = _floats(swing.max(axis=0)) if some else None
-    window = run_windows(TAIL, data)[-1]
-    values, reasons = windowed("swing_residual_deg", [window], t,
-                               lambda m: _floats(swing[m].max(axis=0)), data.sim_time_s)
-    out["swing_residual_deg"] = next(iter(values.values()))
-    if reasons:
-        out["null_reasons"] = {"swing_residual_deg": next(iter(reasons.values()))}
-    out["windows_s"] = {window.name: [window.t0, window.t1]}
+    tail_value(out, "swing_residual_deg", TAIL, data, t, lambda m: _floats(swing[m].max(axis=0)))
     v = _columns(data, "command", [f"v_{a}" for a in AXES])
     u = _columns(data, "force", [f"u_{a}" for a in AXES])
     umax = config.saturation.u_max_N

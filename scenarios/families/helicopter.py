@@ -24,7 +24,7 @@ import numpy as np
 
 from neuroadapt.diagrams import helicopter as dg
 from neuroadapt.scenarios.family import Family, RunData
-from neuroadapt.scenarios.metrics import WindowSpec, rms, run_windows, windowed
+from neuroadapt.scenarios.metrics import WindowSpec, rms, tail_value
 from neuroadapt.scenarios.plotting import Band, Curve, Limits, Panel, Plot, draw
 from neuroadapt.systems.helicopter.prescribed_performance import performance_bound
 
@@ -64,17 +64,6 @@ def _logged(data: RunData, name: str) -> bool:
     return name in data.values and data.values[name].size > 0
 
 
-def _tail_value(out: dict, key: str, data: RunData, t, fn) -> None:
-    """out[key] = fn(mask of t) over the last 5 s of the duration (``TAIL``); a run that
-    stopped before the end gives null and the reason in out["null_reasons"][key]."""
-    window = run_windows(TAIL, data)[-1]
-    values, reasons = windowed(key, [window], t, fn, data.sim_time_s)
-    out[key] = next(iter(values.values()))
-    if reasons:
-        out.setdefault("null_reasons", {})[key] = next(iter(reasons.values()))
-    out.setdefault("windows_s", {})[window.name] = [window.t0, window.t1]
-
-
 def _per_axis(fn, n=3):
     return [fn(j) for j in range(n)]
 
@@ -91,8 +80,8 @@ def _metrics(data: RunData, config: dg.Config) -> dict:
     lo, up = _bounds(t, config)
     margin = np.minimum(up - err, err - lo)
     out["tracking_error_max_rad"] = [float(v) for v in np.max(np.abs(err), axis=0)] if some else None
-    _tail_value(out, "tracking_error_rms_last5s_rad", data, t,
-                lambda m: _per_axis(lambda j: rms(err[m, j])))
+    tail_value(out, "tracking_error_rms_last5s_rad", TAIL, data, t,
+               lambda m: _per_axis(lambda j: rms(err[m, j])))
     out["inside_envelope"] = bool(some and np.all(np.isfinite(margin)) and np.all(margin > 0)
                                   and data.status == "ok")
     out["envelope_margin_min_rad"] = float(np.min(margin)) if some else None
@@ -114,8 +103,8 @@ def _metrics(data: RunData, config: dg.Config) -> dict:
     chi = np.column_stack([data.column("dob_estimate", f"chi_{a}") for a in RATES])
     true = _true_chi(data, config, td) if td.size else np.zeros((0, 3))
     diff = chi - true
-    _tail_value(out, "dob_estimate_error_rms_last5s", data, td,
-                lambda m: _per_axis(lambda j: rms(diff[m, j])))
+    tail_value(out, "dob_estimate_error_rms_last5s", TAIL, data, td,
+               lambda m: _per_axis(lambda j: rms(diff[m, j])))
     if not td.size:
         return out
     out["dob_estimate_error_rms"] = _per_axis(lambda j: rms(diff[:, j]))

@@ -65,3 +65,17 @@ def test_overshoot_limits_and_ensembles():
     assert percentiles([], qs=(50,)) == {"p50": None}
     assert success_rate([True, False, True, True]) == 0.75
     assert success_rate([]) is None
+
+
+def test_tail_value_is_the_last_seconds_of_the_duration_or_null():
+    from types import SimpleNamespace
+
+    from neuroadapt.scenarios.metrics import WindowSpec, tail_value
+    spec = WindowSpec(tail_s=2.0, failures=False)
+    t = np.linspace(0.0, 10.0, 101)
+    full = SimpleNamespace(event_times=[], duration_s=10.0, sim_time_s=10.0)
+    out = tail_value({}, "y_last2s", spec, full, t, lambda m: float(t[m].min()))
+    assert out["y_last2s"] == pytest.approx(8.0) and out["windows_s"]["last2s"] == [8.0, 10.0]
+    short = SimpleNamespace(event_times=[], duration_s=10.0, sim_time_s=6.0)
+    out = tail_value({}, "y_last2s", spec, short, t[t <= 6.0], lambda m: 1.0)
+    assert out["y_last2s"] is None and "ended at 6 s" in out["null_reasons"]["y_last2s"]
