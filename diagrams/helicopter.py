@@ -109,6 +109,12 @@ class Config:
             raise ValueError(f"eta: must be < 2 / period_s = {2.0 / self.period_s:g} for a "
                              f"stable discrete observer (got {fmt(self.eta)})")
         check_positive("delay_tau_s", self.delay_tau_s)
+        check_positive("delay_sample_period_s", self.delay_sample_period_s)
+        n = self.delay_tau_s / self.delay_sample_period_s
+        if abs(n - round(n)) > 1e-9 * max(1.0, n):
+            raise ValueError(f"delay_tau_s: must be a whole multiple of delay_sample_period_s "
+                             f"= {fmt(self.delay_sample_period_s)} s (the delay buffer's "
+                             f"sampling) (got {fmt(self.delay_tau_s)})")
         check_size("initial_attitude_rad", self.initial_attitude_rad, 3)
         check_range("initial_attitude_rad[1]", self.initial_attitude_rad[1], -1.5, 1.5)
         check_size("initial_rates_rad_s", self.initial_rates_rad_s, 3)

@@ -34,6 +34,8 @@ CASES = [
     (H, ["config.performance_bound.rho0_rad=[1.5, 1.5]"],
      "config.performance_bound.rho_inf_rad: must be a vector of length 2"),
     (H, ["config.delay_tau_s=-0.1"], "config.delay_tau_s: must be > 0 (got -0.1)"),
+    (H, ["config.delay_tau_s=0.111"],
+     "config.delay_tau_s: must be a whole multiple of delay_sample_period_s = 0.005 s"),
     (H, ["config.delay_sample_period_s=0"], "config.delay_sample_period_s: must be > 0 (got 0)"),
     (H, ["config.plant.inertia_kg_m2=[0.18, 0, 0.28]"], "config.plant.inertia_kg_m2[1]: must be > 0 (got 0)"),
     (H, ["config.plant.x_T_m=0"], "config.plant.x_T_m: must be != 0"),
