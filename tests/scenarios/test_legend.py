@@ -4,21 +4,17 @@ import re
 
 import pytest
 
-from neuroadapt.scenarios import legend, loading, runner
+from neuroadapt.scenarios import artifacts, legend, loading
 
-SHORT_RUNS = [("short-period", 2), ("f16-trim", 2), ("rbv", 1), ("helicopter-ppc", 1),
-              ("manipulator-rbf", 0.5), ("landing-ssrc-el-ail", 1)]
+HEADER = ("scenario", "status", "reason", "overrides")
 
 
-@pytest.mark.filterwarnings("ignore:.*after the end of the run")
-@pytest.mark.parametrize("name,duration", SHORT_RUNS)
-def test_every_top_level_metric_has_a_meaning(name, duration):
-    res = runner.run(name, [f"duration_s={duration}"], with_analysis=False)
-    fam = res.scenario.family_name
-    missing = [k for k in res.metrics
-               if k not in ("scenario", "status", "reason", "overrides")
-               and legend.entry(fam, k) is None]
-    assert not missing, f"{fam}: no legend entry for {missing}"
+@pytest.mark.parametrize("name", [row[0] for row in loading.list_scenarios()])
+def test_every_top_level_metric_has_a_meaning(name):
+    sc = loading.load_scenario(name)
+    top = {k.split(".")[0].split("[")[0] for k in artifacts.metric_keys(sc)}
+    missing = sorted(k for k in top - set(HEADER) if legend.entry(sc.family_name, k) is None)
+    assert not missing, f"{sc.family_name}: no legend entry for {missing}"
 
 
 def test_paper_values_name_their_source_and_scenarios_exist():
