@@ -131,9 +131,6 @@ class Config:
         if not self.initial_position_m[2] > 0:
             raise ValueError(f"initial_position_m: the rope length (third entry) must be > 0 "
                              f"(got {fmt(self.initial_position_m[2])})")
-        check_positive("log_period_s", self.log_period_s)
-        if self.saturation.size != N_A:
-            raise ValueError(f"saturation.size: must be 3 (got {self.saturation.size})")
         for name, n, what in (("saturation_network", SATURATION_INPUTS, "the command v_i"),
                               ("disturbance_network", DISTURBANCE_INPUTS, "s_i, qd_i")):
             net = getattr(self, name)
@@ -166,7 +163,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     sliding = lb.add(CraneSlidingVariable(config.controller.sliding), "sliding_variable")
     ctl = lb.add(HjiSlidingController(config.controller, CraneLagrangian(config.model)),
                  "hji_controller")
-    sat = lb.add(ForceSaturation(config.saturation), "force_saturation")
+    sat = lb.add(ForceSaturation(config.saturation, N_A), "force_saturation")
     state = crane.GetOutputPort("state")
     lb.connect(state, sliding.GetInputPort("state"))
     lb.connect(ref.get_output_port(), sliding.GetInputPort("reference"))

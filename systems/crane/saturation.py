@@ -14,14 +14,12 @@ from neuroadapt.params import check_int, check_positive, validated
 
 @dataclass
 class SaturationParams:
-    """u_max_N : limit on every |u_i| [N] (paper: 15); size : number of inputs."""
+    """u_max_N : limit on every |u_i| [N] (paper: 15)."""
 
     u_max_N: float = 15.0
-    size: int = 3
 
     def check(self) -> None:
         check_positive("u_max_N", self.u_max_N)
-        check_int("size", self.size, lo=1)
 
 
 def saturate(v, u_max: float) -> np.ndarray:
@@ -34,12 +32,14 @@ class ForceSaturation(Diagram):
 
     Input ports: ``command`` (size) v [N].
     Output ports: ``force`` (size) u = clip(v, -u_max, u_max) [N].
+    ``size`` : the number of forces (3 for the crane; set by the diagram).
     """
 
-    def __init__(self, params: SaturationParams = SaturationParams()):
+    def __init__(self, params: SaturationParams = SaturationParams(), size: int = 3):
         super().__init__()
         self.params = validated(params)
-        n = self.params.size
+        check_int("size", size, lo=1)
+        n = size
         lim = np.full(n, self.params.u_max_N)
         b = DiagramBuilder()
         sat = b.AddNamedSystem("sat", Saturation(-lim, lim))

@@ -23,7 +23,7 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.systems.framework import LeafSystem
 
 from neuroadapt.params import (check_finite, check_int, check_nonnegative,
                                            check_positive, check_size, validated)
