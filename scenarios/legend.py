@@ -155,7 +155,7 @@ _RBV.update({
     "v_rb_max": E("largest |v_rb|, the robust term's output", "rad/s^2"),
     "weights_growing_last_10s": E("||W|| or psi larger in the last 10 s than before "
                                   "(unbounded growth)", "",
-                                  "false: the weight norms stay bounded (Fig. 8)",
+                                  "false: the weight norms stay bounded (Sec. 6, Fig. 8)",
                                   ("rbv", "rbv-plus30", "rbv-minus30", "rbv-onset", "rbv-unstable")),
     "flag_nonfinite": E("a state became non-finite"),
     "flag_beta_over_5deg": E("|beta| exceeded 5 deg"),
@@ -212,7 +212,8 @@ _HELI = {
                                        "rad"),
     "inside_envelope": E("every error stays inside the prescribed envelope "
                          "-alpha_lower rho(t) < e < alpha_upper rho(t) at every sample", "",
-                         "true: errors stay inside the prescribed bounds (Figs. 1-3)", _PPC),
+                         "true: \"the tracking errors are bounded in the appointed region\" "
+                         "(Sec. 5, Figs. 1-3)", _PPC),
     "envelope_margin_min_rad": E("smallest distance of an error to its envelope "
                                  "(< 0: outside)", "rad"),
     "envelope_margin_min_per_axis_rad": E("that distance per axis [phi, theta, psi]", "rad"),
@@ -227,7 +228,9 @@ _HELI = {
 }
 
 # -------------------------------------------------------------------- paper 004
-_CRANE_PAPER = ("crane", "crane-position-friction", "crane-smooth")
+# Sec. 4 sets up targets (1, 1, 3) m (crane-far) but reports (1, 0.5, 1.5) m (crane): the
+# claims on swing, force and targets are shown for both; the settle times for (1, 0.5, 1.5)
+_CRANE_PAPER = ("crane", "crane-far", "crane-position-friction", "crane-smooth")
 _CRANE = {
     "final_error_m": E("|q - target| at the end [x, y, l]", "m"),
     "settle_time_s": E("time after which each axis stays within 1 cm of its target [x, y, l]",

@@ -33,7 +33,7 @@ def test_paper_values_name_their_source_and_scenarios_exist():
 
 def test_paper_value_is_given_only_for_its_scenarios():
     e = legend.entry("crane", "swing_max_deg")
-    assert e.paper_for("crane") and e.paper_for("crane-far") is None
+    assert e.paper_for("crane") and e.paper_for("crane-baseline") is None
 
 
 def test_every_family_has_a_legend():
