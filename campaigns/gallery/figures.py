@@ -85,7 +85,7 @@ def overlay(fig_spec, run_dirs: dict, path: Path):
         d = run_dirs.get(name)
         logs = _load(d) if d is not None else {}
         if not logs:
-            missing.append(f"{name} (not made)")
+            missing.append(f"{name} (not made in this build)")
             continue
         y = _signal(logs, fig_spec.y)
         if y is None:

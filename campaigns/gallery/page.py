@@ -135,7 +135,7 @@ def _figures(paper, g, assets) -> str:
                 if rel:
                     cells.append(_img(rel, f"{r} {f.file}", f"<b>{e(r)}</b>: {e(f.file)}"))
                 else:
-                    cells.append(f'<div class="missing">{e(r)}: {e(f.file)} not made</div>')
+                    cells.append(f'<div class="missing">{e(r)}: {e(f.file)} not made in this build</div>')
             parts.append(f'<h4>{e(f.title)}</h4>' + (f"<p class='note'>{e(f.note)}</p>" if f.note else "")
                          + f'<div class="figrow">{"".join(cells)}</div>')
     return "\n".join(parts) or '<p class="missing">no figures listed</p>'
@@ -187,10 +187,12 @@ def _stats_table(st: list[dict], metric: str) -> str:
             f"<th>{e(metric)}: mean ± std</th><th>min – max</th></tr></thead><tbody>{rows}</tbody></table>")
 
 
-def _sample_note(res) -> str:
+def _sample_note(res, markup: bool = True) -> str:
     n = len(res.table)
     total = res.info.get("samples_total")
     if res.samples is not None and total and n < total:
+        if not markup:
+            return f"the first {n} of its {total} samples"
         return (f"the first {n} of its {total} samples (the limit this build set: "
                 f"<code>samples</code> / <code>quick_samples</code> in the claims file, or the quick "
                 f"form's ablation draws)")
@@ -214,7 +216,7 @@ def _campaign_block(res, assets, role) -> str:
     if role == "ablation":
         rel = f"campaigns/{name}/ablation.png"
         chart = figures.ablation_chart(name, res.table, metrics, assets.path(rel),
-                                       note=_sample_note(res))
+                                       note=_sample_note(res, markup=False))
         if chart is not None:
             body.append(_img("assets/" + rel, f"ablation {name}", f"ablation chart of {e(name)}", "wide"))
         else:
