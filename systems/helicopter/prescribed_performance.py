@@ -25,7 +25,7 @@ e = 0.67, inside the bound.  (Called the "performance bound" here: the project's
 "envelope" elsewhere is a flight envelope or a campaign map, and the loop's divergence
 checks are "monitors".) With both bounds 1, z = atanh(e) and M = 1/(rho (1 - e^2)).
 
-``clip_fraction`` keeps e a hair inside (-alpha_lo, alpha_up) so that a sampled error that
+``CLIP_FRACTION`` (1e-6) keeps e a hair inside (-alpha_lo, alpha_up) so that a sampled error that
 has left the bound still gives a finite (very large) z instead of NaN; the metrics
 report the violation, the controller does not hide it.
 """
@@ -34,7 +34,12 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from neuroadapt.params import check_positive, check_range, check_size, validated
+from neuroadapt.params import check_positive, check_size, validated
+
+
+#: e is clipped to (1 - CLIP_FRACTION) of the bounds, so z stays finite outside them (a
+#: numerical guard, not a design parameter: it acts only on a run that leaves the bound)
+CLIP_FRACTION = 1e-6
 
 
 @dataclass
@@ -43,8 +48,7 @@ class PerformanceBound:
     ``performance_bound:``).
 
     rho0_rad, rho_inf_rad : initial and final half-widths of the bound [rad];
-    decay_rate_per_s : l [1/s]; alpha_lower, alpha_upper : bounds [-];
-    clip_fraction : e is clipped to (1 - clip_fraction) of the bounds [-].
+    decay_rate_per_s : l [1/s]; alpha_lower, alpha_upper : bounds [-].
     """
 
     rho0_rad: list[float] = field(default_factory=lambda: [1.5, 1.5, 1.5])
@@ -52,7 +56,6 @@ class PerformanceBound:
     decay_rate_per_s: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
     alpha_lower: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
     alpha_upper: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
-    clip_fraction: float = 1e-6
 
     def check(self) -> None:
         n = len(self.rho0_rad)
@@ -63,7 +66,6 @@ class PerformanceBound:
         for i, (r0, ri) in enumerate(zip(self.rho0_rad, self.rho_inf_rad)):
             if not r0 >= ri:
                 raise ValueError(f"rho0_rad[{i}]: must be >= rho_inf_rad[{i}] ({ri}) (got {r0})")
-        check_range("clip_fraction", self.clip_fraction, 0.0, 0.5, lo_open=True)
 
     @property
     def size(self) -> int:
@@ -98,7 +100,7 @@ def transformation_terms(err, t, p: PerformanceBound):
     a_lo = np.asarray(p.alpha_lower, dtype=float)
     a_up = np.asarray(p.alpha_upper, dtype=float)
     err = np.asarray(err, dtype=float)
-    k = 1.0 - p.clip_fraction
+    k = 1.0 - CLIP_FRACTION
     e = np.clip(err / rho, -k * a_lo, k * a_up)
     z = 0.5 * np.log((a_lo + e) / (a_up - e))
     M = (a_lo + a_up) / (2.0 * rho * (a_lo + e) * (a_up - e))
@@ -142,7 +144,7 @@ class PrescribedPerformance(LeafSystem):
         self._lo = np.asarray(p.alpha_lower, dtype=float)
         self._up = np.asarray(p.alpha_upper, dtype=float)
         self._sum = self._lo + self._up
-        self._elo, self._eup = -(1.0 - p.clip_fraction) * self._lo, (1.0 - p.clip_fraction) * self._up
+        self._elo, self._eup = -(1.0 - CLIP_FRACTION) * self._lo, (1.0 - CLIP_FRACTION) * self._up
         g = self._g
         self._g_z, self._g_M, self._g_N = g["transformed_error"], g["gain"], g["drift"]
         self._g_rho, self._g_err = g["bound"], g["error"]

@@ -30,8 +30,12 @@ ROOTS = [n for n, _, _ in list_scenarios() if not read_yaml(scenario_path(n)).ge
 HEADER_SKIP = {"diagram", "description", "base", "config", "_tag"}
 
 # A leaf that legitimately leaves the logged signals unchanged, with the reason.
-# (Empty: every key of every root scenario must act on the run.)
-ALLOWED_IDLE: dict[str, str] = {}
+ALLOWED_IDLE: dict[str, str] = {
+    # helicopter-ppc: neuron 0 of (65) sits at mu = -3 on all six inputs; over the run
+    # S_0 = exp(-||x + 3||^2) <= 3e-21 (measured), so its gain Gamma_0 (the paper's 0.1)
+    # moves W^T S by less than a double resolves; the other six gammas act
+    "config.nn.gamma[0]": "neuron 0 is never excited in helicopter-ppc (S_0 <= 3e-21)",
+}
 
 
 # ------------------------------------------------------------------ 1. no default repeated
