@@ -1,4 +1,4 @@
-"""``neuroadapt gallery [--out DIR] [--workers N] [--scheduler ADDRESS] [--quick] [--resume]``
+"""neuroadapt gallery [--out DIR] [--workers N] [--scheduler ADDRESS] [--quick] [--resume]
 
 Runs every paper's scenarios, baselines, envelope and ablation campaigns through the
 campaign engine (a process pool of --workers processes, or a Dask cluster with
@@ -21,8 +21,10 @@ def _cmd_gallery(args) -> int:
 
 def add_parser(subparsers) -> None:
     """The ``gallery`` subcommand (called by neuroadapt.cli)."""
+    import argparse
+
     p = subparsers.add_parser("gallery", help="every paper's claims beside our runs, on one offline page",
-                              description=__doc__)
+                              description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--out", metavar="DIR", default="out/gallery",
                    help="output folder (default out/gallery): index.html, assets/, runs/, campaigns/")
     p.add_argument("--workers", type=int, default=None, metavar="N",

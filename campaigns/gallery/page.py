@@ -370,6 +370,7 @@ by the rules in <code>campaigns/gallery/claims/NNN.yaml</code>.</p>
  {g.workers} worker{'s' if g.workers != 1 else ''}{f', {g.resumed} runs resumed' if g.resumed else ''};
  {total_runs} runs ({n_bad} not ok), {sum(len(c.table) for c in g.campaigns.values())} campaign samples,
  {cpu:.0f} s CPU in the runs and samples</td></tr>
+<tr><th>size</th><td>PAGE_SIZE_MB MB (index.html + assets/)</td></tr>
 </table>
 <h2>Summary</h2>
 <table class="summary"><thead><tr><th>paper</th><th>design</th><th>reproduced</th><th>partly</th>
@@ -384,7 +385,6 @@ into <code>runs/NAME/</code> (all the artifacts of <code>neuroadapt run NAME</co
 campaigns into <code>campaigns/NAME/</code>, then drew this page. The page and its
 <code>assets/</code> folder open without a network; <code>runs/</code> and <code>campaigns/</code>
 beside it hold the full outputs. <code>gallery.json</code> has the verdicts as data.</p>
-<p class="src">page size: PAGE_SIZE_MB MB (index.html + assets/).</p>
 </footer>
 <script>{SCRIPT}</script>
 </body></html>
