@@ -6,7 +6,7 @@ diagram: manipulator
 description: "Two-link arm, adaptive RBF law (28)/(33) as printed, no remedies (paper 002)"
 duration_s: 20.0                  # the paper's 20 s figures
 # fixed 2 ms RK3 steps, aligned to the controller and disturbance holds
-integrator: {max_step_size: 0.002, accuracy: 1.0e-6, use_error_control: false}
+integrator: {max_step_size: 0.002, use_error_control: false}
 config:
   # a Meshcat replay at 25 frames/s: every frame falls on a 2 ms step, so recording
   # does not change the steps (and the numbers) of the run

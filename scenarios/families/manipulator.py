@@ -22,7 +22,7 @@ from neuroadapt.plants.manipulator import ArmModel
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import (Window, WindowSpec, run_windows, settle_time,
                                           total_variation_rate, windowed)
-from neuroadapt.scenarios.plotting import figure, legend_outside, save
+from neuroadapt.scenarios.plotting import Curve, Limits, Panel, Plot, draw
 from neuroadapt.systems.manipulator.rbf import LEAKAGE_MODES
 from neuroadapt.systems.manipulator.sliding_variable import sliding_variable
 
@@ -132,95 +132,109 @@ def metrics(data: RunData, config: dg.Config) -> dict:
     return out
 
 
-def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
-    out_dir = Path(out_dir)
-    files = []
+# ------------------------------------------------------------------ figures (panel specs)
+def _model(data: RunData, config: dg.Config):
+    """model_terms of the run, computed once for every curve that needs them."""
+    cache = {}
+
+    def get():
+        if "mt" not in cache:
+            cache["mt"] = model_terms(data, config)
+        return cache["mt"]
+    return get
+
+
+def figures(config: dg.Config, data: RunData) -> list[Plot]:
+    """The family's figures as panel specs (``plotting.draw`` draws them)."""
     cname = dg.controller_name(config)
     name = {"nominal": "nominal model", "rbf": "adaptive RBF", "elman": "Elman"}[cname]
-    t = data.times["state"]
-    x = data.values["state"]
-    tc = data.times["command"]
-    cmd = data.values["command"]
-    tr = data.times["reference"]
-    ref = data.values["reference"]
     prefiltered = config.reference.prefilter_rate_per_s > 0
+    plots = []
     # Figs. 2/5 and 3/6: positions and velocities against the command
-    for kind, col, unit, fname, fig_no in (("position", 0, "rad", "positions.png", "2/5"),
-                                           ("velocity", 2, "rad/s", "velocities.png", "3/6")):
-        fig, axes = figure(2, f"{data.scenario}: joint {kind}, {name} controller "
-                              f"(cf. paper Figs. {fig_no})")
-        for j, ax in enumerate(axes):
-            sym = "q" if col == 0 else r"\dot q"
-            ax.plot(tc, cmd[:, col + j], "k--", lw=1, label=rf"${sym}_{{{j + 1}d}}$ (paper)")
+    for kind, sig, sym, unit, fname, fig_no in (
+            ("position", "q", "q", "rad", "positions.png", "2/5"),
+            ("velocity", "qd", r"\dot q", "rad/s", "velocities.png", "3/6")):
+        panels = []
+        for j in (1, 2):
+            curves = [Curve("command", f"{sig}{j}_d", rf"${sym}_{{{j}d}}$ (paper)", style="k--")]
             if prefiltered:
-                ax.plot(tr, ref[:, col + j], ":", color="gray", lw=1,
-                        label=rf"${sym}_{{{j + 1}}}$ reference (prefiltered)")
-            ax.plot(t, x[:, col + j], lw=1, label=rf"${sym}_{j + 1}$")
-            ax.set_ylabel(f"joint {j + 1} {kind} [{unit}]")
-            legend_outside(ax)
-        axes[-1].set_xlabel("time [s]")
-        files.append(save(fig, out_dir / fname))
+                curves.append(Curve("reference", f"{sig}{j}_ref",
+                                    rf"${sym}_{{{j}}}$ reference (prefiltered)", style=":",
+                                    color="gray"))
+            curves.append(Curve("state", f"{sig}{j}", rf"${sym}_{j}$"))
+            panels.append(Panel(f"joint {j} {kind} [{unit}]", curves=curves))
+        plots.append(Plot(fname, f"joint {kind}, {name} controller (cf. paper Figs. {fig_no})",
+                          panels, needs=("state", "command")))
     # tracking error, log scale, with the settling band
-    te, e = joint_errors(data)
-    fig, axes = figure(1, f"{data.scenario}: tracking error |q_d - q|")
-    ax = axes[0]
-    for j in range(2):
-        ax.semilogy(te, np.maximum(np.abs(e[:, j]), 1e-7), lw=1, label=f"joint {j + 1}")
-    ax.axhline(SETTLE_TOL_RAD, color="r", ls=":", lw=1, label="0.01 rad")
-    ax.set_ylabel("|error| [rad]")
-    ax.set_xlabel("time [s]")
-    legend_outside(ax)
-    files.append(save(fig, out_dir / "tracking_error.png"))
-    # torques
-    fig, axes = figure(2, f"{data.scenario}: joint torques")
-    for j, ax in enumerate(axes):
-        ax.plot(data.times["torque"][1:], data.values["torque"][1:, j], lw=0.6)
-        ax.set_ylabel(f"tau{j + 1} [N m]")
-    axes[-1].set_xlabel("time [s]")
-    files.append(save(fig, out_dir / "torques.png"))
-    if data.status != "ok" or t.size < 2:
-        return files
-    mt = model_terms(data, config)
-    n = len(mt["t"])
-    net = data.values["network"][:n]
+
+    def error(j):
+        def series(d):
+            te, e = joint_errors(d)
+            return te, np.maximum(np.abs(e[:, j]), 1e-7)
+        return series
+    plots.append(Plot("tracking_error.png", "tracking error |q_d - q|", [Panel(
+        "|error| [rad]", curves=[Curve(label=f"joint {j + 1}", series=error(j)) for j in (0, 1)],
+        limits=[Limits([SETTLE_TOL_RAD], "0.01 rad", color="r", style=":")],
+        extra=lambda ax, d: ax.set_yscale("log"))], needs=("state", "command")))
+    # torques: the sample at t = 0 precedes the first controller update
+
+    def torque(j):
+        return lambda d: (d.times["torque"][1:], d.column("torque", f"tau{j}")[1:])
+    plots.append(Plot("torques.png", "joint torques",
+                      [Panel(f"tau{j} [N m]", curves=[Curve(series=torque(j), lw=0.6)])
+                       for j in (1, 2)], needs=("torque",)))
+    if data.status != "ok" or data.times["state"].size < 2:
+        return plots
+    mt = _model(data, config)
+
+    def true_norm(k):
+        return lambda d: (mt()["t"], mt()["norms"][:, k])
+
+    def net(label):
+        return lambda d: (mt()["t"], d.column("network", label)[:len(mt()["t"])])
+
+    def dist(j):
+        return lambda d: (mt()["t"], d.column("disturbance", f"d{j}")[:len(mt()["t"])])
+
+    def plus(f, g):
+        return lambda d: (f(d)[0], f(d)[1] + g(d)[1])
+
+    def minus(f, g):
+        return lambda d: (f(d)[0], f(d)[1] - g(d)[1])
+
+    def true_f(j):
+        return lambda d: (mt()["t"], mt()["f"][:, j - 1])
     # Figs. 4 / 7: model approximation
     if cname in ("rbf", "nominal"):
-        hat = "hat" if cname == "rbf" else "0"
-        fig, axes = figure(3, f"{data.scenario}: model norms, estimate vs true arm "
-                              "(cf. paper Fig. 7)")
+        panels = []
         for k, (sym, unit) in enumerate((("M", "kg m^2"), ("C", "kg m^2/s"), ("G", "N m"))):
-            ax = axes[k]
-            ax.plot(mt["t"], mt["norms"][:, k], "k--", lw=1, label=rf"$\|{sym}\|$ (true)")
-            lab = rf"$\|\hat{{{sym}}}\|$" if hat == "hat" else rf"$\|{sym}_0\|$ (nominal)"
-            ax.plot(mt["t"], net[:, 2 + k], lw=1, label=lab)
-            ax.set_ylabel(rf"$\|{sym}\|$ [{unit}]")
-            legend_outside(ax)
-        axes[-1].set_xlabel("time [s]")
-        files.append(save(fig, out_dir / "model_norms.png"))
+            lab = rf"$\|\hat{{{sym}}}\|$" if cname == "rbf" else rf"$\|{sym}_0\|$ (nominal)"
+            panels.append(Panel(rf"$\|{sym}\|$ [{unit}]", curves=[
+                Curve(label=rf"$\|{sym}\|$ (true)", style="k--", series=true_norm(k)),
+                Curve(label=lab, series=net(f"norm_{sym}_hat"))]))
+        plots.append(Plot("model_norms.png", "model norms, estimate vs true arm (cf. paper Fig. 7)",
+                          panels, needs=("network",)))
     else:
-        fig, axes = figure(2, f"{data.scenario}: Elman estimate of f = M qr'' + C qr' + G "
-                              "(+ d) (cf. paper Fig. 4)")
-        d = data.values["disturbance"][:n]
-        for j, ax in enumerate(axes):
-            ax.plot(mt["t"], mt["f"][:, j] + d[:, j], "k--", lw=1, label=f"f{j + 1} + d{j + 1} (true)")
-            ax.plot(mt["t"], net[:, j], lw=1, label=rf"$\hat f_{j + 1}$ (Elman)")
-            ax.set_ylabel(f"joint {j + 1} [N m]")
-            legend_outside(ax)
-        axes[-1].set_xlabel("time [s]")
-        files.append(save(fig, out_dir / "model_estimate.png"))
+        plots.append(Plot("model_estimate.png",
+                          "Elman estimate of f = M qr'' + C qr' + G (+ d) (cf. paper Fig. 4)",
+                          [Panel(f"joint {j} [N m]", curves=[
+                              Curve(label=f"f{j} + d{j} (true)", style="k--",
+                                    series=plus(true_f(j), dist(j))),
+                              Curve(label=rf"$\hat f_{j}$ (Elman)", series=net(f"f_hat{j}"))])
+                           for j in (1, 2)], needs=("network",)))
     # Figs. 8-9: disturbance and what the network term compensates beyond the true model
-    d = data.values["disturbance"][:n]
-    fig, axes = figure(2, f"{data.scenario}: external disturbance and its compensation "
-                          "(cf. paper Figs. 8-9)")
-    for j, ax in enumerate(axes):
-        ax.plot(mt["t"], d[:, j], "k--", lw=1, label=f"d{j + 1}")
-        ax.plot(mt["t"], net[:, j] - mt["f"][:, j], lw=1,
-                label=rf"compensation $\hat f_{j + 1} - f_{j + 1}$")
-        ax.set_ylabel(f"joint {j + 1} torque [N m]")
-        legend_outside(ax)
-    axes[-1].set_xlabel("time [s]")
-    files.append(save(fig, out_dir / "disturbance_compensation.png"))
-    return files
+    plots.append(Plot("disturbance_compensation.png",
+                      "external disturbance and its compensation (cf. paper Figs. 8-9)",
+                      [Panel(f"joint {j} torque [N m]", curves=[
+                          Curve(label=f"d{j}", style="k--", series=dist(j)),
+                          Curve(label=rf"compensation $\hat f_{j} - f_{j}$",
+                                series=minus(net(f"f_hat{j}"), true_f(j)))])
+                       for j in (1, 2)], needs=("network", "disturbance")))
+    return plots
+
+
+def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
+    return draw(data, figures(config, data), out_dir)
 
 
 def after_run(closed_loop, context, data: RunData, config: dg.Config) -> None:

@@ -1,5 +1,6 @@
 """Scenario family ``rbv``: metrics of spec rbv.md Section 7 and the paper's Fig. 8 views."""
 import dataclasses
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -181,17 +182,20 @@ def attitude_axes(axes, data: RunData, label: str, style="-", with_reference=Tru
 
 def finish(fig, axes, data: RunData) -> None:
     """plotting.finish with the guidance steps named on the time axis, not in a legend:
-    a dotted line per step on every panel and its text (``alpha_c 2->10 deg``) at the
-    top of the first panel (six legend entries that look alike said nothing)."""
+    a dotted line per step on every panel and its text (``alpha_c 2->10 deg``) as a tick
+    label of a top time axis over the first panel (six legend entries that look alike
+    said nothing)."""
     events = [e for e in data.events if e.time_s <= data.sim_time_s]
     plotting.finish(fig, axes, dataclasses.replace(data, events=[]))
     for ax in axes:
         for e in events:
             ax.axvline(e.time_s, color=plotting.EVENT_COLOR, ls=":", lw=1.0)
-    for e in events:
-        axes[0].annotate(e.label, xy=(e.time_s, 1.0), xycoords=("data", "axes fraction"),
-                         xytext=(2, -3), textcoords="offset points", rotation=90, fontsize=6,
-                         va="top", ha="left", color=plotting.EVENT_COLOR)
+    if events:
+        top = axes[0].secondary_xaxis("top")
+        top.set_xticks([e.time_s for e in events],
+                       [textwrap.fill(e.label, 22) for e in events], rotation=90,
+                       fontsize=6, color=plotting.EVENT_COLOR)
+        top.tick_params(length=0, pad=2)
 
 
 def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:

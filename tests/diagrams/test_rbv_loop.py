@@ -3,16 +3,19 @@ import math
 
 import numpy as np
 import pytest
-from pydrake.systems.analysis import Simulator
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 
 from neuroadapt.diagrams import rbv as dg
 from neuroadapt.params import validate
+from neuroadapt.scenarios.loading import load_scenario
 from neuroadapt.systems.rbv.robust_term import RobustTermParams
 
 
 def _run(config, T, seed=0):
+    """The loop of ``config`` with the rbv scenario's own integrator (fixed 10 ms RK3)."""
     cl = dg.build(config, seed)
     sim = Simulator(cl.diagram)
+    ApplySimulatorConfig(load_scenario("rbv").spec.integrator, sim)
     ctx = sim.get_mutable_context()
     cl.set_initial_conditions(ctx)
     sim.AdvanceTo(T)

@@ -1,15 +1,19 @@
 """The short-period closed loop: wiring, names, a smoke run, the NDI inverse."""
 import numpy as np
 import pytest
-from pydrake.systems.analysis import Simulator
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 
 from neuroadapt.diagrams import short_period_abnc as dg
 from neuroadapt.plants.short_period import ShortPeriodParams
+from neuroadapt.scenarios import runner
 
 
 def _run(config, T):
+    """The loop of ``config`` simulated with the short-period scenario's own integrator
+    (for tests that look inside the context after the run)."""
     cl = dg.build(config)
     sim = Simulator(cl.diagram)
+    ApplySimulatorConfig(runner.load_scenario("short-period").spec.integrator, sim)
     cl.set_initial_conditions(sim.get_mutable_context())
     sim.AdvanceTo(T)
     return cl, sim
@@ -25,18 +29,16 @@ def test_every_system_has_a_readable_name():
 
 
 def test_smoke_run_tracks_and_grows_within_capacity():
-    c = dg.Config()
-    c.controller.nn1.n_max = c.controller.nn2.n_max = 8
-    cl, sim = _run(c, 30.0)
-    log = cl.loggers["aircraft"].FindLog(sim.get_context())
-    assert np.all(np.isfinite(log.data()))
+    res = runner.run("short-period", ["duration_s=30", "config.failures=[]",
+                                      "config.controller.nn1.n_max=8",
+                                      "config.controller.nn2.n_max=8"], progress=None)
+    data = res.data
+    assert data.status == "ok" and np.all(np.isfinite(data.values["aircraft"]))
     for key in ("NN1", "NN2"):
-        net = cl.systems[key]
-        m = net.neuron_count(net.GetMyContextFromRoot(sim.get_context()))
-        assert 1 <= m <= 8
+        assert 1 <= res.metrics["neurons"][key] <= 8
     # alpha follows the +2 deg pulse by the end of the first segment
-    t = log.sample_times()
-    a = np.degrees(log.data()[0])
+    t = data.times["aircraft"]
+    a = np.degrees(data.column("aircraft", "alpha"))
     assert 1.0 < a[np.argmin(np.abs(t - 9.5))] < 2.5
 
 

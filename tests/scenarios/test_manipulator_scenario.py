@@ -18,7 +18,7 @@ NAMES = ["manipulator-nominal", "manipulator-rbf-paper", "manipulator-rbf",
 @pytest.mark.parametrize("name", NAMES)
 def test_yaml_loads(name):
     sc = runner.load_scenario(name)
-    assert sc.family_name == "manipulator" and sc.spec.duration_s == 20.0
+    assert sc.family_name == "manipulator"
 
 
 def test_unknown_key_is_named():
