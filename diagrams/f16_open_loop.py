@@ -25,7 +25,7 @@ from neuroadapt.plants.f16 import model as m
 from neuroadapt.plants.f16 import trim as tr
 from neuroadapt.plants.f16.plant import (FLIGHT_DATA_NAMES, FLIGHT_DATA_UNITS, WIND_AXES_NAMES,
                               WIND_AXES_UNITS, F16Plant)
-from neuroadapt.params import check_positive, check_range, check_size, validate
+from neuroadapt.params import check_range, check_size
 
 
 def _stable_plant():
@@ -47,7 +47,6 @@ class DoubletConfig:
     def check(self) -> None:
         check_range("amplitude_deg", self.amplitude_deg, -10.0, 10.0)
         check_range("start_s", self.start_s, 0.0, 1e6)
-        check_positive("half_period_s", self.half_period_s)
 
 
 @dataclass
@@ -82,17 +81,11 @@ class Config:
             check_range(f"glide_gammas_deg[{i}]", g, -30.0, 30.0)
         check_range("linear_model_xcg", self.linear_model_xcg, 0.05, 0.60)
         check_size("wind_ned_mps", self.wind_ned_mps, 3)
-        check_positive("log_period_s", self.log_period_s)
-
-
-def _check(config: Config) -> m.F16Params:
-    validate(config, "config")
-    return config.plant
 
 
 def trim_table(config: Config, params: m.F16Params | None = None) -> list[tuple[str, tr.TrimResult]]:
     """Trims of the approach conditions: level, coordinated turn, the glides."""
-    p = params or _check(config)
+    p = params or config.plant
     v, h = config.speed_mps, config.altitude_m
     rows = [("level", tr.trim_level(v, h, p)),
             (f"turn {config.turn_bank_deg:g} deg bank",
@@ -105,7 +98,7 @@ def trim_table(config: Config, params: m.F16Params | None = None) -> list[tuple[
 def linear_models(config: Config, params: m.F16Params | None = None) -> dict:
     """Short-period (alpha, q) models at the level trim for the plant c.g. and
     ``linear_model_xcg``: {label: (xcg, A, B, eigenvalues)}."""
-    p = params or _check(config)
+    p = params or config.plant
     out = {}
     for label, xcg in (("plant", p.xcg), ("reference", config.linear_model_xcg)):
         pp = dataclasses.replace(p, xcg=xcg)
@@ -129,8 +122,9 @@ def _doublet(trim: tr.TrimResult, d: DoubletConfig) -> PiecewisePolynomial:
 
 
 def build(config: Config, seed: int = 0) -> ClosedLoop:
-    """Trimmed F-16, open loop, an elevator doublet (``seed`` unused)."""
-    p = _check(config)
+    """Trimmed F-16, open loop, an elevator doublet (``seed`` unused); ``config`` as
+    loaded (and checked) by the scenario loader."""
+    p = config.plant
     trim = tr.trim_level(config.speed_mps, config.altitude_m, p)
 
     lb = LoopBuilder("f16_open_loop")

@@ -19,97 +19,110 @@ downward crossing of h_TD after the flare start ends the run with status ok
 """
 
 import math
+import typing
 from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.systems.primitives import Demultiplexer, Multiplexer
 
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
+from neuroadapt.params import check_choice, check_int, check_positive, check_range, check_size, fmt
+from neuroadapt.plants.f16 import data as f16d
+from neuroadapt.plants.f16 import linearize as f16lin
 from neuroadapt.plants.f16 import model as f16m
 from neuroadapt.plants.f16 import trim as f16trim
-from neuroadapt.plants.f16.atmosphere import adc
 from neuroadapt.plants.f16.plant import F16Plant
 from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, SurfaceFailure
-from neuroadapt.systems.landing.allocation import SURFACES, Allocation, output_names
+from neuroadapt.systems.landing.abnc import (LandingStageParams, NetworkGains, NetworkGrowth,
+                                             Nn1Stage, Nn2Stage, Nn3Stage)
+from neuroadapt.systems.landing.allocation import ALLOCATIONS, SURFACES, Allocation, output_names
 from neuroadapt.systems.landing.guidance import (COMMAND_LABELS, PATH_LABELS, LandingGuidance,
-                                         LandingPath, OuterLoopParams, TrajectoryParams)
-from neuroadapt.systems.landing.abnc import LandingAbncStage, LandingStageParams
-from neuroadapt.systems.landing.ndi import LandingNdiParams, LandingNdiStage
-from neuroadapt.params import (check_choice, check_int, check_positive,
-                                           check_range, check_size, validate)
+                                                 LandingPath, OuterLoopParams, TrajectoryParams)
+from neuroadapt.systems.landing.ndi import (ControllerModel, LandingNdiParams, NdiK1Stage,
+                                            NdiK2Stage, NdiK3Stage)
+from neuroadapt.systems.landing.stage import STAGE_ERRORS, STAGE_OUTPUTS
 from neuroadapt.systems.landing.winds import LandingWind, WindParams
 
 D2R = math.pi / 180.0
 SURFACE_LABELS = [f"{s} [rad]" for s in SURFACES]
+_X = {n: i for i, n in enumerate(f16m.STATE_NAMES)}          # plant state index by name
+_FLARE_TIME = [lab.split(" [")[0] for lab in PATH_LABELS].index("flare_time")
+
+
+def _nn1_default():
+    return NetworkGains(Lambda=[[-60.0, 0, 0], [0, -70.0, 0], [0, 0, -5.0]],
+                        Omega=[60.0, 37.8, 5.0], Gamma=[5.0, 5.0, 5.0],
+                        eps_min=0.001, eps_max=0.002)
+
+
+def _nn2_default():
+    return NetworkGains(Lambda=[[18.0, 0, 0], [0, 25.0, 0], [0, 0, -1.0]], Omega=[13.5, 7.0, 1.0],
+                        Gamma=[5.0, 4.0, 5.0], eps_min=0.001, eps_max=0.002)
+
+
+def _nn3_default():
+    return NetworkGains(Lambda=[[12.0, 0, 0], [0, 15.0, 0], [0, 0, 1.0]], Omega=[7.5, 16.0, 5.0],
+                        Gamma=[5.0, 0.5, 5.0], eps_min=0.002, eps_max=0.003)
 
 
 @dataclass
-class LandingPlantParams:
-    """The F-16 of the landing (``plants/f16`` F16Params fields used here)."""
+class Abnc:
+    """The ABNC cascade (YAML ``controller: !Abnc {...}``; paper 000 Sec. II.B-C, IV).
 
-    xcg: float = 0.335
-    ground_effect: bool = True
-    ground_altitude_m: float = 0.0
-    diff_elevator_roll_fraction: float = 0.36
-    engine_tau_s: float = 5.0
+    nn1, nn2, nn3 : each stage's network gains (Table 2 for SSRC; with ``allocation:
+        msrc`` nn1 has five rows, Table 3); growth : the growth rule of every network
+        (R3); speed_signal : the V of NN3's tracked (chi, gamma, V), ``airspeed`` (spec
+        R5) or ``inertial`` (docs/landing.md reading I).
+    """
+
+    nn1: NetworkGains = field(default_factory=_nn1_default)
+    nn2: NetworkGains = field(default_factory=_nn2_default)
+    nn3: NetworkGains = field(default_factory=_nn3_default)
+    growth: NetworkGrowth = field(default_factory=NetworkGrowth)
+    speed_signal: str = "airspeed"
 
     def check(self) -> None:
-        check_range("xcg", self.xcg, 0.05, 0.60)
-        if not isinstance(self.ground_effect, (bool, np.bool_)):
-            raise ValueError(f"ground_effect: must be a bool (got {self.ground_effect!r})")
-        check_range("ground_altitude_m", self.ground_altitude_m, -500.0, 5000.0)
-        check_range("diff_elevator_roll_fraction", self.diff_elevator_roll_fraction, 0.0, 0.5)
-        check_positive("engine_tau_s", self.engine_tau_s)
-
-    def f16(self) -> f16m.F16Params:
-        return f16m.F16Params(xcg=self.xcg, ground_effect=bool(self.ground_effect),
-                              ground_altitude_m=self.ground_altitude_m,
-                              diff_elevator_roll_fraction=self.diff_elevator_roll_fraction,
-                              engine_tau_s=self.engine_tau_s)
+        for k in ("nn2", "nn3"):
+            n = getattr(self, k).n_outputs
+            if n != 3:
+                raise ValueError(f"{k}.Omega: must have 3 entries (got {n})")
+        check_choice("speed_signal", self.speed_signal, ("airspeed", "inertial"))
 
 
 @dataclass
-class NetGains:
-    """Table 2 / 3 row of one network: Lambda (n_out rows of 3), Omega (n_out),
-    Gamma (3) [1/s], dead zone eps_min, eps_max."""
+class Ndi:
+    """The NDI baseline (YAML ``controller: !Ndi {...}``; spec section 7): exact
+    inverses of the controller's model in place of NN3, NN2, NN1.
 
-    Lambda: list[list[float]] = field(default_factory=lambda: [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]])
-    Omega: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
-    Gamma: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
-    eps_min: float = 0.001
-    eps_max: float = 0.002
+    Gamma_k1, Gamma_k2, Gamma_k3 : bandwidths of the K1, K2, K3 pseudo-controls [1/s]
+        (calibrated, spec section 7); gamma_rate_limit : |gamma_dot| of V3 [rad/s];
+    mu_rate_limit_deg_s : rate limit of the published bank command (spec section 10
+        item 1: 10 deg/s was worse, so off by default); p_limit_rad_s : K2's p_d limit
+        (R6; 0.6 of spec section 10 item 1 was worse); newton_iterations per sample.
+    """
 
-    def check(self) -> None:
-        n = len(self.Omega)
-        if n not in (3, 5) or len(self.Lambda) != n or any(len(r) != 3 for r in self.Lambda):
-            raise ValueError(f"Lambda: must be len(Omega) (3 or 5) rows of 3 (got {self.Lambda!r})")
-        check_size("Gamma", self.Gamma, 3)
-        check_positive("eps_min", self.eps_min)
-        check_positive("eps_max", self.eps_max)
-
-
-@dataclass
-class NetworkGrowth:
-    """Growth of every network (R3): MISO structure (R1), N_max per output net,
-    novelty distance in normalized input units, overlap kappa_p, dead-zone decay r."""
-
-    structure: str = "miso"
-    n_max: int = 20
-    novelty_distance: float = 0.1
-    kappa_p: float = 2.5
-    r: float = 0.877
+    Gamma_k1: list[float] = field(default_factory=lambda: [4.0, 4.0, 3.0])
+    Gamma_k2: list[float] = field(default_factory=lambda: [2.0, 2.0, 1.5])
+    Gamma_k3: list[float] = field(default_factory=lambda: [0.5, 0.8, 0.3])
+    gamma_rate_limit: float = 0.06
+    mu_rate_limit_deg_s: float = 1.0e6
+    p_limit_rad_s: float = 1.5
+    newton_iterations: int = 3
 
     def check(self) -> None:
-        check_choice("structure", self.structure, ("miso",))
-        check_int("n_max", self.n_max, lo=0)
-        check_positive("novelty_distance", self.novelty_distance)
-        check_positive("kappa_p", self.kappa_p)
-        check_range("r", self.r, 0.0, 1.0, lo_open=True, hi_open=True)
+        for k in ("Gamma_k1", "Gamma_k2", "Gamma_k3"):
+            check_size(k, getattr(self, k), 3)
+            for i, g in enumerate(getattr(self, k)):
+                check_positive(f"{k}[{i}]", g)
+        check_positive("gamma_rate_limit", self.gamma_rate_limit)
+        check_positive("mu_rate_limit_deg_s", self.mu_rate_limit_deg_s)
+        check_positive("p_limit_rad_s", self.p_limit_rad_s)
+        check_int("newton_iterations", self.newton_iterations, lo=1, hi=50)
 
 
 @dataclass
 class StageVectors:
-    """One 3-vector per stage (integral gains [1/s] or limits)."""
+    """One 3-vector per stage (stage 1 = NN1 / K1 ... stage 3 = NN3 / K3)."""
 
     nn1: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
     nn2: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
@@ -139,73 +152,33 @@ class CommandLimits:
         check_range("mu_deg", self.mu_deg, 0.0, 89.0, lo_open=True)
         check_size("alpha_deg", self.alpha_deg, 2)
         if not self.alpha_deg[0] < self.alpha_deg[1]:
-            raise ValueError(f"alpha_deg: must be [lo, hi] with lo < hi (got {self.alpha_deg})")
+            raise ValueError(f"alpha_deg: must be [lo, hi] with lo < hi (got {fmt(self.alpha_deg)})")
         for k in ("p_rad_s", "q_rad_s", "r_rad_s", "surface_deg"):
             check_positive(k, getattr(self, k))
 
 
-def _nn1_default():
-    return NetGains(Lambda=[[-60.0, 0, 0], [0, -70.0, 0], [0, 0, -5.0]], Omega=[60.0, 37.8, 5.0],
-                    Gamma=[5.0, 5.0, 5.0], eps_min=0.001, eps_max=0.002)
-
-
-def _nn2_default():
-    return NetGains(Lambda=[[18.0, 0, 0], [0, 25.0, 0], [0, 0, -1.0]], Omega=[13.5, 7.0, 1.0],
-                    Gamma=[5.0, 4.0, 5.0], eps_min=0.001, eps_max=0.002)
-
-
-def _nn3_default():
-    return NetGains(Lambda=[[12.0, 0, 0], [0, 15.0, 0], [0, 0, 1.0]], Omega=[7.5, 16.0, 5.0],
-                    Gamma=[5.0, 0.5, 5.0], eps_min=0.002, eps_max=0.003)
-
-
-@dataclass
-class NdiGains:
-    """NDI baseline (spec section 7, calibrated bandwidths) [1/s]; gamma_rate_limit
-    [rad/s]; bank-command rate limit and p_d limit of spec section 10 item 1 (roll-in of
-    the turn); Newton iterations per sample."""
-
-    Gamma_nn1: list[float] = field(default_factory=lambda: [4.0, 4.0, 3.0])
-    Gamma_nn2: list[float] = field(default_factory=lambda: [2.0, 2.0, 1.5])
-    Gamma_nn3: list[float] = field(default_factory=lambda: [0.5, 0.8, 0.3])
-    gamma_rate_limit: float = 0.06
-    mu_rate_limit_deg_s: float = 1.0e6      # off; 10 deg/s (spec section 10 item 1) was worse
-    p_limit_rad_s: float = 1.5              # R6; 0.6 (spec section 10 item 1) was worse
-    newton_iterations: int = 3
-
-    def check(self) -> None:
-        for k in ("Gamma_nn1", "Gamma_nn2", "Gamma_nn3"):
-            check_size(k, getattr(self, k), 3)
-        check_positive("gamma_rate_limit", self.gamma_rate_limit)
-        check_positive("mu_rate_limit_deg_s", self.mu_rate_limit_deg_s)
-        check_positive("p_limit_rad_s", self.p_limit_rad_s)
-        check_int("newton_iterations", self.newton_iterations, lo=1, hi=50)
-
-
-class ControllerModel:
-    """The NDI's copy of the healthy plant model: zero wind, same F16Params."""
-
-    def __init__(self, params: f16m.F16Params):
-        from neuroadapt.plants.f16 import data as d
-        self.params = params
-        self.mass, self.g, self.S = d.MASS_KG, d.G_MPS2, d.S_M2
-
-    def evaluate(self, x, u):
-        return f16m.evaluate(list(map(float, x)), list(map(float, u)), [0.0, 0.0, 0.0],
-                             self.params)
-
-    def thrust(self, throttle, h, mach):
-        return f16m.thrust_command(throttle, h, mach)
-
-
 @dataclass
 class Config:
-    """The landing closed loop (YAML ``config:``; spec section 8 base file)."""
+    """The landing closed loop (YAML ``config:``; spec section 8 base file).
 
-    controller: str = "abnc"
+    controller : ``!Abnc {...}`` (the paper's cascade) or ``!Ndi {...}`` (the baseline),
+        each with its own gains.
+    allocation : ``ssrc`` or ``msrc`` (paper 000 Sec. II.F).  A plain choice, not a
+        tagged alternative: each is a constant matrix with no parameter of its own (the
+        MSRC's five NN1 rows are ABNC gains, in ``controller.nn1``).
+    period_s : controller period [s]; plant : the F-16 (``plants/f16`` F16Params);
+    actuator : the five surface actuators; throttle_limits : [lo, hi] of NN3's delta_p;
+    trajectory, outer : the path and K4; integral_gain, integral_limit : each stage's
+        integral (R4) [1/s] and bound of |k_I z|; command_limits : R6;
+    wind, failures; log periods [s]; initial_offset_m : robustness variants, the start
+        displaced by (cross-track, + right of the westbound first segment = north; height)
+        [m], the trim unchanged.
+    """
+
+    controller: typing.Union[Abnc, Ndi] = field(default_factory=Abnc)
     allocation: str = "ssrc"
     period_s: float = 0.02
-    plant: LandingPlantParams = field(default_factory=LandingPlantParams)
+    plant: f16m.F16Params = field(default_factory=f16m.F16Params)
     actuator: ActuatorParams = field(default_factory=lambda: ActuatorParams(size=5))
     throttle_limits: list[float] = field(default_factory=lambda: [0.0, 1.0])
     trajectory: TrajectoryParams = field(default_factory=TrajectoryParams)
@@ -213,219 +186,180 @@ class Config:
     integral_gain: StageVectors = field(default_factory=StageVectors)
     integral_limit: StageVectors = field(default_factory=_limits_default)
     command_limits: CommandLimits = field(default_factory=CommandLimits)
-    networks: NetworkGrowth = field(default_factory=NetworkGrowth)
-    nn1: NetGains = field(default_factory=_nn1_default)
-    nn2: NetGains = field(default_factory=_nn2_default)
-    nn3: NetGains = field(default_factory=_nn3_default)
-    ndi: NdiGains = field(default_factory=NdiGains)
     wind: WindParams = field(default_factory=WindParams)
     failures: list[FailureSpec] = field(default_factory=list)
     log_period_s: float = 0.02
     parameter_log_period_s: float = 1.0
-    # robustness variants: start displaced from the path start by (cross-track, + right
-    # of the westbound first segment = north, and height) [m]; the trim is unchanged
     initial_offset_m: list[float] = field(default_factory=lambda: [0.0, 0.0])
-    # the V of the ABNC's stage 3 (X3 = chi, gamma, V): airspeed (spec R5) or inertial
-    # (docs/landing.md reading I)
-    speed_signal: str = "airspeed"
 
     def check(self) -> None:
-        check_choice("controller", self.controller, ("abnc", "ndi"))
-        check_choice("allocation", self.allocation, ("ssrc", "msrc"))
+        check_choice("allocation", self.allocation, ALLOCATIONS)
         check_positive("period_s", self.period_s)
         if self.actuator.size != 5:
             raise ValueError(f"actuator.size: must be 5 ({', '.join(SURFACES)}) "
                              f"(got {self.actuator.size})")
         check_size("throttle_limits", self.throttle_limits, 2)
-        n1 = len(self.nn1.Omega)
-        want = 3 if self.allocation == "ssrc" else 5
-        if n1 != want:
-            raise ValueError(f"nn1.Omega: must have {want} entries for allocation "
-                             f"{self.allocation} (got {n1})")
-        if len(self.nn2.Omega) != 3 or len(self.nn3.Omega) != 3:
-            raise ValueError("nn2.Omega, nn3.Omega: must have 3 entries")
+        lo, hi = self.throttle_limits
+        if not 0.0 <= lo <= hi <= 1.0:
+            raise ValueError(f"throttle_limits: must be [lo, hi] with 0 <= lo <= hi <= 1 "
+                             f"(got {fmt(self.throttle_limits)})")
+        if isinstance(self.controller, Abnc):
+            n1 = self.controller.nn1.n_outputs
+            want = len(output_names(self.allocation))
+            if n1 != want:
+                raise ValueError(f"controller.nn1.Omega: must have {want} entries for allocation "
+                                 f"{self.allocation} (got {n1})")
+        for k in ("nn1", "nn2", "nn3"):
+            for i, v in enumerate(getattr(self.integral_gain, k)):
+                check_range(f"integral_gain.{k}[{i}]", v, 0.0, 100.0)
+            for i, v in enumerate(getattr(self.integral_limit, k)):
+                check_positive(f"integral_limit.{k}[{i}]", v)
         for i, f in enumerate(self.failures):
             if f.surface >= 5:
                 raise ValueError(f"failures[{i}].surface: must be < 5 (got {f.surface})")
-        check_positive("log_period_s", self.log_period_s)
-        check_positive("parameter_log_period_s", self.parameter_log_period_s)
-        check_choice("speed_signal", self.speed_signal, ("airspeed", "inertial"))
         check_size("initial_offset_m", self.initial_offset_m, 2)
         for i, d in enumerate(self.initial_offset_m):
             check_range(f"initial_offset_m[{i}]", d, -200.0, 200.0)
 
 
+def controller_name(config: Config) -> str:
+    """``abnc`` or ``ndi``: the tag of ``config.controller``, lower case."""
+    return type(config.controller).__name__.lower()
+
+
 # ---------------------------------------------------------------------------
-# Trim and the fixed derivatives of NN1's inputs
+# Trim, the stage limits and the parameters of each stage
 # ---------------------------------------------------------------------------
 def start_trim(config: Config):
     """Wings-level trim at the path start speed and altitude (R13)."""
     tp = config.trajectory
-    return f16trim.trim_level(tp.speed_mps, tp.altitude_m, config.plant.f16())
+    return f16trim.trim_level(tp.speed_mps, tp.altitude_m, config.plant)
 
 
-def trim_derivatives(tr, params: f16m.F16Params) -> dict:
-    """Central differences of ``model.coefficients`` at the trim (per rad; rates
-    non-dimensional, SSRC-equivalent surfaces) and the trim q-bar, V."""
-    x0 = np.array(tr.state, float)
-    u0 = np.array(tr.controls, float)
-    w0 = [0.0, 0.0, 0.0]
-    V = x0[0]
-    h = 1e-5
-
-    def coef(dx=None, du=None):
-        x = x0.copy()
-        u = u0.copy()
-        if dx:
-            for i, v in dx.items():
-                x[i] += v
-        if du:
-            for i, v in du.items():
-                u[i] += v
-        return np.array(f16m.coefficients(x, u, w0, params))
-
-    def dd(fx, idx):
-        return (fx(h)[idx] - fx(-h)[idx]) / (2 * h)
-
-    CL, CM, CN = 3, 4, 5
-    out = {
-        "Clda": dd(lambda s: coef(du={3: -s, 4: s}), CL),
-        "Cmde": dd(lambda s: coef(du={1: s, 2: s}), CM),
-        "Cndr": dd(lambda s: coef(du={5: s}), CN),
-        "Cma": dd(lambda s: coef(dx={1: s}), CM),
-        "Cmq": dd(lambda s: coef(dx={7: s}), CM) * 2 * V / f16m._CBAR,
-        "Clp": dd(lambda s: coef(dx={6: s}), CL) * 2 * V / f16m._B,
-        "Cnr": dd(lambda s: coef(dx={8: s}), CN) * 2 * V / f16m._B,
-        "Clb": dd(lambda s: coef(dx={2: s}), CL),
-        "Cnb": dd(lambda s: coef(dx={2: s}), CN),
-    }
-    out["qbar"] = adc(x0[11], V)[2]
-    out["V"] = V
-    return out
-
-
-def nn1_terms(dv: dict) -> list:
-    S, b, c = f16m._S, f16m._B, f16m._CBAR
-    from neuroadapt.plants.f16 import data as d
-    return [d.IXX / (S * b * dv["Clda"]), d.IYY / (S * c * dv["Cmde"]),
-            d.IZZ / (S * b * dv["Cndr"]), -dv["Cma"] / dv["Cmde"],
-            -dv["Cmq"] * c / (2 * dv["Cmde"]), -dv["Clp"] * b / (2 * dv["Clda"]),
-            -dv["Cnr"] * b / (2 * dv["Cndr"]), -dv["Clb"] / dv["Clda"],
-            -dv["Cnb"] / dv["Cndr"]]
-
-
-def stage_params(config: Config, tr, dv=None) -> dict:
-    """The three LandingStageParams (R1-R6) from the config and the start trim."""
-    g = config.networks
+def stage_limits(config: Config, tr) -> dict:
+    """Per stage (``nn3``, ``nn2``, ``nn1``): (command_min, command_max) of R6 and the
+    trim outputs (the networks' biases, the NDI's first warm start)."""
     lim = config.command_limits
-    dt = config.period_s
+    alpha0, thr0, el0 = float(tr.state[1]), float(tr.controls[0]), float(tr.controls[1])
+    n1 = len(output_names(config.allocation))
+    smax = lim.surface_deg * D2R
+    return {
+        "nn3": ([-lim.mu_deg * D2R, lim.alpha_deg[0] * D2R, config.throttle_limits[0]],
+                [lim.mu_deg * D2R, lim.alpha_deg[1] * D2R, config.throttle_limits[1]],
+                [0.0, alpha0, thr0]),
+        "nn2": ([-lim.p_rad_s, -lim.q_rad_s, -lim.r_rad_s], [lim.p_rad_s, lim.q_rad_s, lim.r_rad_s],
+                [0.0, 0.0, 0.0]),
+        "nn1": ([-smax] * n1, [smax] * n1,
+                [0.0, el0, 0.0] if n1 == 3 else [0.0, 0.0, el0, el0, 0.0]),
+    }
+
+
+def abnc_stage_params(config: Config, tr, dv: dict | None = None) -> dict:
+    """The three LandingStageParams (R1-R6) from ``config.controller`` (!Abnc) and the
+    start trim; ``dv`` the trim's coefficient derivatives (computed when not given)."""
+    ctl = config.controller
     x0, u0 = tr.state, tr.controls
     alpha0, thr0, el0 = float(x0[1]), float(u0[0]), float(u0[1])
     dd0 = [0.0, el0, 0.0]
-    common = dict(r=g.r, kappa_p=g.kappa_p, novelty_distance=g.novelty_distance,
-                  n_max=g.n_max, period_s=dt)
+    V0 = config.trajectory.speed_mps
+    limits = stage_limits(config, tr)
     out = {}
-    # stage 3
-    c3 = config.nn3
-    bias3 = [0.0, alpha0, thr0]
+    c3 = ctl.nn3
+    lo3, hi3, bias3 = limits["nn3"]
     kI3 = list(config.integral_gain.nn3)
     z3 = [(-c3.Omega[j] * bias3[j] / (c3.Lambda[j][j] * kI3[j])) if kI3[j] > 0 else 0.0
           for j in range(3)]
     out["nn3"] = LandingStageParams(
-        kind="nn3", Lambda=[list(r) for r in c3.Lambda], Omega=list(c3.Omega),
-        Gamma=list(c3.Gamma), eps_min=c3.eps_min, eps_max=c3.eps_max,
-        integral_gain=kI3, integral_limit=list(config.integral_limit.nn3),
-        initial_integral=z3, output_bias=bias3,
-        command_min=[-lim.mu_deg * D2R, lim.alpha_deg[0] * D2R, config.throttle_limits[0]],
-        command_max=[lim.mu_deg * D2R, lim.alpha_deg[1] * D2R, config.throttle_limits[1]],
-        input_offset=[0, 0, 0, 0, 0, 0, 0, 0, config.trajectory.speed_mps, 0] + dd0,
-        input_scale=[0.1, 0.1, 0.1, 0.1, 0.05, 0.05, 1.0, 0.1, 10.0, 300.0, 0.1, 0.1, 0.1],
-        speed_signal=config.speed_signal, **common)
-    c2 = config.nn2
-    kI2 = list(config.integral_gain.nn2)
+        gains=c3, growth=ctl.growth, integral_gain=kI3,
+        integral_limit=list(config.integral_limit.nn3), initial_integral=z3, output_bias=bias3,
+        command_min=lo3, command_max=hi3,
+        input_offset=[0, 0, 0, 0, 0, 0, 0, 0, V0, 0] + dd0,
+        input_scale=[0.1, 0.1, 0.1, 0.1, 0.05, 0.05, 1.0, 0.1, 10.0, 300.0, 0.1, 0.1, 0.1])
+    lo2, hi2, bias2 = limits["nn2"]
     out["nn2"] = LandingStageParams(
-        kind="nn2", Lambda=[list(r) for r in c2.Lambda], Omega=list(c2.Omega),
-        Gamma=list(c2.Gamma), eps_min=c2.eps_min, eps_max=c2.eps_max,
-        integral_gain=kI2, integral_limit=list(config.integral_limit.nn2),
-        initial_integral=[0.0, 0.0, 0.0], output_bias=[0.0, 0.0, 0.0],
-        command_min=[-lim.p_rad_s, -lim.q_rad_s, -lim.r_rad_s],
-        command_max=[lim.p_rad_s, lim.q_rad_s, lim.r_rad_s],
-        input_offset=[0, 0, 0, 0, alpha0, 0, 0, config.trajectory.speed_mps, 0] + dd0 + [thr0],
-        input_scale=[0.1] * 6 + [0.1, 10.0, 300.0, 0.1, 0.1, 0.1, 0.1],
-        **common)
-    c1 = config.nn1
-    n1 = len(c1.Omega)
-    bias1 = [0.0, el0, 0.0] if n1 == 3 else [0.0, 0.0, el0, el0, 0.0]
-    smax = lim.surface_deg * D2R
-    dv = dv or trim_derivatives(tr, config.plant.f16())
+        gains=ctl.nn2, growth=ctl.growth, integral_gain=list(config.integral_gain.nn2),
+        integral_limit=list(config.integral_limit.nn2), initial_integral=[0.0, 0.0, 0.0],
+        output_bias=bias2, command_min=lo2, command_max=hi2,
+        input_offset=[0, 0, 0, 0, alpha0, 0, 0, V0, 0] + dd0 + [thr0],
+        input_scale=[0.1] * 6 + [0.1, 10.0, 300.0, 0.1, 0.1, 0.1, 0.1])
+    lo1, hi1, bias1 = limits["nn1"]
+    dv = dv or f16lin.coefficient_derivatives(tr, config.plant)
     out["nn1"] = LandingStageParams(
-        kind="nn1", Lambda=[list(r) for r in c1.Lambda], Omega=list(c1.Omega),
-        Gamma=list(c1.Gamma), eps_min=c1.eps_min, eps_max=c1.eps_max,
-        integral_gain=list(config.integral_gain.nn1),
-        integral_limit=list(config.integral_limit.nn1),
-        initial_integral=[0.0, 0.0, 0.0], output_bias=bias1,
-        command_min=[-smax] * n1, command_max=[smax] * n1,
-        input_offset=[0.0] * 9, input_scale=[0.1] * 9, nn1_terms=nn1_terms(dv),
-        **common)
+        gains=ctl.nn1, growth=ctl.growth, integral_gain=list(config.integral_gain.nn1),
+        integral_limit=list(config.integral_limit.nn1), initial_integral=[0.0, 0.0, 0.0],
+        output_bias=bias1, command_min=lo1, command_max=hi1,
+        input_offset=[0.0] * 9, input_scale=[0.1] * 9, nn1_terms=f16lin.nn1_terms(dv))
     return out
 
 
-def ndi_params(config: Config, tr, sp: dict) -> dict:
-    """The three LandingNdiParams (spec section 7): the ABNC stages' limits and
-    integral gains (z0 = 0), the calibrated NDI bandwidths."""
-    g = config.ndi
+def ndi_stage_params(config: Config, tr) -> dict:
+    """The three LandingNdiParams (spec section 7) from ``config.controller`` (!Ndi): the
+    stages' limits and integral gains (z0 = 0) and the calibrated NDI bandwidths."""
+    g = config.controller
+    limits = stage_limits(config, tr)
+    init = {"nn3": [0.0, float(tr.state[1]), float(tr.state[12])], "nn2": [0.0, 0.0, 0.0],
+            "nn1": list(limits["nn1"][2])}
+    gam = {"nn1": g.Gamma_k1, "nn2": g.Gamma_k2, "nn3": g.Gamma_k3}
     out = {}
-    T0 = float(tr.state[12])
-    init = {"nn3": [0.0, float(tr.state[1]), T0], "nn2": [0.0, 0.0, 0.0],
-            "nn1": list(sp["nn1"].output_bias)}
-    gam = {"nn1": g.Gamma_nn1, "nn2": g.Gamma_nn2, "nn3": g.Gamma_nn3}
     for k in ("nn1", "nn2", "nn3"):
-        s = sp[k]
-        lo, hi = list(s.command_min), list(s.command_max)
+        lo, hi = list(limits[k][0]), list(limits[k][1])
         if k == "nn2":
             lo[0], hi[0] = max(lo[0], -g.p_limit_rad_s), min(hi[0], g.p_limit_rad_s)
         out[k] = LandingNdiParams(
-            kind=k, allocation=config.allocation, Gamma=list(gam[k]),
-            integral_gain=list(s.integral_gain), integral_limit=list(s.integral_limit),
-            command_min=lo, command_max=hi,
-            initial_solution=init[k], gamma_rate_limit=g.gamma_rate_limit,
-            mu_rate_limit=math.radians(g.mu_rate_limit_deg_s),
-            newton_iterations=g.newton_iterations, period_s=config.period_s)
+            Gamma=list(gam[k]), integral_gain=list(getattr(config.integral_gain, k)),
+            integral_limit=list(getattr(config.integral_limit, k)),
+            command_min=lo, command_max=hi, initial_solution=init[k],
+            gamma_rate_limit=g.gamma_rate_limit, mu_rate_limit=math.radians(g.mu_rate_limit_deg_s),
+            newton_iterations=g.newton_iterations)
     return out
+
+
+def controller_model(params: f16m.F16Params) -> ControllerModel:
+    """The NDI's copy of the healthy plant (zero wind, the plant's F16Params)."""
+    return ControllerModel(dynamics=lambda x, u, w: f16m.evaluate(x, u, w, params),
+                           thrust=f16m.thrust_command, mass=f16d.MASS_KG, g=f16d.G_MPS2,
+                           S=f16d.S_M2)
+
+
+def controller_stages(config: Config, tr) -> tuple:
+    """(stage 3, stage 2, stage 1) of ``config.controller`` at ``config.period_s``."""
+    dt = config.period_s
+    if isinstance(config.controller, Abnc):
+        sp = abnc_stage_params(config, tr)
+        return (Nn3Stage(sp["nn3"], dt, speed_signal=config.controller.speed_signal),
+                Nn2Stage(sp["nn2"], dt), Nn1Stage(sp["nn1"], dt))
+    npar = ndi_stage_params(config, tr)
+    cm = controller_model(config.plant)
+    return (NdiK3Stage(npar["nn3"], cm, dt), NdiK2Stage(npar["nn2"], cm, dt),
+            NdiK1Stage(npar["nn1"], cm, config.allocation, dt))
 
 
 # ---------------------------------------------------------------------------
 def build(config: Config, seed: int = 0) -> ClosedLoop:
-    validate(config, "config")
+    """The landing loop of ``config`` (loaded and checked by the scenario loader; a
+    Config made in Python is checked by the blocks' constructors)."""
     tr = start_trim(config)
-    f16p = config.plant.f16()
     path = LandingPath(config.trajectory)
     n0, e0, h0, chi0 = path.initial_position()
     x0 = np.array(tr.state, float)
-    x0[5], x0[9], x0[10], x0[11] = chi0, n0, e0, h0
+    x0[_X["psi"]], x0[_X["north"]], x0[_X["east"]], x0[_X["h"]] = chi0, n0, e0, h0
     # the first segment heads west (-90 deg): right of the path is north
-    x0[9] += math.cos(chi0 + math.pi / 2) * config.initial_offset_m[0]
-    x0[10] += math.sin(chi0 + math.pi / 2) * config.initial_offset_m[0]
-    x0[11] += config.initial_offset_m[1]
+    x0[_X["north"]] += math.cos(chi0 + math.pi / 2) * config.initial_offset_m[0]
+    x0[_X["east"]] += math.sin(chi0 + math.pi / 2) * config.initial_offset_m[0]
+    x0[_X["h"]] += config.initial_offset_m[1]
     u0 = np.array(tr.controls, float)
     dt = config.period_s
+    ctl = controller_name(config)
 
-    lb = LoopBuilder(f"landing_{config.controller}_{config.allocation}")
-    plant = lb.add(F16Plant(f16p, x0=x0), "F16")
+    lb = LoopBuilder(f"landing_{ctl}_{config.allocation}")
+    plant = lb.add(F16Plant(config.plant, x0=x0), "F16")
     wind = lb.add(LandingWind(config.wind, seed=seed, period_s=dt,
                               ground_altitude_m=config.plant.ground_altitude_m), "wind")
     guid = lb.add(LandingGuidance(config.trajectory, config.outer, dt), "guidance")
-    sp = stage_params(config, tr)
-    if config.controller == "abnc":
-        nn3 = lb.add(LandingAbncStage(sp["nn3"]), "NN3_stage")
-        nn2 = lb.add(LandingAbncStage(sp["nn2"]), "NN2_stage")
-        nn1 = lb.add(LandingAbncStage(sp["nn1"]), "NN1_stage")
-    else:
-        np_ = ndi_params(config, tr, sp)
-        cm = ControllerModel(f16p)
-        nn3 = lb.add(LandingNdiStage(np_["nn3"], cm), "NDI_K3_stage")
-        nn2 = lb.add(LandingNdiStage(np_["nn2"], cm), "NDI_K2_stage")
-        nn1 = lb.add(LandingNdiStage(np_["nn1"], cm), "NDI_K1_stage")
+    s3, s2, s1 = controller_stages(config, tr)
+    names = ("NN3_stage", "NN2_stage", "NN1_stage") if ctl == "abnc" else \
+        ("NDI_K3_stage", "NDI_K2_stage", "NDI_K1_stage")
+    nn3, nn2, nn1 = (lb.add(s, n) for s, n in zip((s3, s2, s1), names))
     alloc = lb.add(Allocation(config.allocation), f"{config.allocation.upper()}_allocation",
                    inputs=["NN1 command"], outputs=["surface commands"])
     act = lb.add(Actuator(config.actuator, name="actuators"), "actuators")
@@ -486,31 +420,27 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     nsteps = max(wind.n_steps, 1)
     lb.log("wind_steps", wind.GetOutputPort("step_times"),
            [f"step{i} [s]" for i in range(nsteps)], config.parameter_log_period_s)
-    out_names = {"nn3": ["mu_d", "alpha_d", "dp"], "nn2": ["p_d", "q_d", "r_d"],
-                 "nn1": list(output_names(config.allocation))}
-    err_names = {"nn3": ["e_chi", "e_gamma", "e_V"], "nn2": ["e_mu", "e_alpha", "e_beta"],
-                 "nn1": ["e_p", "e_q", "e_r"]}
     for key, stage in (("nn3", nn3), ("nn2", nn2), ("nn1", nn1)):
-        labels = ([f"{n} [-]" for n in err_names[key]] + [f"v{i} [-]" for i in range(3)]
-                  + [f"sigma_{n} [-]" for n in out_names[key]]
-                  + [f"neurons_{n} [-]" for n in out_names[key]])
+        outs = STAGE_OUTPUTS.get(stage.stage) or output_names(config.allocation)
+        labels = ([f"{n} [-]" for n in STAGE_ERRORS[stage.stage]] + [f"v{i} [-]" for i in range(3)]
+                  + [f"sigma_{n} [-]" for n in outs] + [f"neurons_{n} [-]" for n in outs])
         lb.log(key, stage.GetOutputPort("diagnostics"), labels, lp)
 
     # divergence monitors and the touchdown stop
-    lb.monitor(st, 0, 30.0, 250.0, "speed V [m/s]")
-    lb.monitor(st, 1, -20 * D2R, 40 * D2R, "angle of attack alpha [rad]")
-    lb.monitor(st, 3, -85 * D2R, 85 * D2R, "bank phi [rad]")
-    lb.monitor(st, 11, -5.0, 3000.0, "altitude h [m]")
+    lb.monitor(st, _X["V"], 30.0, 250.0, "speed V [m/s]")
+    lb.monitor(st, _X["alpha"], -20 * D2R, 40 * D2R, "angle of attack alpha [rad]")
+    lb.monitor(st, _X["phi"], -85 * D2R, 85 * D2R, "bank phi [rad]")
+    lb.monitor(st, _X["h"], -5.0, 3000.0, "altitude h [m]")
     h_td = config.trajectory.touchdown_cg_height_m + config.plant.ground_altitude_m
     guid_path = guid.GetOutputPort("path")
 
     def touchdown(root_context):
         pc = guid.GetMyContextFromRoot(root_context)
         p = guid_path.Eval(pc)
-        if p[7] < 0.0:
+        if p[_FLARE_TIME] < 0.0:
             return None
         x = st.Eval(plant.GetMyContextFromRoot(root_context))
-        if x[11] <= h_td:
+        if x[_X["h"]] <= h_td:
             return f"touchdown: h <= {h_td:g} m after the flare"
         return None
 

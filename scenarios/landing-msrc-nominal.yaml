@@ -5,5 +5,6 @@ base: landing-ssrc-nominal
 description: "ABNC MSRC landing, winds, no failure (paper 000 Fig. 7, normal case)"
 config:
   allocation: msrc
-  nn1: {Lambda: [[60, 0, 0], [-60, 0, 0], [7, -70, 0], [-7, -70, 0], [0, 0, -5]], Omega: [60, 60, 37.5, 37.5, 5], Gamma: [5, 5, 5], eps_min: 0.001, eps_max: 0.002}
-  nn3: {Lambda: [[12, 0, 0], [0, 15, 0], [0, 0, 1.5]]}
+  controller: !Abnc
+    nn1: {Lambda: [[60, 0, 0], [-60, 0, 0], [7, -70, 0], [-7, -70, 0], [0, 0, -5]], Omega: [60, 60, 37.5, 37.5, 5]}   # Table 3
+    nn3: {Lambda: [[12, 0, 0], [0, 15, 0], [0, 0, 1.5]]}   # Table 3's NN3 (Lambda_V 1.5)

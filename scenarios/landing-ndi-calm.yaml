@@ -3,5 +3,5 @@ diagram: landing
 base: landing-calm
 description: "NDI baseline landing in calm air (flare calibration case)"
 config:
-  controller: ndi
-  trajectory: {flare_lead_s: 0.0}
+  controller: !Ndi {}
+  trajectory: {flare: !TimeFlare {lead_s: 0.0}}   # no lead: the NDI calibrated the sink target

@@ -3,5 +3,5 @@ diagram: landing
 base: landing-ssrc-nominal
 description: "NDI baseline landing, SSRC, winds, no failure (no paper value)"
 config:
-  controller: ndi
-  trajectory: {flare_lead_s: 0.0}
+  controller: !Ndi {}
+  trajectory: {flare: !TimeFlare {lead_s: 0.0}}   # no lead: the NDI calibrated the sink target

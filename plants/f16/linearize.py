@@ -5,6 +5,11 @@ Jacobians are central differences of ``model.derivatives`` with per-variable
 steps ``h_i = rel_step * max(|x_i|, floor_i)``.  The short-period model is the
 (alpha, q) block of A and the (alpha, q) x (el_left, el_right) block of B,
 the form of the paper's Sec. II.E linear model.
+
+``coefficient_derivatives`` are the non-dimensional stability and control derivatives
+of ``model.coefficients`` at a trim (central differences), and ``nn1_terms`` the nine
+fixed factors of the landing NN1's linear-inversion inputs built from them (paper 000,
+spec R2).
 """
 from __future__ import annotations
 
@@ -12,7 +17,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from neuroadapt.plants.f16 import data as d
 from neuroadapt.plants.f16 import model as m
+from neuroadapt.plants.f16.atmosphere import adc
 from neuroadapt.plants.f16.trim import TrimResult
 
 # absolute step floors per state / control (units of each variable)
@@ -71,3 +78,63 @@ def linearize(trim: TrimResult, params: m.F16Params, rel_step: float = 1e-6) -> 
 #: inputs left/right elevator [rad].
 PAPER_A = np.array([[-0.6485, 0.8883], [0.8122, -0.6491]])
 PAPER_B = np.array([[-0.0470, -0.0470], [-1.7134, -1.7134]])
+
+
+def coefficient_derivatives(trim: TrimResult, params: m.F16Params, step: float = 1e-5) -> dict:
+    """Central differences of ``model.coefficients`` at ``trim`` (zero wind): per rad,
+    rate derivatives non-dimensional (times 2V/cbar or 2V/b), the surfaces as the
+    symmetric S&L equivalents (aileron: ail_r = -ail_l; elevator: both panels).
+
+    Keys Clda, Cmde, Cndr, Cma, Cmq, Clp, Cnr, Clb, Cnb, and the trim's ``qbar`` [Pa]
+    and ``V`` [m/s].
+    """
+    x0 = np.array(trim.state, float)
+    u0 = np.array(trim.controls, float)
+    w0 = [0.0, 0.0, 0.0]
+    V = x0[0]
+    h = step
+
+    def coef(dx=None, du=None):
+        x = x0.copy()
+        u = u0.copy()
+        if dx:
+            for i, v in dx.items():
+                x[i] += v
+        if du:
+            for i, v in du.items():
+                u[i] += v
+        return np.array(m.coefficients(x, u, w0, params))
+
+    def dd(fx, idx):
+        return (fx(h)[idx] - fx(-h)[idx]) / (2 * h)
+
+    CL, CM, CN = 3, 4, 5
+    out = {
+        "Clda": dd(lambda s: coef(du={3: -s, 4: s}), CL),
+        "Cmde": dd(lambda s: coef(du={1: s, 2: s}), CM),
+        "Cndr": dd(lambda s: coef(du={5: s}), CN),
+        "Cma": dd(lambda s: coef(dx={1: s}), CM),
+        "Cmq": dd(lambda s: coef(dx={7: s}), CM) * 2 * V / m._CBAR,
+        "Clp": dd(lambda s: coef(dx={6: s}), CL) * 2 * V / m._B,
+        "Cnr": dd(lambda s: coef(dx={8: s}), CN) * 2 * V / m._B,
+        "Clb": dd(lambda s: coef(dx={2: s}), CL),
+        "Cnb": dd(lambda s: coef(dx={2: s}), CN),
+    }
+    out["qbar"] = adc(x0[11], V)[2]
+    out["V"] = V
+    return out
+
+
+def nn1_terms(dv: dict) -> list:
+    """The nine fixed factors of NN1's inputs (paper 000 eq. (9), spec R2) from the
+    derivatives ``dv`` of ``coefficient_derivatives``:
+
+    [I_xx/(S b C_lda), I_yy/(S cbar C_mde), I_zz/(S b C_ndr), -C_ma/C_mde,
+     -C_mq cbar/(2 C_mde), -C_lp b/(2 C_lda), -C_nr b/(2 C_ndr), -C_lb/C_lda, -C_nb/C_ndr].
+    """
+    S, b, c = m._S, m._B, m._CBAR
+    return [d.IXX / (S * b * dv["Clda"]), d.IYY / (S * c * dv["Cmde"]),
+            d.IZZ / (S * b * dv["Cndr"]), -dv["Cma"] / dv["Cmde"],
+            -dv["Cmq"] * c / (2 * dv["Cmde"]), -dv["Clp"] * b / (2 * dv["Clda"]),
+            -dv["Cnr"] * b / (2 * dv["Cndr"]), -dv["Clb"] / dv["Clda"],
+            -dv["Cnb"] / dv["Cndr"]]

@@ -36,6 +36,7 @@ from scipy.optimize import least_squares
 from neuroadapt.plants.f16 import model as m
 
 _D2R = math.pi / 180.0
+_R2D = 180.0 / math.pi
 
 #: Envelope of the tables / surfaces used to reject a trim [rad or -].
 ENVELOPE = {
@@ -242,3 +243,88 @@ def trim_descent(speed: float, altitude: float, gamma: float, params: m.F16Param
                  **kw) -> TrimResult:
     """Steady straight descent (or climb) at flight-path angle ``gamma`` [rad]."""
     return trim(speed, altitude, params, gamma=gamma, **kw)
+
+
+@dataclass(frozen=True)
+class FixedSurfaceTrim:
+    """A level trim with some surfaces stuck (``trim_fixed_surfaces``).
+
+    controls : (6,) the trim controls [throttle, el_l, el_r, ail_l, ail_r, rdr] (rad);
+    free : actuator indices (0..4 of the five surfaces, i.e. control index - 1) that
+        the trim moved; beta, phi : [rad]; residual : max |V_dot, alpha_dot, beta_dot,
+        p_dot, q_dot, r_dot| at the solution; within_limits : every free surface within
+        ``surface_limit_deg`` and the throttle in [0, 1]; feasible : within_limits and
+        residual < 1e-4.
+    """
+
+    controls: np.ndarray
+    free: tuple
+    beta: float
+    phi: float
+    residual: float
+    within_limits: bool
+
+    @property
+    def feasible(self) -> bool:
+        return bool(self.residual < 1e-4 and self.within_limits)
+
+
+def trim_fixed_surfaces(speed: float, altitude: float, params: m.F16Params, fixed: dict,
+                        groups: list, min_norm: bool = False,
+                        surface_limit_deg: float = 25.0) -> FixedSurfaceTrim:
+    """Straight level flight at (speed, altitude) with surfaces stuck (spec section 4).
+
+    ``fixed`` maps a surface index (0..4 = controls 1..5: el_l, el_r, ail_l, ail_r, rdr)
+    to its stuck position [rad].  ``groups`` lists the surface freedoms the controller
+    still has, each a list of (surface index, sign) moved together by one unknown (a
+    single-surface allocation moves a healthy pair member with the pair's command);
+    stuck surfaces are dropped from their group.  Unknowns: throttle, alpha, beta, one
+    deflection per remaining group, and phi when fewer than three freedoms remain (then
+    the no-turn condition psi_dot = 0 is added).  theta from the rate-of-climb
+    constraint with gamma = 0 (S&L eq. 3.6-3).  With ``min_norm`` and more than three
+    freedoms a small minimum-norm term picks one of the many solutions.
+    """
+    tr = trim_level(speed, altitude, params)
+    groups = [[(i, s) for i, s in g if i not in fixed] for g in groups]
+    groups = [g for g in groups if g]
+    solve_phi = len(groups) < 3
+    n_free = len(groups)
+
+    def assemble(z):
+        thr, al, be = z[0], z[1], z[2]
+        surf = np.zeros(5)
+        for i, v in fixed.items():
+            surf[i] = v
+        for j, g in enumerate(groups):
+            for i, s in g:
+                surf[i] = s * z[3 + j]
+        phi = z[3 + n_free] if solve_phi else 0.0
+        x = np.array(tr.state, float)
+        x[1], x[2], x[3] = al, be, phi
+        a = math.cos(al) * math.cos(be)
+        b = math.sin(phi) * math.sin(be) + math.cos(phi) * math.sin(al) * math.cos(be)
+        x[4] = math.atan2(b, a)
+        x[6:9] = 0.0
+        u = np.concatenate([[thr], surf])
+        x[12] = m.thrust_command(thr, altitude, m._adc(altitude, speed)[1])
+        return x, u
+
+    def res(z):
+        x, u = assemble(z)
+        xd = m.derivatives(x, u, [0, 0, 0], params)
+        r = [xd[0], 10 * xd[1], 10 * xd[2], 10 * xd[6], 10 * xd[7], 10 * xd[8]]
+        if solve_phi:
+            r.append(10 * xd[5])            # no turn
+        if min_norm and n_free > 3:
+            r.extend(1e-3 * np.asarray(z[3:3 + n_free]))
+        return r
+
+    z0 = [tr.controls[0], tr.state[1], 0.0] + [0.0] * n_free + ([0.0] if solve_phi else [])
+    sol = least_squares(res, z0, xtol=1e-12, ftol=1e-12, max_nfev=2000)
+    x, u = assemble(sol.x)
+    xd = m.derivatives(x, u, [0, 0, 0], params)
+    resid = float(np.max(np.abs([xd[0], xd[1], xd[2], xd[6], xd[7], xd[8]])))
+    free = tuple(i for g in groups for i, _ in g)
+    within = all(abs(u[1 + i] * _R2D) <= surface_limit_deg for i in free) and 0.0 <= u[0] <= 1.0
+    return FixedSurfaceTrim(controls=np.asarray(u, float), free=free, beta=float(x[2]),
+                            phi=float(x[3]), residual=resid, within_limits=bool(within))

@@ -70,24 +70,24 @@ def analysis(config: dg.Config) -> str:
     return trim_markdown(_trim_rows(config), _linear(config))
 
 
+METRIC_KEYS = ("alpha_excursion_deg", "q_max_abs_deg_s", "speed_change_final_mps",
+               "altitude_change_final_m", "nz_min", "nz_max")
+
+
 def metrics(data: RunData, config: dg.Config) -> dict:
-    """The open-loop doublet response (excursions from the trim)."""
-    out = {}
-    t = data.times["state"]
-    if t.size:
-        a = data.column("state", "alpha")
-        q = data.column("state", "q")
-        v = data.column("state", "V")
-        h = data.column("state", "h")
-        nz = data.column("flight_data", "nz")
-        out.update({
-            "alpha_excursion_deg": math.degrees(float(np.max(np.abs(a - a[0])))),
+    """The open-loop doublet response (excursions from the trim); nulls without samples."""
+    if data.times["state"].size == 0:
+        return {k: None for k in METRIC_KEYS}
+    a = data.column("state", "alpha")
+    q = data.column("state", "q")
+    v = data.column("state", "V")
+    h = data.column("state", "h")
+    nz = data.column("flight_data", "nz")
+    return {"alpha_excursion_deg": math.degrees(float(np.max(np.abs(a - a[0])))),
             "q_max_abs_deg_s": math.degrees(float(np.max(np.abs(q)))),
             "speed_change_final_mps": float(v[-1] - v[0]),
             "altitude_change_final_m": float(h[-1] - h[0]),
-            "nz_min": float(np.min(nz)), "nz_max": float(np.max(nz)),
-        })
-    return out
+            "nz_min": float(np.min(nz)), "nz_max": float(np.max(nz))}
 
 
 def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:

@@ -21,20 +21,20 @@ stage, on the norm of the stage's 3-vector of effective errors, R1), with growth
 the current input (R3).  The published command is clamp(sigma, command limits) (R6);
 sigma itself is not clamped.
 
-Inputs per stage (R2, R5; ``kind``):
+Inputs per stage (R2, R5), one class each on the shared ``stage.LandingStage``:
 
-* ``nn3``: tracked (chi_k, gamma_k, V) (inertial course and flight path; V the airspeed
+* ``Nn3Stage``: tracked (chi_k, gamma_k, V) (inertial course and flight path; V the airspeed
   V_a, or with ``speed_signal: inertial`` the inertial speed V_k of the same flight-path
   triple as F4, docs/landing.md reading I), network input [p, q, r, beta_a, v7, v8, v9,
   gamma_k, V, h, delta^Delta (3)], outputs (mu_d, alpha_d, delta_p).
-* ``nn2``: tracked (mu_a, alpha_a, beta_a) (air-relative wind axes), network input
+* ``Nn2Stage``: tracked (mu_a, alpha_a, beta_a) (air-relative wind axes), network input
   [v4, v5, v6, mu_a, alpha_a, beta_a, gamma_k, V_a, h, delta^Delta (3), delta_p], outputs
   (p_d, q_d, r_d).
-* ``nn1``: tracked (p, q, r), network input the nine linear-inversion terms of R2
+* ``Nn1Stage``: tracked (p, q, r), network input the nine linear-inversion terms of R2
   [I_xx v1/(qbar S b C_lda), I_yy v2/(qbar S cbar C_mde), I_zz v3/(qbar S b C_ndr),
   -C_ma alpha/C_mde, -C_mq cbar q/(2V C_mde), -C_lp b p/(2V C_lda), -C_nr b r/(2V C_ndr),
   -C_lb beta/C_lda, -C_nb beta/C_ndr] / 0.1 rad, with the derivatives fixed at the start
-  trim (``nn1_terms``) and qbar, V measured; outputs (delta_a, delta_e, delta_r) for SSRC,
+  trim (``plants/f16/linearize.nn1_terms``) and qbar, V measured; outputs (delta_a, delta_e, delta_r) for SSRC,
   the five surfaces [ail_l, ail_r, el_l, el_r, rdr] for MSRC.
 
 delta^Delta = the equivalent commanded surfaces (delta_a, delta_e, delta_r) of the
@@ -46,48 +46,87 @@ is disabled), which is the vector-error / norm-dead-zone extension of R1 without
 changing the shared kernel.
 """
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.systems.framework import BasicVector
 
+from neuroadapt.params import check_int, check_positive, check_range, check_size, validated
 from neuroadapt.systems.landing.allocation import EQUIVALENT
 from neuroadapt.systems.landing.guidance import kinematics, wrap
+from neuroadapt.systems.landing.stage import LandingStage
 from neuroadapt.systems.networks import growing_rbf as grbf
-from neuroadapt.params import (check_choice, check_int, check_positive,
-                                           check_range, check_size, validated)
 
-KINDS = ("nn1", "nn2", "nn3")
-N_INPUTS = {"nn1": 9, "nn2": 13, "nn3": 13}
 _TINY = 1e-300
+
+
+@dataclass
+class NetworkGains:
+    """Table 2 / 3 row of one stage's networks: Lambda (n_out rows of 3), Omega (n_out
+    leaks) [1/s], Gamma (3) [1/s] of the pseudo-control (5), dead zone eps_min <= eps_max
+    on the norm of the stage's effective error (R1)."""
+
+    Lambda: list[list[float]] = field(default_factory=lambda: [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]])
+    Omega: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
+    Gamma: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
+    eps_min: float = 0.001
+    eps_max: float = 0.002
+
+    @property
+    def n_outputs(self) -> int:
+        return len(self.Omega)
+
+    def check(self) -> None:
+        n = len(self.Omega)
+        if n not in (3, 5):
+            raise ValueError(f"Omega: must have 3 or 5 entries (got {n})")
+        if len(self.Lambda) != n or any(len(row) != 3 for row in self.Lambda):
+            raise ValueError(f"Lambda: must be {n} rows of 3, one per entry of Omega "
+                             f"(got {self.Lambda!r})")
+        check_size("Lambda", np.ravel(np.asarray(self.Lambda, float)), 3 * n)
+        for i, w in enumerate(self.Omega):
+            check_range(f"Omega[{i}]", w, 0.0, 1e4)
+        check_size("Gamma", self.Gamma, 3)
+        check_positive("eps_min", self.eps_min)
+        check_positive("eps_max", self.eps_max)
+        if self.eps_min > self.eps_max:
+            raise ValueError(f"eps_min: must be <= eps_max ({self.eps_max}) (got {self.eps_min})")
+
+
+@dataclass
+class NetworkGrowth:
+    """Growth of every MISO network (R1, R3): at most ``n_max`` neurons per output,
+    a neuron is added at the current input when its distance to the nearest centre
+    exceeds ``novelty_distance`` (normalized input units); overlap ``kappa_p``;
+    dead-zone decay ``r`` (eps = max(eps_max r^n, eps_min))."""
+
+    n_max: int = 20
+    novelty_distance: float = 0.1
+    kappa_p: float = 2.5
+    r: float = 0.877
+
+    def check(self) -> None:
+        check_int("n_max", self.n_max, lo=0)
+        check_positive("novelty_distance", self.novelty_distance)
+        check_positive("kappa_p", self.kappa_p)
+        check_range("r", self.r, 0.0, 1.0, lo_open=True, hi_open=True)
 
 
 @dataclass
 class LandingStageParams:
     """Parameters of one landing ABNC stage (module docstring); SI, radians.
 
-    Lambda : n_out rows of 3 (Table 2 / 3); Omega : n_out leaks [1/s]; Gamma : 3 [1/s];
-    eps_min, eps_max, r : dead zone; kappa_p, novelty_distance, n_max : growth (R3);
+    gains : the stage's Table 2 / 3 row; growth : the growth rule (R3);
     integral_gain : k_I per error [1/s]; integral_limit : bound of |k_I z| (units of e);
     initial_integral : z0; output_bias : W0 of each net (trim outputs, R4);
     command_min, command_max : limits of the published command (R6);
     input_offset, input_scale : x_net = (raw - offset)/scale (R2);
-    nn1_terms : 9 fixed linear-inversion factors (nn1 only, see ``nn1_features``);
-    period_s : controller period [s]; speed_signal : nn3's V, ``airspeed`` (R5) or
-    ``inertial`` (reading I).
+    nn1_terms : 9 fixed linear-inversion factors (NN1 only, see ``nn1_features``).
+    The diagram computes every field but ``gains`` and ``growth`` from the trim.
     """
 
-    kind: str = "nn3"
-    Lambda: list[list[float]] = field(default_factory=lambda: [[1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0]])
-    Omega: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
-    Gamma: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
-    eps_min: float = 0.001
-    eps_max: float = 0.002
-    r: float = 0.877
-    kappa_p: float = 2.5
-    novelty_distance: float = 0.1
-    n_max: int = 20
+    gains: NetworkGains = field(default_factory=NetworkGains)
+    growth: NetworkGrowth = field(default_factory=NetworkGrowth)
     integral_gain: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
     integral_limit: list[float] = field(default_factory=lambda: [1.0e9, 1.0e9, 1.0e9])
     initial_integral: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
@@ -97,32 +136,13 @@ class LandingStageParams:
     input_offset: list[float] = field(default_factory=lambda: [0.0] * 13)
     input_scale: list[float] = field(default_factory=lambda: [1.0] * 13)
     nn1_terms: list[float] = field(default_factory=lambda: [1.0] * 9)
-    period_s: float = 0.02
-    speed_signal: str = "airspeed"
 
     @property
     def n_outputs(self) -> int:
-        return len(self.Omega)
+        return self.gains.n_outputs
 
     def check(self) -> None:
-        check_choice("kind", self.kind, KINDS)
-        n = len(self.Omega)
-        if n not in (3, 5):
-            raise ValueError(f"Omega: must have 3 or 5 entries (got {n})")
-        if len(self.Lambda) != n or any(len(row) != 3 for row in self.Lambda):
-            raise ValueError(f"Lambda: must be {n} rows of 3 (got {self.Lambda!r})")
-        check_size("Lambda", np.ravel(np.asarray(self.Lambda, float)), 3 * n)
-        for i, w in enumerate(self.Omega):
-            check_range(f"Omega[{i}]", w, 0.0, 1e4)
-        check_size("Gamma", self.Gamma, 3)
-        check_positive("eps_min", self.eps_min)
-        check_positive("eps_max", self.eps_max)
-        if self.eps_min > self.eps_max:
-            raise ValueError(f"eps_min: must be <= eps_max ({self.eps_max}) (got {self.eps_min})")
-        check_range("r", self.r, 0.0, 1.0, lo_open=True, hi_open=True)
-        check_positive("kappa_p", self.kappa_p)
-        check_positive("novelty_distance", self.novelty_distance)
-        check_int("n_max", self.n_max, lo=0)
+        n = self.n_outputs
         check_size("integral_gain", self.integral_gain, 3)
         for i, k in enumerate(self.integral_gain):
             check_range(f"integral_gain[{i}]", k, 0.0, 100.0)
@@ -137,14 +157,9 @@ class LandingStageParams:
             if not self.command_min[i] <= self.command_max[i]:
                 raise ValueError(f"command_max[{i}]: must be >= command_min[{i}] "
                                  f"({self.command_min[i]}) (got {self.command_max[i]})")
-        m = N_INPUTS[self.kind]
-        check_size("input_offset", self.input_offset, m)
-        check_size("input_scale", self.input_scale, m)
         for i, s in enumerate(self.input_scale):
             check_positive(f"input_scale[{i}]", s)
         check_size("nn1_terms", self.nn1_terms, 9)
-        check_positive("period_s", self.period_s)
-        check_choice("speed_signal", self.speed_signal, ("airspeed", "inertial"))
 
 
 def nn1_features(p, q, r, alpha, beta, qbar, V, v, terms) -> list:
@@ -161,38 +176,35 @@ def nn1_features(p, q, r, alpha, beta, qbar, V, v, terms) -> list:
             t[7] * beta, t[8] * beta]
 
 
-class LandingAbncStage(LeafSystem):
+class _AbncStage(LandingStage):
     """One ABNC stage with its MISO networks (module docstring), at ``period_s``.
 
-    Input ports: ``state`` (13) plant state [S&L SI]; ``wind_axes`` (6) [mu rad,
-    gamma rad, chi rad, V_a m/s, alpha_a rad, beta_a rad]; ``flight_data`` (3)
-    [qbar Pa, Mach -, n_z -]; ``desired`` (3) the stage's commands [nn3: chi_d rad,
-    gamma_d rad, V_d m/s; nn2: mu_d, alpha_d, beta_d rad; nn1: p_d, q_d, r_d rad/s];
-    ``surfaces_delayed`` (5) commanded surfaces [el_l, el_r, ail_l, ail_r, rdr] rad of
-    the previous sample; ``throttle_delayed`` (1) commanded throttle [-].
-    Output ports (state outputs): ``command`` (n_out) clamped network outputs
-    [nn3: mu_d rad, alpha_d rad, delta_p -; nn2: p_d, q_d, r_d rad/s; nn1: surfaces rad];
-    ``diagnostics`` (6 + 2 n_out) [e_eff (3), v (3), sigma (n_out) unclamped,
-    neurons (n_out) -] (units of the stage's errors, pseudo-controls and outputs).
+    Ports: ``stage.LandingStage``.  ``diagnostics`` (6 + 2 n_out) = [e_eff (3), v (3),
+    sigma (n_out) unclamped, neurons (n_out) -].  A subclass per stage says what is
+    tracked and what the networks read (``measured``, ``network_input``).
     """
 
-    def __init__(self, params: LandingStageParams, name: str | None = None):
-        super().__init__()
+    n_inputs = 0
+    wrap_first = True          # the first tracked variable is an angle (chi, mu)
+
+    def __init__(self, params: LandingStageParams, period_s: float = 0.02,
+                 name: str | None = None):
         self.params = P = validated(params)
-        self.kind = P.kind
-        self.set_name(name or f"{P.kind.upper()}_stage")
         n_out = P.n_outputs
-        self.n_out = n_out
-        n_in = N_INPUTS[P.kind]
+        super().__init__(n_out, period_s, name or type(self).__name__)
+        if len(P.input_offset) != self.n_inputs or len(P.input_scale) != self.n_inputs:
+            raise ValueError(f"input_offset, input_scale: must have {self.n_inputs} entries "
+                             f"(got {len(P.input_offset)}, {len(P.input_scale)})")
+        G, W = P.gains, P.growth
         self.net_params = [grbf.GrowingRbfParams(
-            n_inputs=n_in, n_outputs=1, n_max=P.n_max, Lambda=(1.0,), Omega=(float(w),),
-            eps_max=_TINY, eps_min=_TINY, r=P.r, kappa_p=P.kappa_p,
-            novelty_distance=P.novelty_distance, period_s=P.period_s, freeze_at_s=0.0)
-            for w in P.Omega]
+            n_inputs=self.n_inputs, n_outputs=1, n_max=W.n_max, Lambda=(1.0,),
+            Omega=(float(w),), eps_max=_TINY, eps_min=_TINY, r=W.r, kappa_p=W.kappa_p,
+            novelty_distance=W.novelty_distance, period_s=self.period_s, freeze_at_s=0.0)
+            for w in G.Omega]
         self.layout = grbf.layout_of(self.net_params[0])
         self._size = self.layout.size
-        self._Lam = np.asarray(P.Lambda, float)
-        self._Gam = np.asarray(P.Gamma, float)
+        self._Lam = np.asarray(G.Lambda, float)
+        self._Gam = np.asarray(G.Gamma, float)
         self._Lam_diag = (np.diag(self._Lam[:3, :3]).copy() if self._Lam.shape[0] == 3
                           else np.zeros(3))
         self._kI = np.asarray(P.integral_gain, float)
@@ -205,8 +217,9 @@ class LandingAbncStage(LeafSystem):
         self._lo_l, self._hi_l = self._lo.tolist(), self._hi.tolist()
         self._work = grbf.Workspace()
         self._swork = grbf.StackedWorkspace()
-        self._omega = np.asarray(P.Omega, float)
-        self._N = float(P.n_max)
+        self._omega = np.asarray(G.Omega, float)
+        self._N = float(W.n_max)
+        self._eps_max, self._eps_min, self._r = G.eps_max, G.eps_min, W.r
         self._zmax_l = self._zmax.tolist()
         self._kI_l = [float(k) for k in P.integral_gain]
         self._has_integral = any(k != 0.0 for k in self._kI_l)
@@ -214,58 +227,36 @@ class LandingAbncStage(LeafSystem):
         self._Lam_l = self._Lam.tolist()
         self._Lam_diag_l = self._Lam_diag.tolist()
         self._min_width = self.net_params[0].min_width
-        self._sig, self._neu, self._ebuf = np.empty(n_out), np.empty(n_out), np.empty(1)
-        self._state = self.DeclareVectorInputPort("state", 13)
-        self._wa = self.DeclareVectorInputPort("wind_axes", 6)
-        self._fd = self.DeclareVectorInputPort("flight_data", 3)
-        self._des = self.DeclareVectorInputPort("desired", 3)
-        self._surf = self.DeclareVectorInputPort("surfaces_delayed", 5)
-        self._thr = self.DeclareVectorInputPort("throttle_delayed", 1)
+        self._ebuf = np.empty(1)
         nets0 = np.concatenate([grbf.initial_state(self.net_params[j], [P.output_bias[j]])
                                 for j in range(n_out)])
         self._nets = self.DeclareDiscreteState(BasicVector(nets0))
         self._z = self.DeclareDiscreteState(BasicVector(np.asarray(P.initial_integral, float)))
         cmd0 = np.clip(np.asarray(P.output_bias, float), self._lo, self._hi)
-        self._cmd = self.DeclareDiscreteState(BasicVector(cmd0))
         diag0 = np.concatenate([np.zeros(6), np.asarray(P.output_bias, float), np.zeros(n_out)])
-        self._diag = self.DeclareDiscreteState(BasicVector(diag0))
-        self.DeclareStateOutputPort("command", self._cmd)
-        self.DeclareStateOutputPort("diagnostics", self._diag)
-        self.DeclarePeriodicDiscreteUpdateEvent(P.period_s, 0.0, self._update)
+        self.declare_outputs(cmd0, diag0)
 
-    # -- measured variables and network input
-    def tracked_and_raw(self, x, wa, fd, surf, thr):
-        """(tracked 3-vector, raw network input without v, index where v goes)."""
-        P = self.params
-        if self.kind == "nn3":
-            _nd, _ed, _hd, _vg, chi, gam = kinematics(x)
-            dd = (EQUIVALENT @ surf).tolist()
-            V = wa[3] if P.speed_signal == "airspeed" else x[0]
-            tracked = [chi, gam, V]
-            raw = [x[6], x[7], x[8], wa[5], 0.0, 0.0, 0.0, gam, V, x[11]] + dd
-            return tracked, raw, 4
-        if self.kind == "nn2":
-            gam = kinematics(x)[5]
-            dd = (EQUIVALENT @ surf).tolist()
-            tracked = [wa[0], wa[4], wa[5]]
-            raw = [0.0, 0.0, 0.0, wa[0], wa[4], wa[5], gam, wa[3], x[11]] + dd + [thr[0]]
-            return tracked, raw, 0
-        return [x[6], x[7], x[8]], None, 0
+    # -- what the stage tracks and what its networks read (one subclass per stage)
+    def measured(self, context, x, wa):
+        """(tracked 3-vector, raw network input with zeros where v goes, index of v)."""
+        raise NotImplementedError
+
+    def network_input(self, context, raw, iv, x, wa, v) -> list:
+        """The raw network input with the pseudo-control ``v`` in place."""
+        raw[iv:iv + 3] = v
+        return raw
 
     def _update(self, context, ds):
         # plain float arithmetic on the 3-vectors (each numpy call on a tiny array
         # costs about a microsecond); operation by operation the arithmetic of the
         # numpy form, so the numbers are unchanged
-        P = self.params
+        dt = self.period_s
         x = self._state.Eval(context).tolist()
         wa = self._wa.Eval(context).tolist()
         des = self._des.Eval(context).tolist()
-        # NN1 reads neither delta^Delta nor the throttle, NN3 not the throttle
-        surf = self._surf.Eval(context) if self.kind != "nn1" else None
-        thr = self._thr.Eval(context).tolist() if self.kind == "nn2" else None
-        tracked, raw, iv = self.tracked_and_raw(x, wa, None, surf, thr)
+        tracked, raw, iv = self.measured(context, x, wa)
         e = [tracked[0] - des[0], tracked[1] - des[1], tracked[2] - des[2]]
-        if self.kind != "nn1":
+        if self.wrap_first:
             e[0] = wrap(e[0])
         kI = self._kI_l
         if self._has_integral:
@@ -273,7 +264,6 @@ class LandingAbncStage(LeafSystem):
             e_eff = [e[i] + kI[i] * z[i] for i in range(3)]
             # conditional integration (anti-windup): no integration of e_j while output j
             # is beyond its limit and the integral would push it further out
-            dt = P.period_s
             zmax, hi, lo = self._zmax_l, self._hi_l, self._lo_l
             hold3 = self.n_out == 3
             if hold3:
@@ -291,17 +281,12 @@ class LandingAbncStage(LeafSystem):
             e_eff = [e[0] + 0.0, e[1] + 0.0, e[2] + 0.0]
         G = self._Gam_l
         v = [-G[0] * e_eff[0], -G[1] * e_eff[1], -G[2] * e_eff[2]]
-        if self.kind == "nn1":
-            fd = self._fd.Eval(context)
-            raw = nn1_features(x[6], x[7], x[8], wa[4], wa[5], max(float(fd[0]), 1.0),
-                               max(wa[3], 1.0), v, P.nn1_terms)
-        else:
-            raw[iv:iv + 3] = v
+        raw = self.network_input(context, raw, iv, x, wa, v)
         xn = (np.array(raw) - self._off) * self._scale_inv
         Z = ds.get_mutable_value(self._nets)
         S = self._size
         k = int(Z[1])
-        eps = max(P.eps_max * P.r ** k, P.eps_min)
+        eps = max(self._eps_max * self._r ** k, self._eps_min)
         ea = np.array(e_eff)
         # the two products through numpy (BLAS, possibly fused multiply-adds) as before
         learn = float(ea @ ea) > eps * eps
@@ -313,7 +298,7 @@ class LandingAbncStage(LeafSystem):
             # every net full (no growth any more): one vectorised pass over the stage's
             # networks, operation by operation the same arithmetic as the loop below
             grbf.step_stacked_full_inplace(Z, n_out, xn, np.array(ebuf_l), learn,
-                                           self._omega, P.period_s, self._min_width,
+                                           self._omega, dt, self._min_width,
                                            self.layout, self._swork)
         else:
             t_arg = -1.0 if learn else 1.0
@@ -329,6 +314,70 @@ class LandingAbncStage(LeafSystem):
             [min(max(sig[j], lo[j]), hi[j]) for j in range(n_out)])
         ds.get_mutable_vector(self._diag).SetFromVector(e_eff + v + sig + neu)
 
-    def neuron_counts(self, context) -> list:
-        Z = context.get_discrete_state(self._nets).get_value()
-        return [int(Z[j * self._size]) for j in range(self.n_out)]
+
+class Nn3Stage(_AbncStage):
+    """Stage 3, NN3: tracks (chi_k, gamma_k, V), outputs (mu_d, alpha_d, delta_p); 13
+    network inputs [p, q, r, beta_a, v7, v8, v9, gamma_k, V, h, delta^Delta (3)].
+    ``speed_signal``: the tracked V is the airspeed V_a (``airspeed``, R5) or the
+    inertial speed (``inertial``, docs/landing.md reading I)."""
+
+    stage = 3
+    n_inputs = 13
+
+    def __init__(self, params: LandingStageParams, period_s: float = 0.02,
+                 speed_signal: str = "airspeed", name: str = "NN3_stage"):
+        if speed_signal not in ("airspeed", "inertial"):
+            raise ValueError(f"speed_signal: must be one of ['airspeed', 'inertial'] "
+                             f"(got {speed_signal!r})")
+        self.speed_signal = speed_signal
+        super().__init__(params, period_s, name)
+
+    def measured(self, context, x, wa):
+        surf = self._surf.Eval(context)
+        _nd, _ed, _hd, _vg, chi, gam = kinematics(x)
+        dd = (EQUIVALENT @ surf).tolist()
+        V = wa[3] if self.speed_signal == "airspeed" else x[0]
+        raw = [x[6], x[7], x[8], wa[5], 0.0, 0.0, 0.0, gam, V, x[11]] + dd
+        return [chi, gam, V], raw, 4
+
+
+class Nn2Stage(_AbncStage):
+    """Stage 2, NN2: tracks (mu_a, alpha_a, beta_a), outputs (p_d, q_d, r_d); 13 network
+    inputs [v4, v5, v6, mu_a, alpha_a, beta_a, gamma_k, V_a, h, delta^Delta (3), delta_p]."""
+
+    stage = 2
+    n_inputs = 13
+
+    def __init__(self, params: LandingStageParams, period_s: float = 0.02,
+                 name: str = "NN2_stage"):
+        super().__init__(params, period_s, name)
+
+    def measured(self, context, x, wa):
+        surf = self._surf.Eval(context)
+        thr = self._thr.Eval(context).tolist()
+        gam = kinematics(x)[5]
+        dd = (EQUIVALENT @ surf).tolist()
+        raw = [0.0, 0.0, 0.0, wa[0], wa[4], wa[5], gam, wa[3], x[11]] + dd + [thr[0]]
+        return [wa[0], wa[4], wa[5]], raw, 0
+
+
+class Nn1Stage(_AbncStage):
+    """Stage 1, NN1: tracks (p, q, r), outputs the surfaces (3 for SSRC, 5 for MSRC); 9
+    network inputs, the linear-inversion terms ``nn1_features`` / 0.1 rad (R2).  Reads
+    neither delta^Delta nor the throttle."""
+
+    stage = 1
+    n_inputs = 9
+    wrap_first = False
+
+    def __init__(self, params: LandingStageParams, period_s: float = 0.02,
+                 name: str = "NN1_stage"):
+        super().__init__(params, period_s, name)
+
+    def measured(self, context, x, wa):
+        return [x[6], x[7], x[8]], None, 0
+
+    def network_input(self, context, raw, iv, x, wa, v) -> list:
+        fd = self._fd.Eval(context)
+        return nn1_features(x[6], x[7], x[8], wa[4], wa[5], max(float(fd[0]), 1.0),
+                            max(wa[3], 1.0), v, self.params.nn1_terms)

@@ -35,14 +35,34 @@ inertial flight-path angle.
 """
 
 import math
-from dataclasses import dataclass
+import typing
+from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from neuroadapt.params import check_choice, check_positive, check_range, validated
+from neuroadapt.params import check_positive, check_range, validated
 
 G_MPS2 = 9.805416  # S&L g (32.17 ft/s^2) as in plants/f16/data.py; a parameter of the path
+
+
+@dataclass
+class TimeFlare:
+    """The exponential flare as a law of time since the trigger (R11; YAML ``flare:
+    !TimeFlare {...}``): h_d(t), h_dot_d(t) with the altitude error fed back.
+    ``lead_s``: the h_dot_d feed-forward is taken ``lead_s`` ahead, previewing the lag of
+    the flight-path loop (docs/landing.md, reading A); 0 = none."""
+
+    lead_s: float = 0.0
+
+    def check(self) -> None:
+        check_range("lead_s", self.lead_s, 0.0, 10.0)
+
+
+@dataclass
+class HeightFlare:
+    """The same exponential as a law of the measured height (YAML ``flare: !HeightFlare
+    {}``): h_dot_d = -(h - h_TD + h_c)/tau, no altitude-error term."""
 
 
 @dataclass
@@ -64,8 +84,7 @@ class TrajectoryParams:
     touchdown_cg_height_m: float = 1.5
     touchdown_sink_mps: float = 0.5
     beta_d_deg: float = 0.0
-    flare_lead_s: float = 0.0
-    flare_law: str = "time"
+    flare: typing.Union[TimeFlare, HeightFlare] = field(default_factory=TimeFlare)
     gravity_mps2: float = G_MPS2
 
     def check(self) -> None:
@@ -92,8 +111,6 @@ class TrajectoryParams:
                 f"{self.speed_mps * math.sin(math.radians(-self.glide2_deg)):.3f} m/s "
                 f"(got {self.touchdown_sink_mps})")
         check_range("beta_d_deg", self.beta_d_deg, -20.0, 20.0)
-        check_range("flare_lead_s", self.flare_lead_s, 0.0, 10.0)
-        check_choice("flare_law", self.flare_law, ("time", "height"))
         check_positive("gravity_mps2", self.gravity_mps2)
 
 
@@ -294,14 +311,14 @@ class LandingGuidance(LeafSystem):
             if flare_t >= 0.0:
                 seg = 6
                 h_ref, hdot_ref, V_ref = P.flare(t - flare_t)
-                if p.flare_law == "height":
+                if isinstance(p.flare, HeightFlare):
                     # the same exponential as a law of the measured height:
                     # h_dot_d = -(h - h_TD + h_c)/tau (no altitude-error term)
                     h_ref = h
                     hdot_ref = -(h - p.touchdown_cg_height_m + P.h_c) / P.tau
-                elif p.flare_lead_s > 0.0:
+                elif p.flare.lead_s > 0.0:
                     # feed-forward previewed by the flight-path loop's lag (calibration)
-                    hdot_ref = P.flare(t - flare_t + p.flare_lead_s)[1]
+                    hdot_ref = P.flare(t - flare_t + p.flare.lead_s)[1]
         else:
             seg, h_ref, hdot_ref = element, p.altitude_m, 0.0
         o = self.outer
@@ -321,10 +338,3 @@ class LandingGuidance(LeafSystem):
         discrete_state.get_mutable_vector(self._z).SetFromVector([element, flare_t])
         discrete_state.get_mutable_vector(self._cmd).SetFromVector(cmd)
         discrete_state.get_mutable_vector(self._path_state).SetFromVector(path)
-
-    def set_initial_command(self, context, x) -> None:
-        """Set the published command/path to the guidance output at state ``x``."""
-        element, flare_t, cmd, path = self.evaluate(list(map(float, x)), 1, -1.0, 0.0)
-        context.get_mutable_discrete_state(self._z).SetFromVector([element, flare_t])
-        context.get_mutable_discrete_state(self._cmd).SetFromVector(cmd)
-        context.get_mutable_discrete_state(self._path_state).SetFromVector(path)

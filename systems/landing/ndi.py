@@ -3,18 +3,19 @@ of the controller's copy of the healthy plant model in place of NN3, NN2 and NN1
 
 Same ports, timing, stage laws (error (6), pseudo-control (5), stage integral with
 z0 = 0 and conditional integration), command limits, delays, actuators and
-allocation as ``landing_abnc.LandingAbncStage``.  The model is the controller's copy:
+allocation as the ABNC stages (the ports of ``stage.LandingStage``).  The model is the
+controller's copy, ``ControllerModel`` below:
 healthy surfaces, zero wind, measured air-relative state (V_a, alpha_a, beta_a in
 place of V, alpha, beta), the previous sample's commanded surfaces and throttle
-(delta^Delta).  It is passed in as ``model`` (an object with ``evaluate(x, u)`` ->
-(xdot, extras), ``thrust(throttle, h, mach)``, ``mass``, ``g``, ``S``), so that this
-block imports no plant.
+(delta^Delta).  The diagram fills it with the plant's functions (``plants/f16/model``
+``evaluate`` and ``thrust_command`` at the plant's F16Params), so that this block imports
+no plant.
 
 Each sample the inverse is solved by Newton's method from the previous solution
 (warm start), with one central-difference Jacobian per sample and up to
 ``newton_iterations`` steps:
 
-* K3 (``nn3``): unknowns (mu, alpha, T) with [chi_dot, gamma_dot, V_dot] = V3 from the
+* K3 (``NdiK3Stage``): unknowns (mu, alpha, T) with [chi_dot, gamma_dot, V_dot] = V3 from the
   wind-axes force equations (thrust T along body x, forces F_w in wind axes,
   L = -F_zw, Y = F_yw):
       m V_dot            = F_xw - m g sin(gamma)
@@ -23,10 +24,10 @@ Each sample the inverse is solved by Newton's method from the previous solution
   with the aerodynamic coefficients of the model at alpha and the measured
   (beta, V_a, h, q, delta^Delta); then delta_p inverts the static engine map
   T = THRUST(TGEAR(delta_p)) by bisection (the 5 s lag is not inverted).
-* K2 (``nn2``): unknowns (p, q, r) with d/dt(mu_a, alpha_a, beta_a) = V2; alpha_dot,
+* K2 (``NdiK2Stage``): unknowns (p, q, r) with d/dt(mu_a, alpha_a, beta_a) = V2; alpha_dot,
   beta_dot from ``evaluate``, mu_dot by a central directional difference of
   ``bank_angle`` along x_dot.
-* K1 (``nn1``): unknowns the surfaces (SSRC: delta_a, delta_e, delta_r; MSRC: the five
+* K1 (``NdiK1Stage``): unknowns the surfaces (SSRC: delta_a, delta_e, delta_r; MSRC: the five
   surfaces, minimum norm delta = delta_k + J^+ (V1 - f(delta_k))) with
   (p_dot, q_dot, r_dot) = V1.
 
@@ -37,28 +38,47 @@ the path's turn rate, flare and speed references; gamma_dot limited to
 
 import math
 from dataclasses import dataclass, field
+from typing import Callable
 
 import numpy as np
-from pydrake.systems.framework import BasicVector, LeafSystem
+from pydrake.systems.framework import BasicVector
 
+from neuroadapt.params import check_int, check_positive, check_range, check_size, validated
 from neuroadapt.systems.landing.allocation import allocation_matrix
 from neuroadapt.systems.landing.guidance import kinematics, wrap
-from neuroadapt.params import (check_choice, check_int, check_positive,
-                                           check_range, check_size, validated)
+from neuroadapt.systems.landing.stage import LandingStage
 
-KINDS = ("nn1", "nn2", "nn3")
+
+@dataclass(frozen=True)
+class ControllerModel:
+    """The NDI's copy of the healthy plant model: same airframe, zero wind.
+
+    dynamics : (x, u, wind_ned) -> (xdot, extras), the plant model's ``evaluate``
+        (extras[3] = qbar, extras[8] = body-axis force coefficients (CX, CY, CZ));
+    thrust : (throttle, h, mach) -> thrust command [N] (static engine map);
+    mass [kg], g [m/s^2], S [m^2] : the airframe constants of the force equations.
+    """
+
+    dynamics: Callable
+    thrust: Callable
+    mass: float
+    g: float
+    S: float
+
+    def evaluate(self, x, u):
+        """(xdot, extras) of the model at state ``x``, controls ``u`` and zero wind."""
+        return self.dynamics(list(map(float, x)), list(map(float, u)), [0.0, 0.0, 0.0])
 
 
 @dataclass
 class LandingNdiParams:
     """One NDI stage.  Gamma [1/s]; integral_gain, integral_limit as the ABNC stage;
-    command_min/max per output; allocation (nn1 only); gamma_rate_limit [rad/s] (nn3);
-    mu_rate_limit [rad/s]: rate limit of the published bank command (nn3; spec section 10
-    item 1, the roll-in and roll-out of the turn);
+    command_min/max per output; initial_solution : warm start of the first sample;
+    gamma_rate_limit [rad/s] (K3); mu_rate_limit [rad/s]: rate limit of the published
+    bank command (K3; spec section 10 item 1, the roll-in and roll-out of the turn);
+    feedforward : K3 adds the backward difference of its commands;
     newton_iterations; jacobian_step (relative central-difference step)."""
 
-    kind: str = "nn3"
-    allocation: str = "ssrc"
     Gamma: list[float] = field(default_factory=lambda: [0.5, 0.8, 0.3])
     integral_gain: list[float] = field(default_factory=lambda: [0.0, 0.0, 0.0])
     integral_limit: list[float] = field(default_factory=lambda: [1.0e9, 1.0e9, 1.0e9])
@@ -70,29 +90,22 @@ class LandingNdiParams:
     feedforward: bool = True
     newton_iterations: int = 3
     jacobian_step: float = 1e-5
-    period_s: float = 0.02
-
-    @property
-    def n_outputs(self) -> int:
-        return 5 if (self.kind == "nn1" and self.allocation == "msrc") else 3
 
     def check(self) -> None:
-        check_choice("kind", self.kind, KINDS)
-        check_choice("allocation", self.allocation, ("ssrc", "msrc"))
         check_size("Gamma", self.Gamma, 3)
         for i, g in enumerate(self.Gamma):
             check_positive(f"Gamma[{i}]", g)
         check_size("integral_gain", self.integral_gain, 3)
         check_size("integral_limit", self.integral_limit, 3)
-        n = self.n_outputs
+        n = len(self.initial_solution)
+        if n not in (3, 5):
+            raise ValueError(f"initial_solution: must have 3 or 5 entries (got {n})")
         check_size("command_min", self.command_min, n)
         check_size("command_max", self.command_max, n)
-        check_size("initial_solution", self.initial_solution, n)
         check_positive("gamma_rate_limit", self.gamma_rate_limit)
         check_positive("mu_rate_limit", self.mu_rate_limit)
         check_int("newton_iterations", self.newton_iterations, lo=1, hi=50)
         check_range("jacobian_step", self.jacobian_step, 1e-9, 1e-2)
-        check_positive("period_s", self.period_s)
 
 
 def bank_angle(alpha, beta, phi, theta) -> float:
@@ -126,72 +139,121 @@ def newton(f, z0, target, iterations, h, pinv=False):
     return z
 
 
-class LandingNdiStage(LeafSystem):
-    """NDI inverse of one stage (module docstring), ports as ``LandingAbncStage``.
+def air_state(x, wa) -> list:
+    """The plant state with (V, alpha, beta) replaced by the measured air-relative
+    (V_a, alpha_a, beta_a): what the controller's zero-wind model is evaluated at."""
+    xa = list(x)
+    xa[0], xa[1], xa[2] = wa[3], wa[4], wa[5]
+    return xa
 
-    Input ports: ``state`` (13) plant state [S&L SI]; ``wind_axes`` (6) [mu rad, gamma rad,
-    chi rad, V_a m/s, alpha_a rad, beta_a rad]; ``flight_data`` (3) [qbar Pa, Mach -,
-    n_z -]; ``desired`` (3) [nn3: chi_d, gamma_d rad, V_d m/s; nn2: mu_d, alpha_d,
-    beta_d rad; nn1: p_d, q_d, r_d rad/s]; ``surfaces_delayed`` (5) [el_l, el_r, ail_l,
-    ail_r, rdr] rad; ``throttle_delayed`` (1) [-].
-    Output ports (state outputs): ``command`` (n_out) [nn3: mu_d rad, alpha_d rad,
-    delta_p -; nn2: p_d, q_d, r_d rad/s; nn1: surfaces rad]; ``diagnostics``
-    (6 + 2 n_out) [e_eff (3), v (3), unclamped solution (n_out), zeros (n_out)].
+
+class _NdiStage(LandingStage):
+    """NDI inverse of one stage (module docstring); ports of ``stage.LandingStage``.
+
+    ``diagnostics`` (6 + 2 n_out) = [e_eff (3), v (3), unclamped solution (n_out),
+    zeros (n_out)].  A subclass per stage says what is tracked and solves its inverse.
     """
 
-    def __init__(self, params: LandingNdiParams, model, name: str | None = None):
-        super().__init__()
+    wrap_first = True
+
+    def __init__(self, params: LandingNdiParams, model: ControllerModel,
+                 period_s: float = 0.02, name: str | None = None):
         self.params = P = validated(params)
+        super().__init__(len(P.initial_solution), period_s, name or type(self).__name__)
         self.model = model
-        self.kind = P.kind
-        self.n_out = P.n_outputs
-        self.set_name(name or f"NDI_{P.kind.upper()}_stage")
-        self._A = allocation_matrix(P.allocation)
         self._Gam = np.asarray(P.Gamma, float)
         self._kI = np.asarray(P.integral_gain, float)
         self._zmax = np.array([(lim / k) if k > 0 else 0.0
                                for lim, k in zip(P.integral_limit, P.integral_gain)])
         self._lo = np.asarray(P.command_min, float)
         self._hi = np.asarray(P.command_max, float)
-        self._state = self.DeclareVectorInputPort("state", 13)
-        self._wa = self.DeclareVectorInputPort("wind_axes", 6)
-        self._fd = self.DeclareVectorInputPort("flight_data", 3)
-        self._des = self.DeclareVectorInputPort("desired", 3)
-        self._surf = self.DeclareVectorInputPort("surfaces_delayed", 5)
-        self._thr = self.DeclareVectorInputPort("throttle_delayed", 1)
         n = self.n_out
         sol0 = np.asarray(P.initial_solution, float)
         # memory: [solution (n), previous desired (3), have-previous flag, integral (3)]
         self._mem = self.DeclareDiscreteState(BasicVector(
             np.concatenate([sol0, np.zeros(3), [0.0], np.zeros(3)])))
-        self._cmd = self.DeclareDiscreteState(BasicVector(np.minimum(np.maximum(sol0, self._lo),
-                                                                     self._hi)))
-        self._diag = self.DeclareDiscreteState(BasicVector(
-            np.concatenate([np.zeros(6), sol0, np.zeros(n)])))
-        self.DeclareStateOutputPort("command", self._cmd)
-        self.DeclareStateOutputPort("diagnostics", self._diag)
-        self.DeclarePeriodicDiscreteUpdateEvent(P.period_s, 0.0, self._update)
+        self.declare_outputs(np.minimum(np.maximum(sol0, self._lo), self._hi),
+                             np.concatenate([np.zeros(6), sol0, np.zeros(n)]))
 
-    # -- the three inverses (pure given the measured quantities)
     def air_state(self, x, wa):
-        xa = list(x)
-        xa[0], xa[1], xa[2] = wa[3], wa[4], wa[5]
-        return xa
+        return air_state(x, wa)
 
-    def k1_rates(self, xa, thr, delta):
-        """(p_dot, q_dot, r_dot) of the model with allocation input ``delta``."""
-        u = [thr] + (self._A @ delta).tolist()
-        return self.model.evaluate(xa, u)[0][6:9]
+    # -- per stage
+    def tracked(self, x, wa) -> list:
+        raise NotImplementedError
 
-    def k2_rates(self, xa, u, pqr):
-        """d/dt (mu_a, alpha_a, beta_a) of the model at body rates ``pqr``."""
-        x = list(xa)
-        x[6], x[7], x[8] = pqr
-        xd = self.model.evaluate(x, u)[0]
-        e = 1e-4
-        mu_p = bank_angle(x[1] + e * xd[1], x[2] + e * xd[2], x[3] + e * xd[3], x[4] + e * xd[4])
-        mu_m = bank_angle(x[1] - e * xd[1], x[2] - e * xd[2], x[3] - e * xd[3], x[4] - e * xd[4])
-        return [wrap(mu_p - mu_m) / (2 * e), xd[1], xd[2]]
+    def pseudo_control(self, v, des, des_prev, have):
+        """V of the stage from v = -Gamma e_eff (K3 adds its feed-forward)."""
+        return v
+
+    def solve(self, x, wa, v, surf, thr, z0):
+        """The stage's inverse for pseudo-control ``v`` from warm start ``z0``."""
+        raise NotImplementedError
+
+    def publish(self, context, x, sol):
+        """(next warm start, unclamped output, published command) from the solution."""
+        out = np.array(sol, float)
+        cmd = np.minimum(np.maximum(out, self._lo), self._hi)
+        return cmd.copy(), out, cmd
+
+    def _update(self, context, ds):
+        P = self.params
+        n = self.n_out
+        x = self._state.Eval(context).tolist()
+        wa = self._wa.Eval(context).tolist()
+        des = np.array(self._des.Eval(context))
+        surf = self._surf.Eval(context).tolist()
+        thr = float(self._thr.Eval(context)[0])
+        mem = context.get_discrete_state(self._mem).get_value().copy()
+        sol_prev, des_prev, have, z = mem[:n], mem[n:n + 3], mem[n + 3], mem[n + 4:n + 7]
+        e = np.array(self.tracked(x, wa)) - des
+        if self.wrap_first:
+            e[0] = wrap(e[0])
+        e_eff = e + self._kI * z
+        v = self.pseudo_control(-self._Gam * e_eff, des, des_prev, have)
+        try:
+            sol = self.solve(x, wa, v, surf, thr, sol_prev.copy())
+            if not np.all(np.isfinite(sol)):
+                raise ValueError
+        except (ValueError, ZeroDivisionError, np.linalg.LinAlgError):
+            sol = np.array(sol_prev)
+        sol, out, cmd = self.publish(context, x, sol)
+        if self._kI.any():
+            de = self.period_s * e
+            if n == 3:
+                hold = ((out > self._hi) & (-e > 0)) | ((out < self._lo) & (-e < 0))
+                de = np.where(hold, 0.0, de)
+            z = np.minimum(np.maximum(z + de, -self._zmax), self._zmax)
+        ds.get_mutable_vector(self._mem).SetFromVector(
+            np.concatenate([sol, des, [1.0], z]))
+        ds.get_mutable_vector(self._cmd).SetFromVector(cmd)
+        ds.get_mutable_vector(self._diag).SetFromVector(
+            np.concatenate([e_eff, v, out, np.zeros(n)]))
+
+
+class NdiK3Stage(_NdiStage):
+    """K3: tracks (chi_k, gamma_k, V_a); unknowns (mu, alpha, T), then delta_p by the
+    static engine inverse; V3 with the command feed-forward and the gamma_dot limit; the
+    published bank command rate-limited (module docstring)."""
+
+    stage = 3
+
+    def __init__(self, params: LandingNdiParams, model: ControllerModel,
+                 period_s: float = 0.02, name: str = "NDI_K3_stage"):
+        super().__init__(params, model, period_s, name)
+
+    def tracked(self, x, wa):
+        g = kinematics(x)
+        return [g[4], g[5], wa[3]]
+
+    def pseudo_control(self, v, des, des_prev, have):
+        P = self.params
+        if P.feedforward and have > 0:
+            dd = des - des_prev
+            dd[0] = wrap(dd[0])
+            v = v + dd / self.period_s
+        v[1] = min(max(v[1], -P.gamma_rate_limit), P.gamma_rate_limit)
+        return v
 
     def k3_rates(self, xa, u, gamma, z):
         """[chi_dot, gamma_dot, V_dot] of the wind-axes force equations at (mu, alpha, T) = z."""
@@ -230,82 +292,83 @@ class LandingNdiStage(LeafSystem):
         return 0.5 * (lo + hi)
 
     def solve(self, x, wa, v, surf, thr, z0):
-        """The stage's inverse for pseudo-control ``v`` from warm start ``z0``."""
         P = self.params
-        xa = self.air_state(x, wa)
+        xa = air_state(x, wa)
         u = [thr] + list(surf)
-        if self.kind == "nn1":
-            return newton(lambda d: self.k1_rates(xa, thr, d), z0, v, P.newton_iterations,
-                          P.jacobian_step, pinv=self.n_out != 3)
-        if self.kind == "nn2":
-            return newton(lambda w: self.k2_rates(xa, u, w), z0, v, P.newton_iterations,
-                          P.jacobian_step)
         gamma = kinematics(x)[5]
-        zt = newton(lambda z: self.k3_rates(xa, u, gamma, z), z0, v, P.newton_iterations,
-                    P.jacobian_step)
-        return zt
+        return newton(lambda z: self.k3_rates(xa, u, gamma, z), z0, v, P.newton_iterations,
+                      P.jacobian_step)
 
-    def _update(self, context, ds):
+    def publish(self, context, x, sol):
         P = self.params
-        n = self.n_out
-        x = self._state.Eval(context).tolist()
-        wa = self._wa.Eval(context).tolist()
-        des = np.array(self._des.Eval(context))
-        surf = self._surf.Eval(context).tolist()
-        thr = float(self._thr.Eval(context)[0])
-        mem = context.get_discrete_state(self._mem).get_value().copy()
-        sol_prev, des_prev, have, z = mem[:n], mem[n:n + 3], mem[n + 3], mem[n + 4:n + 7]
-        if self.kind == "nn3":
-            g = kinematics(x)
-            tracked = [g[4], g[5], wa[3]]
-        elif self.kind == "nn2":
-            tracked = [wa[0], wa[4], wa[5]]
-        else:
-            tracked = [x[6], x[7], x[8]]
-        e = np.array(tracked) - des
-        if self.kind != "nn1":
-            e[0] = wrap(e[0])
-        e_eff = e + self._kI * z
-        v = -self._Gam * e_eff
-        if self.kind == "nn3" and P.feedforward and have > 0:
-            dd = des - des_prev
-            dd[0] = wrap(dd[0])
-            v = v + dd / P.period_s
-        if self.kind == "nn3":
-            v[1] = min(max(v[1], -P.gamma_rate_limit), P.gamma_rate_limit)
-        if self.kind == "nn3":
-            z0 = sol_prev.copy()
-        else:
-            z0 = sol_prev
-        try:
-            sol = self.solve(x, wa, v, surf, thr, z0)
-            if not np.all(np.isfinite(sol)):
-                raise ValueError
-        except (ValueError, ZeroDivisionError, np.linalg.LinAlgError):
-            sol = np.array(sol_prev)
         out = np.array(sol, float)
-        if self.kind == "nn3":
-            fd = self._fd.Eval(context)
-            out[2] = self.throttle_for(sol[2], x[11], float(fd[1]))
-            sol = np.array([sol[0], sol[1], sol[2]])
+        fd = self._fd.Eval(context)
+        out[2] = self.throttle_for(sol[2], x[11], float(fd[1]))
+        sol = np.array([sol[0], sol[1], sol[2]])
         cmd = np.minimum(np.maximum(out, self._lo), self._hi)
-        if self.kind == "nn3":
-            mu_prev = float(context.get_discrete_state(self._cmd).get_value()[0])
-            step = P.mu_rate_limit * P.period_s
-            cmd[0] = min(max(cmd[0], mu_prev - step), mu_prev + step)
-        if self.kind == "nn3":
-            # keep the thrust unknown inside what the throttle range can give
-            sol[0], sol[1] = cmd[0], cmd[1]
-        else:
-            sol = cmd.copy()
-        if self._kI.any():
-            de = P.period_s * e
-            if n == 3:
-                hold = ((out > self._hi) & (-e > 0)) | ((out < self._lo) & (-e < 0))
-                de = np.where(hold, 0.0, de)
-            z = np.minimum(np.maximum(z + de, -self._zmax), self._zmax)
-        ds.get_mutable_vector(self._mem).SetFromVector(
-            np.concatenate([sol, des, [1.0], z]))
-        ds.get_mutable_vector(self._cmd).SetFromVector(cmd)
-        ds.get_mutable_vector(self._diag).SetFromVector(
-            np.concatenate([e_eff, v, out, np.zeros(n)]))
+        mu_prev = float(context.get_discrete_state(self._cmd).get_value()[0])
+        step = P.mu_rate_limit * self.period_s
+        cmd[0] = min(max(cmd[0], mu_prev - step), mu_prev + step)
+        # keep the thrust unknown inside what the throttle range can give
+        sol[0], sol[1] = cmd[0], cmd[1]
+        return sol, out, cmd
+
+
+class NdiK2Stage(_NdiStage):
+    """K2: tracks (mu_a, alpha_a, beta_a); unknowns the body rates (p, q, r)."""
+
+    stage = 2
+
+    def __init__(self, params: LandingNdiParams, model: ControllerModel,
+                 period_s: float = 0.02, name: str = "NDI_K2_stage"):
+        super().__init__(params, model, period_s, name)
+
+    def tracked(self, x, wa):
+        return [wa[0], wa[4], wa[5]]
+
+    def k2_rates(self, xa, u, pqr):
+        """d/dt (mu_a, alpha_a, beta_a) of the model at body rates ``pqr``."""
+        x = list(xa)
+        x[6], x[7], x[8] = pqr
+        xd = self.model.evaluate(x, u)[0]
+        e = 1e-4
+        mu_p = bank_angle(x[1] + e * xd[1], x[2] + e * xd[2], x[3] + e * xd[3], x[4] + e * xd[4])
+        mu_m = bank_angle(x[1] - e * xd[1], x[2] - e * xd[2], x[3] - e * xd[3], x[4] - e * xd[4])
+        return [wrap(mu_p - mu_m) / (2 * e), xd[1], xd[2]]
+
+    def solve(self, x, wa, v, surf, thr, z0):
+        P = self.params
+        xa = air_state(x, wa)
+        u = [thr] + list(surf)
+        return newton(lambda w: self.k2_rates(xa, u, w), z0, v, P.newton_iterations,
+                      P.jacobian_step)
+
+
+class NdiK1Stage(_NdiStage):
+    """K1: tracks (p, q, r); unknowns the allocation's inputs (``allocation`` ssrc: 3,
+    msrc: 5 surfaces, minimum norm)."""
+
+    stage = 1
+    wrap_first = False
+
+    def __init__(self, params: LandingNdiParams, model: ControllerModel,
+                 allocation: str = "ssrc", period_s: float = 0.02, name: str = "NDI_K1_stage"):
+        self._A = allocation_matrix(allocation)
+        super().__init__(params, model, period_s, name)
+        if self.n_out != self._A.shape[1]:
+            raise ValueError(f"initial_solution: must have {self._A.shape[1]} entries for "
+                             f"allocation {allocation} (got {self.n_out})")
+
+    def tracked(self, x, wa):
+        return [x[6], x[7], x[8]]
+
+    def k1_rates(self, xa, thr, delta):
+        """(p_dot, q_dot, r_dot) of the model with allocation input ``delta``."""
+        u = [thr] + (self._A @ delta).tolist()
+        return self.model.evaluate(xa, u)[0][6:9]
+
+    def solve(self, x, wa, v, surf, thr, z0):
+        P = self.params
+        xa = air_state(x, wa)
+        return newton(lambda d: self.k1_rates(xa, thr, d), z0, v, P.newton_iterations,
+                      P.jacobian_step, pinv=self.n_out != 3)

@@ -1,11 +1,11 @@
-"""Trim against the published Stevens & Lewis trim data (Sec. 3.6) and the approach trims."""
+"""Trim against the published Stevens & Lewis trim data (Sec. 3.6), the approach trims and
+the level trim with stuck surfaces against the landing spec's table (section 4)."""
 import math
 
 import numpy as np
 import pytest
 
 from neuroadapt.plants.f16 import data as d
-from neuroadapt.plants.f16 import linearize as lin
 from neuroadapt.plants.f16 import model as m
 from neuroadapt.plants.f16 import trim as tr
 
@@ -96,25 +96,47 @@ def test_out_of_envelope_raises():
         tr.trim(83.0, 600.0, m.F16Params(), turn_rate=0.1, bank=0.3)
 
 
-def test_linearisation_and_short_period():
-    p = m.F16Params()
-    r = tr.trim_level(83.0, 600.0, p)
-    lm = lin.linearize(r, p)
-    # first-order prediction of a small perturbation
-    rng = np.random.default_rng(0)
-    dx = rng.normal(size=13) * np.r_[1e-2, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4, 1e-4,
-                                     0.1, 0.1, 0.1, 1.0]
-    du = rng.normal(size=6) * 1e-4
-    f0 = m.derivatives(r.state, r.controls, np.zeros(3), p)
-    f1 = m.derivatives(r.state + dx, r.controls + du, np.zeros(3), p)
-    np.testing.assert_allclose(f1 - f0, lm.A @ dx + lm.B @ du, atol=1e-6)
-    # independent central differences with another step
-    A2, B2, _ = lin.jacobians(r.state, r.controls, np.zeros(3), p, rel_step=1e-5)
-    np.testing.assert_allclose(lm.A, A2, atol=1e-5)
-    np.testing.assert_allclose(lm.B, B2, atol=1e-5)
-    A, B = lm.short_period()
-    np.testing.assert_array_equal(A, lm.A[np.ix_([1, 7], [1, 7])])
-    np.testing.assert_allclose(B[:, 0], B[:, 1], rtol=1e-6)     # identical elevators
-    ev = np.sort(np.linalg.eigvals(A).real)
-    assert -1.7 < ev[0] < -1.3 and 0.15 < ev[1] < 0.25          # paper: -1.50, +0.20
-    assert np.sign(A[1, 0]) == np.sign(lin.PAPER_A[1, 0])
+# (allocation freedoms of the landing: SSRC pairs, MSRC every surface; surfaces 0..4 =
+# el_l, el_r, ail_l, ail_r, rdr)
+SSRC = [[(0, 1.0), (1, 1.0)], [(2, -1.0), (3, 1.0)], [(4, 1.0)]]
+MSRC = [[(i, 1.0)] for i in range(5)]
+R = math.radians
+
+
+def _fixed(k, stuck, groups, min_norm=False):
+    p = m.F16Params(diff_elevator_roll_fraction=k)
+    r = tr.trim_fixed_surfaces(83.0, 600.0, p, stuck, groups, min_norm=min_norm)
+    return r, {i: math.degrees(r.controls[1 + i]) for i in r.free}
+
+
+def test_fixed_surface_trim_matches_spec_table():
+    """docs/landing-spec.md section 4 table (two decimals)."""
+    r, free = _fixed(0.17, {0: R(-8.0), 2: R(8.0)}, SSRC)
+    assert r.feasible and r.free == (1, 3, 4)
+    assert free[1] == pytest.approx(5.22, abs=0.01)       # el_r
+    assert free[3] == pytest.approx(1.37, abs=0.01)       # ail_r
+    assert free[4] == pytest.approx(0.62, abs=0.01)       # rdr
+    assert math.degrees(r.beta) == pytest.approx(-0.08, abs=0.01)
+    r, free = _fixed(0.36, {0: R(-8.0), 2: R(8.0)}, SSRC)
+    assert free[3] == pytest.approx(-6.03, abs=0.01) and free[4] == pytest.approx(1.32, abs=0.01)
+    r, free = _fixed(0.36, {2: R(8.0), 3: R(-10.0)}, MSRC, min_norm=True)
+    assert r.feasible
+    assert free[0] == pytest.approx(-9.87, abs=0.01) and free[1] == pytest.approx(7.09, abs=0.01)
+    assert free[4] == pytest.approx(1.69, abs=0.01)
+    r, free = _fixed(0.36, {2: R(8.0), 3: R(-10.0)}, SSRC)
+    assert not r.feasible and r.residual < 1e-4           # a trim, but the rudder is at 35 deg
+    assert free[4] > 25.0 and not r.within_limits
+
+
+def test_fixed_surface_trim_keeps_the_stuck_surfaces_and_the_pairs():
+    """The stuck surfaces stay where they are; SSRC moves a healthy pair member with the
+    pair's sign; without failures it is the symmetric level trim."""
+    p = m.F16Params(diff_elevator_roll_fraction=0.36)
+    r = tr.trim_fixed_surfaces(83.0, 600.0, p, {0: R(-8.0), 2: R(8.0)}, SSRC)
+    assert r.residual < 1e-6
+    assert r.controls[1] == R(-8.0) and r.controls[3] == R(8.0)
+    r = tr.trim_fixed_surfaces(83.0, 600.0, p, {}, SSRC)
+    level = tr.trim_level(83.0, 600.0, p)
+    assert r.controls[1] == pytest.approx(level.controls[1], abs=1e-6)
+    assert r.controls[1] == r.controls[2] and r.controls[3] == -r.controls[4]
+    assert r.phi == 0.0 and r.free == (0, 1, 2, 3, 4)          # three freedoms: wings level

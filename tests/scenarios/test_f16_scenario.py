@@ -4,7 +4,6 @@ import math
 
 import pytest
 
-from neuroadapt.diagrams import f16_open_loop as dg
 from neuroadapt.scenarios import runner
 from neuroadapt.scenarios import families
 
@@ -33,8 +32,8 @@ def test_run_short_writes_artifacts(tmp_path):
 
 
 def test_bad_config_names_field():
-    with pytest.raises(ValueError, match="config.plant.xcg"):
-        dg.build(dg.Config(plant=dg.m.F16Params(xcg=0.9)))
+    with pytest.raises(runner.ScenarioError, match="config.plant.xcg"):
+        runner.load_scenario("f16-trim", ["config.plant.xcg=0.9"])
     with pytest.raises(runner.ScenarioError, match="speed_mpss"):
         runner.load_scenario("f16-trim", ["config.speed_mpss=80"])
 
@@ -51,12 +50,12 @@ def test_unstable_default_cg_leaves_the_trim():
     assert math.isfinite(m["sim_time_s"])
 
 
-def test_cli_prints_the_trim_table(capsys, tmp_path):
+def test_cli_writes_the_trim_table(capsys, tmp_path):
     from neuroadapt import cli
     assert cli.main(["run", "f16-trim", "--quiet", "--set", "duration_s=1",
                      "--out", str(tmp_path)]) == 0
-    out = capsys.readouterr().out
-    assert "| level |" in out and "Short-period model" in out
+    text = (tmp_path / "analysis.md").read_text()
+    assert "| level |" in text and "Short-period model" in text
 
 
 def test_analysis_has_the_trims_and_the_short_period_model():

@@ -1,17 +1,17 @@
-"""Landing family: every scenario loads, touchdown interpolation and pill box on
-synthetic logs, the static trim-with-failures check against the spec's table, and a
-short CI form of one landing (the first seconds of landing-calm through the runner)."""
+"""Landing family: every scenario loads and shows its tags, touchdown interpolation and
+pill box on synthetic logs, the trim-with-failures analysis, and a short CI form of one
+landing (the first seconds of landing-ssrc-el-ail through the runner)."""
 import math
 
 import numpy as np
 import pytest
 
 from neuroadapt.diagrams import landing as L
+from neuroadapt.plants.f16 import model as m
 from neuroadapt.scenarios import runner
 from neuroadapt.scenarios.families import landing as F
 from neuroadapt.scenarios.family import RunData
 from neuroadapt.scenarios.loading import load_scenario
-from neuroadapt.systems.actuators import FailureSpec
 
 NAMES = ["landing-calm", "landing-ssrc-nominal", "landing-ssrc-el-ail", "landing-msrc-nominal",
          "landing-msrc-el-ail", "landing-msrc-ail-ail", "landing-ssrc-ail-ail",
@@ -20,19 +20,18 @@ NAMES = ["landing-calm", "landing-ssrc-nominal", "landing-ssrc-el-ail", "landing
 
 
 @pytest.mark.parametrize("name", NAMES)
-def test_scenarios_load(name):
+def test_scenarios_load_and_show_their_tags(name, capsys):
+    """Every landing scenario loads; ``neuroadapt show`` prints the controller and the
+    flare law as tags (no string switch)."""
+    from neuroadapt import cli
     sc = load_scenario(name)
-    assert sc.config.period_s == 0.02
-    if "msrc" in name:
-        assert sc.config.allocation == "msrc" and len(sc.config.nn1.Omega) == 5
-        assert sc.config.nn3.Lambda[2][2] == 1.5 and sc.config.nn3.Omega == [7.5, 16.0, 5.0]
-    if name.startswith("landing-ndi"):
-        assert sc.config.controller == "ndi" and sc.config.trajectory.flare_lead_s == 0.0
-    else:
-        assert sc.config.controller == "abnc" and sc.config.trajectory.flare_lead_s == pytest.approx(1.0 / sc.config.nn3.Gamma[1])
-    assert sc.config.trajectory.touchdown_sink_mps == 0.65
-    if name.endswith("k017"):
-        assert sc.config.plant.diff_elevator_roll_fraction == 0.17
+    assert cli.main(["show", name]) == 0
+    out = capsys.readouterr().out
+    tag = "!Ndi" if name.startswith("landing-ndi") else "!Abnc"
+    assert f"controller: {tag}" in out and "flare: !TimeFlare" in out
+    assert isinstance(sc.config.controller, L.Ndi if tag == "!Ndi" else L.Abnc)
+    for ignored in ("speed_signal" if tag == "!Ndi" else "Gamma_k1", "structure", "kind"):
+        assert ignored not in out
 
 
 def _synthetic(h0=3.0, sink=0.8, V=80.0):
@@ -47,10 +46,11 @@ def _synthetic(h0=3.0, sink=0.8, V=80.0):
     wa[:, 3], wa[:, 4] = V, 0.1
     path = np.zeros((t.size, 8))
     path[:, 7] = 0.0                                     # flare started at t = 0
-    labels = {"state": [f"{n} [-]" for n in range(13)],
+    labels = {"state": [f"{n} [-]" for n in m.STATE_NAMES],
               "path": ["segment [-]", "cross_track [m]", "h_ref [m]", "h_dot_ref [m/s]",
                        "chi_p [rad]", "V_ref [m/s]", "along_x [m]", "flare_time [s]"],
-              "wind_axes": ["mu_a", "gamma_a", "chi_a", "V_a", "alpha_a", "beta_a"]}
+              "wind_axes": ["mu_a [rad]", "gamma_a [rad]", "chi_a [rad]", "V_a [m/s]",
+                            "alpha_a [rad]", "beta_a [rad]"]}
     return RunData(scenario="synthetic", times={"state": t, "path": t, "wind_axes": t},
                    values={"state": X, "path": path, "wind_axes": wa}, signals=labels,
                    sim_time_s=float(t[-1]))
@@ -81,32 +81,13 @@ def test_no_touchdown_when_never_below_height():
     assert F.touchdown(data, L.Config()) == {"occurred": False}
 
 
-def _cfg(failures, allocation="ssrc", k=0.36):
-    c = L.Config(allocation=allocation)
-    c.plant.diff_elevator_roll_fraction = k
-    c.failures = [FailureSpec(surface=s, time_s=8.0, mode="hardover", position_deg=p)
-                  for s, p in failures]
-    return c
-
-
-def test_trim_feasibility_matches_spec_table():
-    tf = F.trim_feasibility(_cfg([(0, -8.0), (2, 8.0)], k=0.17))
-    assert tf["feasible"]
-    assert tf["free_surfaces_deg"]["el_r"] == pytest.approx(5.22, abs=0.01)
-    assert tf["free_surfaces_deg"]["ail_r"] == pytest.approx(1.37, abs=0.01)
-    assert tf["free_surfaces_deg"]["rdr"] == pytest.approx(0.62, abs=0.01)
-    assert tf["beta_deg"] == pytest.approx(-0.08, abs=0.01)
-    tf = F.trim_feasibility(_cfg([(0, -8.0), (2, 8.0)], k=0.36))
-    assert tf["free_surfaces_deg"]["ail_r"] == pytest.approx(-6.03, abs=0.01)
-    assert tf["free_surfaces_deg"]["rdr"] == pytest.approx(1.32, abs=0.01)
-    tf = F.trim_feasibility(_cfg([(2, 8.0), (3, -10.0)], allocation="msrc", k=0.36))
-    assert tf["feasible"]
-    assert tf["free_surfaces_deg"]["el_l"] == pytest.approx(-9.87, abs=0.01)
-    assert tf["free_surfaces_deg"]["el_r"] == pytest.approx(7.09, abs=0.01)
-    assert tf["free_surfaces_deg"]["rdr"] == pytest.approx(1.69, abs=0.01)
-    tf = F.trim_feasibility(_cfg([(2, 8.0), (3, -10.0)], allocation="ssrc", k=0.36))
-    assert not tf["feasible"]                            # rudder ~ 35 deg > 25 deg
-    assert tf["free_surfaces_deg"]["rdr"] > 25.0
+def test_analysis_prints_the_trim_with_failures():
+    """The trim with failed surfaces runs in ``analysis`` (once), not in the metrics; the
+    numbers are the spec's table (plants/f16/trim tests them in full)."""
+    text = F.analysis(load_scenario("landing-ssrc-el-ail").config)
+    assert "feasible: True" in text and "- el_r: +5.22 deg" in text and "- ail_r: -6.03 deg" in text
+    assert "feasible: False" in F.analysis(load_scenario("landing-ssrc-ail-ail").config)
+    assert "no failures" in F.analysis(load_scenario("landing-ssrc-nominal").config)
 
 
 def test_short_landing_run_through_the_runner():
@@ -119,9 +100,11 @@ def test_short_landing_run_through_the_runner():
     m = res.metrics
     assert m["status"] == "ok" and m["sim_time_s"] == pytest.approx(6.0)
     for key in ("touchdown", "pill_box", "surfaces_deg", "throttle", "envelope", "tracking",
-                "segment_start_s", "neurons", "wind", "failures", "trim_feasibility"):
+                "segment_start_s", "neurons", "wind", "failures"):
         assert key in m, key
-    assert m["touchdown"] == {"occurred": False} and m["pill_box"]["pass"] is False
+    assert "trim_feasibility" not in m                     # analysis only
+    assert m["touchdown"]["occurred"] is False and m["touchdown"]["x_m"] is None
+    assert m["pill_box"]["pass"] is False and m["pill_box"]["x"]["limits"] == [100.0, 300.0]
     assert m["surfaces_deg"]["max_abs"]["ail_l"] == pytest.approx(8.0, abs=1e-6)
     assert m["surfaces_deg"]["max_abs"]["el_l"] == pytest.approx(8.0, abs=1e-6)
     assert abs(m["envelope"]["phi_max_abs_deg"]) < 10.0

@@ -1,16 +1,20 @@
 """Landing ABNC stage: ports, update rule (14) against its closed form, dead zone on
 the error norm, trim initialisation of the stage integral, command limits."""
-import math
 
 import numpy as np
 import pytest
 from pydrake.systems.analysis import Simulator
 
-from neuroadapt.systems.landing.abnc import LandingAbncStage, LandingStageParams, nn1_features
+from neuroadapt.systems.landing.abnc import (LandingStageParams, NetworkGains, NetworkGrowth,
+                                             Nn1Stage, Nn2Stage, Nn3Stage, nn1_features)
+
+CLASSES = {"nn1": Nn1Stage, "nn2": Nn2Stage, "nn3": Nn3Stage}
+GAINS = ("Lambda", "Omega", "Gamma", "eps_min", "eps_max")
+GROWTH = ("n_max", "novelty_distance", "kappa_p", "r")
 
 
 def _params(kind="nn1", n_out=3, **kw):
-    base = dict(kind=kind, Lambda=[[-60.0, 0, 0], [0, -70.0, 0], [0, 0, -5.0]],
+    base = dict(Lambda=[[-60.0, 0, 0], [0, -70.0, 0], [0, 0, -5.0]],
                 Omega=[60.0, 37.8, 5.0], Gamma=[5.0, 5.0, 5.0],
                 input_offset=[0.0] * (9 if kind == "nn1" else 13),
                 input_scale=[0.1] * (9 if kind == "nn1" else 13))
@@ -19,7 +23,19 @@ def _params(kind="nn1", n_out=3, **kw):
                     Omega=[60, 60, 37.5, 37.5, 5], output_bias=[0.0] * 5,
                     command_min=[-1.0] * 5, command_max=[1.0] * 5)
     base.update(kw)
-    return LandingStageParams(**base)
+    gains = NetworkGains(**{k: base.pop(k) for k in GAINS if k in base})
+    growth = NetworkGrowth(**{k: base.pop(k) for k in GROWTH if k in base})
+    return LandingStageParams(gains=gains, growth=growth, **base)
+
+
+def _stage(kind="nn1", n_out=3, speed_signal=None, **kw):
+    extra = {} if speed_signal is None else {"speed_signal": speed_signal}
+    return CLASSES[kind](_params(kind, n_out, **kw), 0.02, **extra)
+
+
+def _neurons(stage, ctx):
+    n = stage.n_out
+    return [int(v) for v in stage.GetOutputPort("diagnostics").Eval(ctx)[6 + n:]]
 
 
 def _fix(stage, ctx, x=None, desired=(0, 0, 0)):
@@ -37,7 +53,8 @@ def _fix(stage, ctx, x=None, desired=(0, 0, 0)):
 @pytest.mark.parametrize("kind, n_out, n_diag", [("nn1", 3, 12), ("nn1", 5, 16), ("nn2", 3, 12),
                                                  ("nn3", 3, 12)])
 def test_ports(kind, n_out, n_diag):
-    s = LandingAbncStage(_params(kind, n_out))
+    s = _stage(kind, n_out)
+    assert s.stage == int(kind[-1])
     for name, size in (("state", 13), ("wind_axes", 6), ("flight_data", 3), ("desired", 3),
                        ("surfaces_delayed", 5), ("throttle_delayed", 1)):
         assert s.GetInputPort(name).size() == size
@@ -48,9 +65,9 @@ def test_ports(kind, n_out, n_diag):
 def test_bias_only_update_matches_closed_form():
     """n_max = 0: the output is the bias and (14) in forward Euler has the closed form
     sigma_N = s_ss + (sigma_0 - s_ss)(1 - Omega dt)^N, s_ss = -Lambda_j.e / Omega_j."""
-    p = _params("nn1", n_max=0, output_bias=[0.0, -0.02, 0.0],
-                command_min=[-10.0] * 3, command_max=[10.0] * 3)
-    s = LandingAbncStage(p)
+    s = _stage("nn1", n_max=0, output_bias=[0.0, -0.02, 0.0],
+               command_min=[-10.0] * 3, command_max=[10.0] * 3)
+    p = s.params
     ctx = s.CreateDefaultContext()
     x = np.zeros(13)
     x[0], x[1], x[11], x[6], x[7], x[8] = 83.0, 0.2, 600.0, 0.01, 0.02, -0.03
@@ -59,8 +76,8 @@ def test_bias_only_update_matches_closed_form():
     N = 25
     Simulator(s, ctx).AdvanceTo(0.02 * N - 0.01)          # N updates at 0, 0.02, ...
     out = s.GetOutputPort("command").Eval(ctx)
-    lam = np.array(p.Lambda) @ e
-    om = np.array(p.Omega)
+    lam = np.array(p.gains.Lambda) @ e
+    om = np.array(p.gains.Omega)
     ss = -lam / om
     want = ss + (np.array(p.output_bias) - ss) * (1 - om * 0.02) ** N
     assert out == pytest.approx(want, rel=1e-10)
@@ -70,8 +87,7 @@ def test_bias_only_update_matches_closed_form():
 
 
 def test_msrc_rows():
-    p = _params("nn1", 5, n_max=0)
-    s = LandingAbncStage(p)
+    s = _stage("nn1", 5, n_max=0)
     ctx = s.CreateDefaultContext()
     x = np.zeros(13)
     x[0], x[1], x[11], x[6] = 83.0, 0.2, 600.0, 0.01          # e_p = 0.01
@@ -83,21 +99,20 @@ def test_msrc_rows():
 
 
 def test_dead_zone_on_error_norm_freezes_everything():
-    p = _params("nn1", output_bias=[0.0, -0.02, 0.0], eps_min=0.001, eps_max=0.002)
-    s = LandingAbncStage(p)
+    s = _stage("nn1", output_bias=[0.0, -0.02, 0.0], eps_min=0.001, eps_max=0.002)
     ctx = s.CreateDefaultContext()
     x = np.zeros(13)
     x[0], x[1], x[11], x[6], x[7] = 83.0, 0.2, 600.0, 0.0005, 0.0005   # ||e|| = 7e-4 < eps_min
     _fix(s, ctx, x)
     Simulator(s, ctx).AdvanceTo(1.0)
     assert s.GetOutputPort("command").Eval(ctx) == pytest.approx([0.0, -0.02, 0.0], abs=1e-15)
-    assert s.neuron_counts(ctx) == [0, 0, 0]
+    assert _neurons(s, ctx) == [0, 0, 0]
     # outside the dead zone the networks learn and grow
     x[7] = 0.01
     s.GetInputPort("state").FixValue(ctx, x)
     Simulator(s, ctx).AdvanceTo(1.2)
     assert s.GetOutputPort("command").Eval(ctx)[1] != pytest.approx(-0.02, abs=1e-6)
-    assert min(s.neuron_counts(ctx)) >= 1
+    assert min(_neurons(s, ctx)) >= 1
 
 
 def test_integral_initialised_at_trim_holds_the_output():
@@ -106,13 +121,13 @@ def test_integral_initialised_at_trim_holds_the_output():
     Om, kI = [7.5, 16.0, 5.0], [0.05, 0.1, 0.05]
     bias = [0.0, 0.1975, 0.1597]
     z0 = [-Om[j] * bias[j] / (Lam[j][j] * kI[j]) for j in range(3)]
-    p = LandingStageParams(kind="nn3", Lambda=Lam, Omega=Om, Gamma=[5.0, 0.5, 5.0],
-                           eps_min=0.002, eps_max=0.003, integral_gain=kI,
-                           integral_limit=[0.6, 0.6, 10.0], initial_integral=z0,
+    p = LandingStageParams(gains=NetworkGains(Lambda=Lam, Omega=Om, Gamma=[5.0, 0.5, 5.0],
+                                              eps_min=0.002, eps_max=0.003),
+                           integral_gain=kI, integral_limit=[0.6, 0.6, 10.0], initial_integral=z0,
                            output_bias=bias, command_min=[-1.0, -0.1, 0.0],
                            command_max=[1.0, 0.35, 1.0],
                            input_offset=[0] * 8 + [83.0] + [0] * 4, input_scale=[0.1] * 13)
-    s = LandingAbncStage(p)
+    s = Nn3Stage(p, 0.02)
     ctx = s.CreateDefaultContext()
     x = np.zeros(13)
     x[0], x[1], x[4], x[11] = 83.0, 0.1975, 0.1975, 600.0      # level: gamma = 0, chi = 0
@@ -122,8 +137,7 @@ def test_integral_initialised_at_trim_holds_the_output():
 
 
 def test_command_limits_clamp_output_not_sigma():
-    p = _params("nn1", n_max=0, command_min=[-0.01] * 3, command_max=[0.01] * 3)
-    s = LandingAbncStage(p)
+    s = _stage("nn1", n_max=0, command_min=[-0.01] * 3, command_max=[0.01] * 3)
     ctx = s.CreateDefaultContext()
     x = np.zeros(13)
     x[0], x[1], x[11], x[7] = 83.0, 0.2, 600.0, 0.5
@@ -144,11 +158,13 @@ def test_nn1_features_sum_is_linear_inverse():
 
 def test_bad_parameters_name_the_field():
     with pytest.raises(ValueError, match="Lambda"):
-        LandingAbncStage(_params("nn1", Lambda=[[1.0, 0, 0]]))
-    with pytest.raises(ValueError, match="kind"):
-        LandingAbncStage(_params("nn4"))
+        _stage("nn1", Lambda=[[1.0, 0, 0]])
     with pytest.raises(ValueError, match=r"input_scale\[0\]"):
-        LandingAbncStage(_params("nn1", input_scale=[0.0] + [0.1] * 8))
+        _stage("nn1", input_scale=[0.0] + [0.1] * 8)
+    with pytest.raises(ValueError, match="input_offset, input_scale: must have 13 entries"):
+        Nn2Stage(_params("nn1"), 0.02)                 # NN1's 9 inputs on stage 2
+    with pytest.raises(ValueError, match="speed_signal"):
+        _stage("nn3", speed_signal="ground")
 
 
 @pytest.mark.parametrize("learn, K", [(True, 3), (False, 3), (True, 5)])
@@ -189,9 +205,8 @@ def test_stacked_full_kernel_equals_separate_calls(learn, K):
 @pytest.mark.parametrize("signal, expect", [("airspeed", 88.0 - 80.0), ("inertial", 83.0 - 80.0)])
 def test_nn3_speed_signal(signal, expect):
     """Stage 3 tracks the airspeed V_a (R5) or the plant's inertial V (reading I)."""
-    s = LandingAbncStage(_params("nn3", Lambda=[[12, 0, 0], [0, 15, 0], [0, 0, 1]],
-                                 Omega=[7.5, 16.0, 5.0], Gamma=[5.0, 0.5, 5.0],
-                                 speed_signal=signal))
+    s = _stage("nn3", Lambda=[[12, 0, 0], [0, 15, 0], [0, 0, 1]], Omega=[7.5, 16.0, 5.0],
+               Gamma=[5.0, 0.5, 5.0], speed_signal=signal)
     ctx = s.CreateDefaultContext()
     x = np.zeros(13)
     x[0], x[1], x[4], x[11] = 83.0, 0.2, 0.2, 600.0      # level flight, course north

@@ -5,8 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from neuroadapt.systems.landing.guidance import (LandingGuidance, LandingPath, OuterLoopParams,
-                                         TrajectoryParams, kinematics, wrap)
+from neuroadapt.systems.landing.guidance import (HeightFlare, LandingGuidance, LandingPath,
+                                                 OuterLoopParams, TimeFlare, TrajectoryParams,
+                                                 kinematics, wrap)
 
 
 def test_geometry_matches_spec_table():
@@ -91,6 +92,25 @@ def test_k4_inverts_f4():
     assert ydot == pytest.approx(-op.Gamma_y * 12.0, rel=1e-9)
 
 
+@pytest.mark.parametrize("flare", [TimeFlare(), TimeFlare(lead_s=2.0), HeightFlare()])
+def test_flare_laws(flare):
+    """In the flare (2 s after the trigger, at h = 5 m): the time law's h_dot_ref is the
+    exponential's rate at t + lead; the height law's is -(h - h_TD + h_c)/tau at the
+    measured h, with h_ref = h (no altitude-error term)."""
+    g = LandingGuidance(TrajectoryParams(flare=flare), OuterLoopParams())
+    P = g.path
+    x = _state(n=100.0, e=0.0, h=5.0, gamma=-0.02, chi=0.0)
+    _el, ft, _cmd, path = g.evaluate(x.tolist(), 3, 40.0, 42.0)
+    seg, h_ref, hdot_ref = path[0], path[2], path[3]
+    assert seg == 6 and ft == 40.0
+    if isinstance(flare, HeightFlare):
+        assert h_ref == 5.0
+        assert hdot_ref == pytest.approx(-(5.0 - 1.5 + P.h_c) / P.tau, rel=1e-12)
+    else:
+        assert h_ref == pytest.approx(P.flare(2.0)[0], rel=1e-12)
+        assert hdot_ref == pytest.approx(P.flare(2.0 + flare.lead_s)[1], rel=1e-12)
+
+
 def test_k4_saturates():
     g = LandingGuidance(TrajectoryParams(), OuterLoopParams())
     x = _state(n=-10000.0, e=5000.0, h=100.0)       # far right and 500 m low
@@ -119,5 +139,7 @@ def test_ports_and_update():
 def test_bad_parameters_name_the_field():
     with pytest.raises(ValueError, match="glide2_deg"):
         LandingPath(TrajectoryParams(glide2_deg=1.0))
+    with pytest.raises(ValueError, match="flare.lead_s: must be in"):
+        LandingPath(TrajectoryParams(flare=TimeFlare(lead_s=-1.0)))
     with pytest.raises(ValueError, match="Gamma_h"):
         LandingGuidance(TrajectoryParams(), OuterLoopParams(Gamma_h=-1.0))

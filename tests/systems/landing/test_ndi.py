@@ -1,6 +1,5 @@
 """NDI baseline inverses (spec section 7): each reproduces its target through the
 forward model to 1e-6; the bank-angle formula against the plant's wind axes; ports."""
-import math
 
 import numpy as np
 import pytest
@@ -8,14 +7,15 @@ import pytest
 from neuroadapt.diagrams import landing as L
 from neuroadapt.plants.f16 import model as m
 from neuroadapt.systems.landing.allocation import allocation_matrix
-from neuroadapt.systems.landing.ndi import LandingNdiParams, LandingNdiStage, bank_angle
+from neuroadapt.systems.landing.ndi import (LandingNdiParams, NdiK1Stage, NdiK2Stage, NdiK3Stage,
+                                            bank_angle)
 
 
 @pytest.fixture(scope="module")
 def setup():
     cfg = L.Config()
     tr = L.start_trim(cfg)
-    cm = L.ControllerModel(cfg.plant.f16())
+    cm = L.controller_model(cfg.plant)
     x = np.array(tr.state, float)
     x[3], x[6], x[7], x[8] = 0.1, 0.02, 0.01, -0.01       # banked, rotating
     wa = [0.0, 0.0, 0.0, x[0], x[1], x[2]]
@@ -25,10 +25,11 @@ def setup():
 
 def _stage(kind, cm, allocation="ssrc", iters=12):
     n = 5 if (kind == "nn1" and allocation == "msrc") else 3
-    return LandingNdiStage(LandingNdiParams(kind=kind, allocation=allocation,
-                                            command_min=[-1e9] * n, command_max=[1e9] * n,
-                                            initial_solution=[0.0] * n,
-                                            newton_iterations=iters), cm)
+    p = LandingNdiParams(command_min=[-1e9] * n, command_max=[1e9] * n,
+                         initial_solution=[0.0] * n, newton_iterations=iters)
+    if kind == "nn1":
+        return NdiK1Stage(p, cm, allocation)
+    return {"nn2": NdiK2Stage, "nn3": NdiK3Stage}[kind](p, cm)
 
 
 @pytest.mark.parametrize("allocation", ["ssrc", "msrc"])
@@ -89,7 +90,7 @@ def test_k3_force_equations_match_plant(setup):
     gamma = kinematics(xs)[5]
     mu = bank_angle(xs[1], xs[2], xs[3], xs[4])
     got = s.k3_rates(xs, u, gamma, [mu, xs[1], xs[12]])
-    xd = m.derivatives(xs, u, [0, 0, 0], cfg.plant.f16())
+    xd = m.derivatives(xs, u, [0, 0, 0], cfg.plant)
     assert got[2] == pytest.approx(xd[0], rel=1e-9)       # V_dot
     # gamma_dot and chi_dot by differencing the kinematics along x_dot
     e = 1e-6
@@ -103,7 +104,7 @@ def test_k3_force_equations_match_plant(setup):
 
 def test_bank_angle_matches_plant_wind_axes(setup):
     cfg, tr, cm, x, wa, surf = setup
-    ex = m.evaluate(x, [tr.controls[0]] + surf, [0, 0, 0], cfg.plant.f16())[1]
+    ex = m.evaluate(x, [tr.controls[0]] + surf, [0, 0, 0], cfg.plant)[1]
     mu = m.wind_axes(x, [0, 0, 0], ex)[0]
     assert bank_angle(x[1], x[2], x[3], x[4]) == pytest.approx(mu, abs=1e-12)
 
@@ -126,4 +127,8 @@ def test_ports(setup):
     assert s.GetOutputPort("command").size() == 5
     assert s.GetOutputPort("diagnostics").size() == 16
     with pytest.raises(ValueError, match="Gamma"):
-        LandingNdiStage(LandingNdiParams(Gamma=[1.0, -1.0, 1.0]), cm)
+        NdiK2Stage(LandingNdiParams(Gamma=[1.0, -1.0, 1.0]), cm)
+    with pytest.raises(ValueError, match="initial_solution: must have 5 entries for allocation msrc"):
+        NdiK1Stage(LandingNdiParams(), cm, "msrc")
+    for cls, stage in ((NdiK3Stage, 3), (NdiK2Stage, 2)):
+        assert cls(LandingNdiParams(), cm).stage == stage
