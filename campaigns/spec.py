@@ -39,12 +39,23 @@ from typing import Optional
 from pydrake.common.schema import Deterministic, Gaussian, Uniform, UniformDiscrete
 from pydrake.common.yaml import yaml_load_typed
 
-from neuroadapt.params import fmt
+from neuroadapt.params import check_finite, check_int, fmt, validate
 from neuroadapt.scenarios.loading import ScenarioError, find_yaml, read_yaml
 
 CAMPAIGN_DIR = Path(__file__).resolve().parent
 
 Distribution = typing.Union[Uniform, Gaussian, UniformDiscrete, Deterministic]
+
+
+#: varied names that would collide with a column of the results table
+RESERVED_NAMES = ("sample", "draw", "controller", "seed", "status", "reason", "success")
+
+
+def _unknown_name(field_: str, name: str, known: list[str]) -> None:
+    hint = difflib.get_close_matches(name, known, n=1)
+    raise ValueError(f"{field_}: unknown varied name {name!r}"
+                     + (f" (did you mean {hint[0]!r}?)" if hint else "")
+                     + f"; varied: {', '.join(known) or 'nothing'}")
 
 
 @dataclass
@@ -54,6 +65,10 @@ class Controller:
     name: str = ""
     scenario: str = ""                    # default: the campaign's base
     set: list[str] = field(default_factory=list)
+
+    def check(self) -> None:
+        if not self.name:
+            raise ValueError("name: missing (the controller's name in the results table)")
 
 
 @dataclass
@@ -72,6 +87,27 @@ class Varied:
     def is_grid(self) -> bool:
         return bool(self.values or self.choices)
 
+    def check(self) -> None:
+        if not self.keys:
+            raise ValueError("keys: missing (the scenario keys this entry sets, as in --set)")
+        if self.name in RESERVED_NAMES:
+            raise ValueError(f"name: {self.name!r} is a column of the results table; choose another")
+        kinds = [k for k, on in (("values", bool(self.values)), ("choices", bool(self.choices)),
+                                 ("distribution", self.distribution is not None)) if on]
+        if len(kinds) != 1:
+            raise ValueError(f"{kinds[-1] if kinds else 'values'}: needs exactly one of values, "
+                             f"choices, distribution" + (f" (got {', '.join(kinds)})" if kinds else ""))
+        for key in ("scale", "offset"):
+            lst = getattr(self, key)
+            if lst and len(lst) != len(self.keys):
+                raise ValueError(f"{key}: must have one number per key ({len(self.keys)}), got {len(lst)}")
+            if lst and self.choices:
+                raise ValueError(f"{key}: applies to numbers (values or a distribution), not to choices")
+            check_finite(key, lst)
+        check_finite("values", self.values)
+        if self.distribution is not None:
+            _distribution_check(self.distribution, "distribution")
+
 
 @dataclass
 class Envelope:
@@ -81,6 +117,12 @@ class Envelope:
     y: str = ""
     metric: str = "success"
     by: str = ""          # optional third varied name (grid): one row of panels per level
+
+    def check(self) -> None:
+        if self.x and self.x == self.y:
+            raise ValueError(f"y: must differ from x ({self.x!r}): a map needs two varied names")
+        if self.by and self.by in (self.x, self.y):
+            raise ValueError(f"by: must differ from x and y (got {self.by!r})")
 
 
 @dataclass
@@ -93,6 +135,11 @@ class Success:
 
 @dataclass
 class CampaignSpec:
+    """A campaign file.  ``check()`` holds the rules between fields; each entry's own
+    class checks itself, and the generic checks (no NaN) run in ``neuroadapt.params.validate``
+    as for a scenario.  The names of metrics are checked against the scenarios' metric
+    keys when the samples are checked (``expand.check_metric_names``)."""
+
     description: str = ""
     base: str = ""
     set: list[str] = field(default_factory=list)
@@ -104,6 +151,29 @@ class CampaignSpec:
     metrics: list[str] = field(default_factory=list)
     success: Success = field(default_factory=Success)
     envelope: list[Envelope] = field(default_factory=list)
+
+    def check(self) -> None:
+        if not self.base:
+            raise ValueError("base: missing (the scenario every sample starts from)")
+        check_int("num_samples", self.num_samples, lo=1)
+        check_int("random_seed", self.random_seed, lo=0)
+        names: set = set()
+        for i, c in enumerate(self.controllers):
+            if c.name in names:
+                raise ValueError(f"controllers[{i}].name: duplicate controller {c.name!r}")
+            names.add(c.name)
+        varied: list = []
+        for i, v in enumerate(self.vary):
+            if v.name in varied:
+                raise ValueError(f"vary[{i}].name: duplicate varied name {v.name!r}")
+            varied.append(v.name)
+        for i, e in enumerate(self.envelope):
+            for ax in ("x", "y") + (("by",) if e.by else ()):
+                if getattr(e, ax) not in varied:
+                    _unknown_name(f"envelope[{i}].{ax}", getattr(e, ax), varied)
+            if e.by and not next(v for v in self.vary if v.name == e.by).is_grid:
+                raise ValueError(f"envelope[{i}].by: {e.by!r} is drawn from a distribution; by "
+                                 f"needs a grid entry (values or choices)")
 
 
 @dataclass
@@ -128,7 +198,7 @@ def campaign_path(name_or_path: str) -> Path:
 
 def _distribution_check(d, where: str) -> None:
     def bad(rule, got):
-        raise ScenarioError(f"{where}: must be {rule} (got {got})")
+        raise ValueError(f"{where}: must be {rule} (got {got})")
 
     if isinstance(d, Uniform):
         if not (math.isfinite(d.min) and math.isfinite(d.max)):
@@ -150,71 +220,15 @@ def _distribution_check(d, where: str) -> None:
             bad("a finite value", fmt(d.value))
 
 
-def check_spec(spec: CampaignSpec, where: str) -> None:
-    """The campaign's own rules (the sample overrides are checked by loading them)."""
-    def bad(key, msg):
-        raise ScenarioError(f"{key}: {msg}")
-
-    if not spec.base:
-        bad("base", "missing (the scenario every sample starts from)")
-    if spec.num_samples < 1:
-        bad("num_samples", f"must be >= 1 (got {spec.num_samples})")
-    if spec.random_seed < 0:
-        bad("random_seed", f"must be >= 0 (got {spec.random_seed})")
-    names = set()
-    for i, c in enumerate(spec.controllers):
-        if not c.name:
-            bad(f"controllers[{i}].name", "missing")
-        if c.name in names:
-            bad(f"controllers[{i}].name", f"duplicate controller {c.name!r}")
-        names.add(c.name)
-    vnames = []
-    for i, v in enumerate(spec.vary):
-        w = f"vary[{i}]"
-        if not v.keys:
-            bad(f"{w}.keys", "missing (the scenario keys this entry sets, as in --set)")
-        v.name = v.name or v.keys[0]
-        if v.name in vnames:
-            bad(f"{w}.name", f"duplicate varied name {v.name!r}")
-        if v.name in ("sample", "draw", "controller", "seed", "status", "reason"):
-            bad(f"{w}.name", f"{v.name!r} is a column of the results table; choose another")
-        vnames.append(v.name)
-        kinds = [k for k, on in (("values", bool(v.values)), ("choices", bool(v.choices)),
-                                 ("distribution", v.distribution is not None)) if on]
-        if len(kinds) != 1:
-            bad(w, "needs exactly one of values, choices, distribution"
-                + (f" (got {', '.join(kinds)})" if kinds else ""))
-        for key, lst in (("scale", v.scale), ("offset", v.offset)):
-            if lst and len(lst) != len(v.keys):
-                bad(f"{w}.{key}", f"must have one number per key ({len(v.keys)}), got {len(lst)}")
-            if not all(math.isfinite(x) for x in lst):
-                bad(f"{w}.{key}", f"must be finite (got {fmt(list(lst))})")
-        if v.choices and (v.scale or v.offset):
-            bad(w, "scale and offset apply to numbers (values or a distribution), not to choices")
-        if not all(math.isfinite(x) for x in v.values):
-            bad(f"{w}.values", f"must be finite (got {fmt(list(v.values))})")
-        if v.distribution is not None:
-            _distribution_check(v.distribution, f"{w}.distribution")
-    for i, e in enumerate(spec.envelope):
-        for ax in ("x", "y"):
-            n = getattr(e, ax)
-            if n not in vnames:
-                hint = difflib.get_close_matches(n, vnames, n=1)
-                bad(f"envelope[{i}].{ax}", f"unknown varied name {n!r}"
-                    + (f" (did you mean {hint[0]!r}?)" if hint else "") + f"; varied: {', '.join(vnames)}")
-        if e.x == e.y:
-            bad(f"envelope[{i}]", "x and y must be two different varied names")
-        if e.by:
-            if e.by not in vnames:
-                hint = difflib.get_close_matches(e.by, vnames, n=1)
-                bad(f"envelope[{i}].by", f"unknown varied name {e.by!r}"
-                    + (f" (did you mean {hint[0]!r}?)" if hint else "") + f"; varied: {', '.join(vnames)}")
-            if e.by in (e.x, e.y):
-                bad(f"envelope[{i}].by", "must differ from x and y")
-            if not next(v for v in spec.vary if v.name == e.by).is_grid:
-                bad(f"envelope[{i}].by", f"{e.by!r} is drawn from a distribution; by needs a grid entry")
-    if spec.success.metric and math.isnan(spec.success.max):
-        bad("success.max", "must be a number")
+def check_spec(spec: CampaignSpec) -> None:
+    """Every rule of the campaign file, with the YAML path (``vary[1].scale: ...``): the
+    classes' ``check()`` and the generic checks, through ``neuroadapt.params.validate``."""
+    for v in spec.vary:
+        v.name = v.name or (v.keys[0] if v.keys else "")
+    try:
+        validate(spec)
+    except ValueError as exc:
+        raise ScenarioError(str(exc)) from None
 
 
 def load_campaign(name_or_path: str) -> Campaign:
@@ -258,5 +272,5 @@ def _load(path: Path) -> Campaign:
         spec = yaml_load_typed(schema=CampaignSpec, data=path.read_text())
     except RuntimeError as exc:
         raise ScenarioError(f"{path.name}: {str(exc).splitlines()[0]}") from None
-    check_spec(spec, path.name)
+    check_spec(spec)
     return Campaign(path.stem, path, spec)
