@@ -24,10 +24,7 @@ from neuroadapt.campaigns.spec import list_campaigns, load_campaign
 from neuroadapt.scenarios.artifacts import prepare_out_dir
 from neuroadapt.scenarios.loading import ScenarioError
 
-
-def plural(n: int, word: str) -> str:
-    """``1 worker``, ``2 workers``."""
-    return f"{n} {word}" if n == 1 else f"{n} {word}s"
+plural = results.plural
 
 
 @dataclass

@@ -186,7 +186,7 @@ def parser() -> argparse.ArgumentParser:
     d.add_argument("name", help="scenario name (see 'list') or path to a YAML file")
     d.add_argument("--out", metavar="DIR", help="output folder (default out/NAME)")
     d.add_argument("--depth", type=int, default=1, metavar="N",
-                   help="how many levels of nested diagrams to draw (default 1)")
+                   help="how many levels of nested diagrams to draw (>= 1, default 1)")
     _overrides(d)
     d.set_defaults(func=_cmd_diagram)
     try:                                   # campaigns sit on top of the scenarios
