@@ -9,7 +9,7 @@ import numpy as np
 from neuroadapt.diagrams import short_period_abnc as dg
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import WindowSpec, rms, window_values
-from neuroadapt.scenarios.plotting import figure, finish, save
+from neuroadapt.scenarios.plotting import Curve, Panel, Plot, draw, figure, save
 from neuroadapt.systems.networks import growing_rbf as grbf
 
 FIG3C_TIMES_S = (0.0, 150.0, 250.0, 500.0)
@@ -58,47 +58,54 @@ def windows(config: dg.Config) -> WindowSpec:
     return WindowSpec(settle_s=config.windows.settle_s, recovery_s=config.windows.recovery_s)
 
 
+DEG = 180.0 / math.pi
+
+
+def _network_series(config: dg.Config, key: str, what: str):
+    """(t, y) of one network's learning state: ``bias`` W0, ``weight_norm`` ||W|| over
+    its neurons, or ``neurons`` m (the state vector's first entry)."""
+    def series(data: RunData):
+        tp, Z = data.times[f"{key}_parameters"], data.values[f"{key}_parameters"]
+        lay = _network_layout(config, key)
+        if what == "bias":
+            return tp, Z[:, lay.bias][:, 0]
+        if what == "neurons":
+            return tp, data.column(f"{key}_parameters", "w0")
+        return tp, np.linalg.norm(Z[:, lay.neurons].reshape(len(tp), lay.N, lay.row)[:, :, 0],
+                                  axis=1)
+    return series
+
+
+def figures(config: dg.Config) -> list[Plot]:
+    """Figs. 3a and 3b as panel specs (``plotting.draw`` draws them)."""
+    plots = [Plot("fig3a_alpha_elevators.png", "angle of attack and elevators (cf. paper Fig. 3a)", [
+        Panel("angle of attack [deg]", curves=[
+            Curve("alpha_command", "alpha_d", r"$\alpha_d$", scale=DEG, style="k--"),
+            Curve("aircraft", "alpha", r"$\alpha$", scale=DEG)]),
+        # the two elevators coincide until the failure: the right one is drawn dashed on
+        # top of a wider, translucent left one, so both stay visible where they overlap
+        Panel("elevator [deg]", curves=[
+            Curve("elevators", "elevator_left", "left elevator", scale=DEG, color="tab:blue",
+                  lw=2.2, alpha=0.6),
+            Curve("elevators", "elevator_right", "right elevator", scale=DEG, style="--",
+                  color="tab:orange")])], needs=("aircraft",))]
+    if isinstance(config.controller, dg.Abnc):
+        nets = (("nn1", "NN1 (q -> elevator)"), ("nn2", "NN2 (alpha -> q_d)"))
+        plots.append(Plot("fig3b_network_parameters.png", "network parameters (cf. paper Fig. 3b)", [
+            Panel(ylabel, curves=[Curve(label=label, series=_network_series(config, key, what))
+                                  for key, label in nets])
+            for what, ylabel in (("bias", "bias W0 [output unit]"),
+                                 ("weight_norm", "weight norm ||W||"),
+                                 ("neurons", "neurons [-]"))],
+            needs=("nn1_parameters", "nn2_parameters")))
+    return plots
+
+
 def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
     out_dir = Path(out_dir)
-    files = []
-    t = data.times["aircraft"]
-    # Fig. 3a: alpha, alpha_d and the elevators
-    fig, (ax1, ax2) = figure(2, f"{data.scenario}: angle of attack and elevators (cf. paper Fig. 3a)")
-    ax1.plot(data.times["alpha_command"], np.degrees(data.column("alpha_command", "alpha_d")),
-             "k--", lw=1, label=r"$\alpha_d$")
-    ax1.plot(t, np.degrees(data.column("aircraft", "alpha")), lw=1, label=r"$\alpha$")
-    ax1.set_ylabel("angle of attack [deg]")
-    te = data.times["elevators"]
-    # the two elevators coincide until the failure: the right one is drawn dashed on top
-    # of a wider left one, so both stay visible where they overlap
-    ax2.plot(te, np.degrees(data.column("elevators", "elevator_left")), "-", color="tab:blue",
-             lw=2.2, alpha=0.6, label="left elevator")
-    ax2.plot(te, np.degrees(data.column("elevators", "elevator_right")), "--", color="tab:orange",
-             lw=1.0, label="right elevator")
-    ax2.set_ylabel("elevator [deg]")
-    ax2.set_xlabel("time [s]")
-    finish(fig, (ax1, ax2), data)
-    files.append(save(fig, out_dir / "fig3a_alpha_elevators.png"))
+    files = draw(data, figures(config), out_dir)
     if not isinstance(config.controller, dg.Abnc):
         return files
-    # Fig. 3b: network parameter histories
-    fig, axes = figure(3, f"{data.scenario}: network parameters (cf. paper Fig. 3b)")
-    for key, label in (("nn1", "NN1 (q -> elevator)"), ("nn2", "NN2 (alpha -> q_d)")):
-        lay = _network_layout(config, key)
-        tp = data.times[f"{key}_parameters"]
-        Z = data.values[f"{key}_parameters"]
-        if Z.size == 0:
-            continue
-        neurons = Z[:, lay.neurons].reshape(len(tp), lay.N, lay.row)
-        axes[0].plot(tp, Z[:, lay.bias][:, 0], lw=1, label=label)
-        axes[1].plot(tp, np.linalg.norm(neurons[:, :, 0], axis=1), lw=1, label=label)
-        axes[2].plot(tp, Z[:, 0], lw=1, label=label)
-    axes[0].set_ylabel("bias W0 [output unit]")
-    axes[1].set_ylabel("weight norm ||W||")
-    axes[2].set_ylabel("neurons [-]")
-    axes[2].set_xlabel("time [s]")
-    finish(fig, axes, data)
-    files.append(save(fig, out_dir / "fig3b_network_parameters.png"))
     # Fig. 3c: NN2 function against v2 at four instants, over the inputs seen in the run
     X = data.values["nn2_input"]
     tp = data.times["nn2_parameters"]

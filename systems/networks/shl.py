@@ -21,8 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
-from neuroadapt.params import (check_finite, check_int, check_nonnegative,
-                                           check_positive, check_size, validated)
+from neuroadapt.params import check_int, check_nonnegative, check_positive, check_size, validated
 
 
 # ---------------------------------------------------------------- pure kernel
