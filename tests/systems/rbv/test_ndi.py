@@ -1,4 +1,4 @@
-"""Two-time-scale NDI stages and the RCS block of the RBV (systems/rbv/ndi.py, systems/rbv/rcs.py):
+"""Two-time-scale NDI stages of the RBV (systems/rbv/ndi.py):
 the inverses reproduce their targets through the plant's forward model."""
 import math
 
@@ -11,7 +11,6 @@ from pydrake.systems.primitives import ConstantVectorSource
 from neuroadapt.plants.rbv import (RbvInitialState, RbvNominalModel, RbvParams, derivatives,
                                    slow_loop_terms)
 from neuroadapt.systems.rbv import ndi as ndi
-from neuroadapt.systems.rbv.rcs import RcsActuator, RcsParams
 
 D2R = math.pi / 180
 
@@ -125,19 +124,18 @@ def test_loop_systems_ports_and_outputs_match_the_functions():
                                           np.full(3, 10.0), model))
 
 
-def test_rcs_lag_and_saturation():
-    rcs = RcsActuator(RcsParams())
-    assert rcs.GetInputPort("command").size() == 3 and rcs.GetOutputPort("moment").size() == 3
-    b = DiagramBuilder()
-    r = b.AddSystem(rcs)
-    c = b.AddSystem(ConstantVectorSource([1.0e6, 9.0e6, -9.0e6]))
-    b.Connect(c.get_output_port(), r.GetInputPort("command"))
-    sim = Simulator(b.Build())
-    sim.get_mutable_integrator().set_target_accuracy(1e-9)
-    sim.AdvanceTo(0.05)
-    m = r.GetOutputPort("moment").Eval(r.GetMyContextFromRoot(sim.get_context()))
-    f = 1 - math.exp(-1)
-    assert m == pytest.approx([1.0e6 * f, 5.0e6 * f, -3.0e6 * f], rel=1e-4)
+def test_the_period_is_a_constructor_argument():
+    """The diagram sets every stage's period; the filters' Euler steps follow it."""
+    f = ndi.RateCommandFilter(ndi.RateFilterParams(), period_s=0.005)
+    f, ctx = _drive(f, {"rate_command": [0.1, -0.2, 0.3]}, 20, h=0.005)
+    a = (1 - 0.005 / 0.05) ** 20
+    assert np.allclose(f.GetOutputPort("rate_reference").Eval(ctx), np.array([0.1, -0.2, 0.3]) * (1 - a))
+    with pytest.raises(ValueError, match=r"^tau_s: must be >= the controller period 0.1 s"):
+        ndi.RateCommandFilter(ndi.RateFilterParams(), period_s=0.1)
+    with pytest.raises(ValueError, match=r"^natural_frequency_rad_s: must be <= 0.5 / period_s"):
+        ndi.CommandPrefilter(ndi.PrefilterParams(), period_s=1.0)
+    with pytest.raises(ValueError, match=r"^period_s: must be > 0"):
+        ndi.SlowLoopNdi(ndi.SlowLoopParams(), None, period_s=0.0)
 
 
 def test_bad_parameters_name_the_field():
@@ -145,5 +143,3 @@ def test_bad_parameters_name_the_field():
         ndi.FastLoopNdi(ndi.FastLoopParams(gain_rad_s=[10.0, -1.0, 10.0]), None)
     with pytest.raises(ValueError, match="tau_s"):
         ndi.RateCommandFilter(ndi.RateFilterParams(tau_s=0.0))
-    with pytest.raises(ValueError, match="max_moment_Nm"):
-        RcsActuator(RcsParams(max_moment_Nm=[1.0, 2.0]))
