@@ -83,26 +83,39 @@ class Config:
         check_size("wind_ned_mps", self.wind_ned_mps, 3)
 
 
-def trim_table(config: Config, params: m.F16Params | None = None) -> list[tuple[str, tr.TrimResult]]:
-    """Trims of the approach conditions: level, coordinated turn, the glides."""
+def trim_table(config: Config, params: m.F16Params | None = None) -> list[tuple[str, object]]:
+    """Trims of the approach conditions: level, coordinated turn, the glides, as
+    (condition, TrimResult); a condition the plant cannot trim gives (condition, reason)."""
     p = params or config.plant
     v, h = config.speed_mps, config.altitude_m
-    rows = [("level", tr.trim_level(v, h, p)),
-            (f"turn {config.turn_bank_deg:g} deg bank",
-             tr.trim_turn(v, h, math.radians(config.turn_bank_deg), p))]
+    conditions = [("level", lambda: tr.trim_level(v, h, p)),
+                  (f"turn {config.turn_bank_deg:g} deg bank",
+                   lambda: tr.trim_turn(v, h, math.radians(config.turn_bank_deg), p))]
     for g in config.glide_gammas_deg:
-        rows.append((f"glide {g:g} deg", tr.trim_descent(v, h, math.radians(g), p)))
+        conditions.append((f"glide {g:g} deg",
+                           lambda g=g: tr.trim_descent(v, h, math.radians(g), p)))
+    rows = []
+    for name, solve in conditions:
+        try:
+            rows.append((name, solve()))
+        except ValueError as exc:
+            rows.append((name, f"no trim: {exc}"))
     return rows
 
 
 def linear_models(config: Config, params: m.F16Params | None = None) -> dict:
     """Short-period (alpha, q) models at the level trim for the plant c.g. and
-    ``linear_model_xcg``: {label: (xcg, A, B, eigenvalues)}."""
+    ``linear_model_xcg``: {label: (xcg, A, B, eigenvalues)}, or {label: reason} where
+    the plant has no level trim."""
     p = params or config.plant
     out = {}
     for label, xcg in (("plant", p.xcg), ("reference", config.linear_model_xcg)):
         pp = dataclasses.replace(p, xcg=xcg)
-        r = tr.trim_level(config.speed_mps, config.altitude_m, pp)
+        try:
+            r = tr.trim_level(config.speed_mps, config.altitude_m, pp)
+        except ValueError as exc:
+            out[label] = f"no trim: {exc}"
+            continue
         A, B = lin.linearize(r, pp).short_period()
         out[label] = (xcg, A, B, np.linalg.eigvals(A))
     return out
@@ -125,7 +138,11 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     """Trimmed F-16, open loop, an elevator doublet (``seed`` unused); ``config`` as
     loaded (and checked) by the scenario loader."""
     p = config.plant
-    trim = tr.trim_level(config.speed_mps, config.altitude_m, p)
+    try:
+        trim = tr.trim_level(config.speed_mps, config.altitude_m, p)
+    except ValueError as exc:
+        raise ValueError(f"config.speed_mps, altitude_m: no level trim of config.plant at "
+                         f"{config.speed_mps:g} m/s, {config.altitude_m:g} m ({exc})") from None
 
     lb = LoopBuilder("f16_open_loop")
     plant = lb.add(F16Plant(p, trim.state), "f16")

@@ -214,9 +214,14 @@ class Config:
                 check_range(f"integral_gain.{k}[{i}]", v, 0.0, 100.0)
             for i, v in enumerate(getattr(self.integral_limit, k)):
                 check_positive(f"integral_limit.{k}[{i}]", v)
+        lo_deg, hi_deg = self.actuator.position_min_deg, self.actuator.position_max_deg
         for i, f in enumerate(self.failures):
             if f.surface >= 5:
                 raise ValueError(f"failures[{i}].surface: must be < 5 (got {f.surface})")
+            if f.mode == "hardover" and not lo_deg <= f.position_deg <= hi_deg:
+                raise ValueError(f"failures[{i}].position_deg: must be within the actuator's "
+                                 f"limits [{fmt(lo_deg)}, {fmt(hi_deg)}] deg "
+                                 f"(got {fmt(f.position_deg)})")
         check_size("initial_offset_m", self.initial_offset_m, 2)
         for i, d in enumerate(self.initial_offset_m):
             check_range(f"initial_offset_m[{i}]", d, -200.0, 200.0)
@@ -231,9 +236,14 @@ def controller_name(config: Config) -> str:
 # Trim, the stage limits and the parameters of each stage
 # ---------------------------------------------------------------------------
 def start_trim(config: Config):
-    """Wings-level trim at the path start speed and altitude (R13)."""
+    """Wings-level trim at the path start speed and altitude (R13); a ValueError naming
+    the YAML keys when the plant has none there."""
     tp = config.trajectory
-    return f16trim.trim_level(tp.speed_mps, tp.altitude_m, config.plant)
+    try:
+        return f16trim.trim_level(tp.speed_mps, tp.altitude_m, config.plant)
+    except ValueError as exc:
+        raise ValueError(f"config.trajectory.speed_mps, altitude_m: no level trim of config.plant "
+                         f"at {fmt(tp.speed_mps)} m/s, {fmt(tp.altitude_m)} m ({exc})") from None
 
 
 def stage_limits(config: Config, tr) -> dict:

@@ -24,6 +24,9 @@ _COLUMNS = ("alpha_deg", "beta_deg", "phi_deg", "theta_deg", "throttle", "elevat
 def _trim_rows(config: dg.Config) -> list[dict]:
     rows = []
     for name, r in dg.trim_table(config):
+        if isinstance(r, str):                  # the plant has no trim there: the reason
+            rows.append({"condition": name, "reason": r})
+            continue
         s, c = r.state, r.controls
         rows.append({"condition": name,
                      "alpha_deg": math.degrees(s[1]), "beta_deg": math.degrees(s[2]),
@@ -37,7 +40,11 @@ def _trim_rows(config: dg.Config) -> list[dict]:
 
 def _linear(config: dg.Config) -> dict:
     out = {}
-    for label, (xcg, A, B, ev) in dg.linear_models(config).items():
+    for label, model in dg.linear_models(config).items():
+        if isinstance(model, str):
+            out[label] = {"reason": model}
+            continue
+        xcg, A, B, ev = model
         out[label] = {"xcg": xcg, "A": A.tolist(), "B": B.tolist(),
                       "eigenvalues_real": np.real(ev).tolist(),
                       "eigenvalues_imag": np.imag(ev).tolist()}
@@ -51,11 +58,17 @@ def trim_markdown(rows: list[dict], linear: dict) -> str:
     head = "| condition | " + " | ".join(_COLUMNS) + " |"
     lines = [head, "|" + "---|" * (len(_COLUMNS) + 1)]
     for r in rows:
+        if "reason" in r:
+            lines.append(f"| {r['condition']} | {r['reason']} |" + " |" * (len(_COLUMNS) - 1))
+            continue
         lines.append(f"| {r['condition']} | " + " | ".join(
             f"{r[k]:.2e}" if k == "max_residual" else f"{r[k]:.4f}" for k in _COLUMNS) + " |")
     lines += ["", "Short-period model (alpha [rad], q [rad/s]; inputs el_left, el_right [rad]):", ""]
     for label in ("plant", "reference", "paper"):
         d = linear[label]
+        if "reason" in d:
+            lines.append(f"- {label}: {d['reason']}")
+            continue
         ev = ", ".join(f"{a:+.4f}" + (f"{b:+.4f}j" if abs(b) > 1e-12 else "")
                        for a, b in zip(d["eigenvalues_real"], d["eigenvalues_imag"]))
         xcg = f" (xcg {d['xcg']:g})" if "xcg" in d else ""
