@@ -260,11 +260,16 @@ def _fig4(data: RunData, config: dg.Config, td: dict, out_dir: Path) -> Path:
     a1.set_ylabel("north x (runway) [m]")
     a1.grid(True, alpha=0.3)
     a1.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
-    # inset: the touchdown zone, 10 m either side of the centreline (x stretched)
+    # inset: the touchdown zone, at least 10 m either side of the centreline (x stretched),
+    # widened to show a touchdown outside the box
     ins = a1.inset_axes([1.04, 0.0, 0.3, 0.55])
     _ground_track(ins, P, north, east, td)
-    ins.set_xlim(-10.0, 10.0)
-    ins.set_ylim(PILL_BOX["x"][0] - 150.0, PILL_BOX["x"][1] + 150.0)
+    lo, hi, half = PILL_BOX["x"][0] - 150.0, PILL_BOX["x"][1] + 150.0, 10.0
+    if td.get("occurred"):
+        lo, hi = min(lo, td["x_m"] - 100.0), max(hi, td["x_m"] + 100.0)
+        half = max(half, abs(td["y_m"]) + 3.0)
+    ins.set_xlim(-half, half)
+    ins.set_ylim(lo, hi)
     ins.set_title("touchdown zone (x not to scale)", fontsize=7)
     ins.tick_params(labelsize=6)
     ins.grid(True, alpha=0.3)
@@ -334,6 +339,7 @@ def _fig5(data: RunData, out_dir: Path) -> Path:
         ax.set_xlabel(xl)
         ax.grid(True, alpha=0.3)
     axes[0].set_xlim(float(np.max(h)) + 10.0, 0.0)
+    axes[1].set_xlim(0.0, float(t[-1]))
     return save(fig, out_dir / "fig5_winds.png")
 
 

@@ -13,7 +13,7 @@ Actuator (surface) order of the landing: ``SURFACES`` = [el_l, el_r, ail_l, ail_
   permutation to the actuator order.
 
 Both are constant matrices, so the block is Drake's C++ ``MatrixGain``.
-``equivalent_surfaces`` is the inverse map used for delta^Delta (spec R2):
+``EQUIVALENT`` is the inverse map used for delta^Delta (spec R2; the NN2, NN3 inputs):
 delta_a_eq = (ail_r - ail_l)/2, delta_e_eq = (el_l + el_r)/2, delta_r.
 """
 
@@ -52,11 +52,6 @@ def output_names(kind: str) -> tuple:
 EQUIVALENT = np.array([[0.0, 0.0, -0.5, 0.5, 0.0],     # delta_a_eq
                        [0.5, 0.5, 0.0, 0.0, 0.0],      # delta_e_eq
                        [0.0, 0.0, 0.0, 0.0, 1.0]])     # delta_r
-
-
-def equivalent_surfaces(surfaces) -> np.ndarray:
-    """(delta_a, delta_e, delta_r) equivalent of a 5-vector in ``SURFACES`` order [rad]."""
-    return EQUIVALENT @ np.asarray(surfaces, float)
 
 
 class Allocation(MatrixGain):

@@ -4,7 +4,7 @@ import pytest
 
 from neuroadapt.plants.f16 import model as m
 from neuroadapt.systems.landing.allocation import (EQUIVALENT, Allocation, allocation_matrix,
-                                           equivalent_surfaces, output_names)
+                                                   output_names)
 
 
 def test_ssrc_gives_plant_the_commanded_sl_surfaces():
@@ -15,7 +15,7 @@ def test_ssrc_gives_plant_the_commanded_sl_surfaces():
     s = allocation_matrix("ssrc") @ [da, de, dr]
     el_l, el_r, ail_l, ail_r, rdr = s
     assert (el_l, el_r, ail_l, ail_r, rdr) == pytest.approx((de, de, -da, da, dr))
-    assert equivalent_surfaces(s) == pytest.approx([da, de, dr])
+    assert EQUIVALENT @ np.asarray(s, float) == pytest.approx([da, de, dr])
     # through the plant: same coefficients as the book's single surfaces
     x = np.zeros(13)
     x[0], x[1], x[11] = 83.0, 0.2, 600.0
