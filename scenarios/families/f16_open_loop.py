@@ -15,7 +15,7 @@ import numpy as np
 from neuroadapt.diagrams import f16_open_loop as dg
 from neuroadapt.plants.f16 import linearize as lin
 from neuroadapt.scenarios.family import Family, RunData
-from neuroadapt.scenarios.plotting import figure, finish, mark_times, save
+from neuroadapt.scenarios.plotting import Curve, Panel, Plot, draw, mark_times
 
 _COLUMNS = ("alpha_deg", "beta_deg", "phi_deg", "theta_deg", "throttle", "elevator_deg",
             "aileron_deg", "rudder_deg", "thrust_kN", "turn_rate_deg_s", "max_residual")
@@ -103,41 +103,33 @@ def metrics(data: RunData, config: dg.Config) -> dict:
             "nz_min": float(np.min(nz)), "nz_max": float(np.max(nz))}
 
 
-def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
-    out_dir = Path(out_dir)
-    files = []
-    t = data.times["state"]
-    if t.size == 0:
-        return files
+def time_plots(config: dg.Config) -> list[Plot]:
+    """The doublet response (alpha, q, V, h, elevators, n_z) as a panel spec."""
     d = config.doublet
     marks = [d.start_s, d.start_s + 2 * d.half_period_s]
-    fig, axes = figure(6, f"{data.scenario}: open loop from level trim, elevator doublet "
-                          f"(xcg {config.plant.xcg:g}, V {config.speed_mps:g} m/s, "
-                          f"h {config.altitude_m:g} m)", row_height=1.8)
-    axes[0].plot(t, np.degrees(data.column("state", "alpha")), lw=1, label="alpha (inertial)")
-    axes[0].plot(data.times["wind_axes"], np.degrees(data.column("wind_axes", "alpha")),
-                 "--", lw=1, label="alpha (air)")
-    axes[0].set_ylabel("angle of attack [deg]")
-    axes[1].plot(t, np.degrees(data.column("state", "q")), lw=1)
-    axes[1].set_ylabel("pitch rate q [deg/s]")
-    axes[2].plot(t, data.column("state", "V"), lw=1)
-    axes[2].set_ylabel("speed V [m/s]")
-    axes[3].plot(t, data.column("state", "h"), lw=1)
-    axes[3].set_ylabel("altitude h [m]")
-    tc = data.times["controls"]
-    axes[4].plot(tc, np.degrees(data.column("controls", "elevator_left")), lw=1,
-                 label="left elevator")
-    axes[4].plot(tc, np.degrees(data.column("controls", "elevator_right")), "--", lw=1,
-                 label="right elevator")
-    axes[4].set_ylabel("elevator [deg]")
-    axes[5].plot(data.times["flight_data"], data.column("flight_data", "nz"), lw=1)
-    axes[5].set_ylabel("load factor n_z [-]")
-    axes[5].set_xlabel("time [s]")
-    for ax in axes:
-        mark_times(ax, marks, "doublet start / end")
-    finish(fig, axes, data)
-    files.append(save(fig, out_dir / "doublet_response.png"))
-    return files
+
+    def doublet(ax, data):                 # named once, in the first panel's legend
+        mark_times(ax, marks, "doublet start / end" if ax is ax.figure.axes[0] else None)
+
+    title = (f"open loop from level trim, elevator doublet (xcg {config.plant.xcg:g}, "
+             f"V {config.speed_mps:g} m/s, h {config.altitude_m:g} m)")
+    deg = math.degrees(1.0)
+    return [Plot("doublet_response.png", title, [
+        Panel("angle of attack [deg]", [Curve("state", "alpha", "alpha (inertial)", scale=deg),
+                                        Curve("wind_axes", "alpha", "alpha (air)", scale=deg,
+                                              style="--")], extra=doublet),
+        Panel("pitch rate q [deg/s]", [Curve("state", "q", scale=deg)], extra=doublet),
+        Panel("speed V [m/s]", [Curve("state", "V")], extra=doublet),
+        Panel("altitude h [m]", [Curve("state", "h")], extra=doublet),
+        Panel("elevator [deg]", [Curve("controls", "elevator_left", "left elevator", scale=deg),
+                                 Curve("controls", "elevator_right", "right elevator",
+                                       scale=deg, style="--")], extra=doublet),
+        Panel("load factor n_z [-]", [Curve("flight_data", "nz")], extra=doublet),
+    ], needs=("state",))]
+
+
+def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
+    return draw(data, time_plots(config), out_dir)
 
 
 FAMILY = Family(config_type=dg.Config, build=dg.build, metrics=metrics, plots=plots,

@@ -18,7 +18,7 @@ from neuroadapt.diagrams import landing as dg
 from neuroadapt.plants.f16 import trim as f16trim
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import rms
-from neuroadapt.scenarios.plotting import figure, finish, save
+from neuroadapt.scenarios.plotting import Curve, Limits, Panel, Plot, draw, save
 from neuroadapt.systems.landing.allocation import SURFACES, output_names
 from neuroadapt.systems.landing.guidance import LandingPath
 from neuroadapt.systems.landing.stage import STAGE_OUTPUTS
@@ -343,62 +343,46 @@ def _fig5(data: RunData, out_dir: Path) -> Path:
     return save(fig, out_dir / "fig5_winds.png")
 
 
-def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
+def _integer_ticks(ax, data) -> None:
     from matplotlib.ticker import MaxNLocator
+    ax.yaxis.set_major_locator(MaxNLocator(integer=True))
+
+
+def time_plots(config: dg.Config) -> list[Plot]:
+    """The time-history figures (cf. paper Figs. 6-8), as panel specs."""
+    lo, hi = config.actuator.position_min_deg, config.actuator.position_max_deg
+    plots = [
+        Plot("fig6a_states.png", "states (cf. paper Figs. 6a-8a)", [
+            Panel("altitude [m]", [Curve("state", "h", "h"),
+                                   Curve("path", "h_ref", "h_ref", style="k--", lw=0.8)]),
+            Panel("speed [m/s]", [Curve("wind_axes", "V_a", "V_a (airspeed)"),
+                                  Curve("path", "V_ref", "V_d", style="k--", lw=0.8)]),
+            Panel("sideslip [deg]", [Curve("wind_axes", "beta_a", "beta_a", scale=R2D)]),
+            Panel("cross-track [m]", [Curve("path", "cross_track", "y (cross-track)")]),
+        ], needs=("state",)),
+        Plot("fig6b_surfaces_throttle.png", "surfaces and throttle (cf. paper Figs. 6b-8b)",
+             [Panel(f"{s} [deg]", [Curve("controls", s, s, scale=R2D)],
+                    limits=[Limits([lo, hi], color="0.5")]) for s in SURFACES]
+             + [Panel("throttle [-]", [Curve("controls", "throttle", "throttle")])],
+             needs=("controls",)),
+    ]
+    if isinstance(config.controller, dg.Abnc):
+        outs = {"nn3": STAGE_OUTPUTS[3], "nn2": STAGE_OUTPUTS[2],
+                "nn1": output_names(config.allocation)}
+        plots.append(Plot("neurons.png", "neurons per MISO network", [
+            Panel("neurons [-]", [Curve(k, f"neurons_{o}", f"{k.upper()} {o}", step=True)
+                                  for k in ("nn3", "nn2", "nn1") for o in outs[k]],
+                  extra=_integer_ticks)], needs=("nn1",)))
+    return plots
+
+
+def plots(data: RunData, config: dg.Config, out_dir: Path) -> list:
     out_dir = Path(out_dir)
-    files = []
-    t = data.times.get("state", np.zeros(0))
-    if t.size == 0:
-        return files
+    if data.times.get("state", np.zeros(0)).size == 0:
+        return []
     td = touchdown(data, config)
-    files.append(_fig4(data, config, td, out_dir))
-    files.append(_fig4b(data, td, out_dir))
-    files.append(_fig5(data, out_dir))
-    # ---- Fig. 6a-like: states
-    col = data.column
-    fig, axes = figure(4, f"{data.scenario}: states (cf. paper Figs. 6a-8a)")
-    axes[0].plot(t, col("state", "h"), lw=1, label="h")
-    axes[0].plot(t, col("path", "h_ref"), "k--", lw=0.8, label="h_ref")
-    axes[0].set_ylabel("altitude [m]")
-    axes[1].plot(t, col("wind_axes", "V_a"), lw=1, label="V_a (airspeed)")
-    axes[1].plot(t, col("path", "V_ref"), "k--", lw=0.8, label="V_d")
-    axes[1].set_ylabel("speed [m/s]")
-    axes[2].plot(t, col("wind_axes", "beta_a") * R2D, lw=1, label="beta_a")
-    axes[2].set_ylabel("sideslip [deg]")
-    axes[3].plot(t, col("path", "cross_track"), lw=1, label="y (cross-track)")
-    axes[3].set_ylabel("cross-track [m]")
-    axes[3].set_xlabel("time [s]")
-    finish(fig, axes, data)
-    files.append(save(fig, out_dir / "fig6a_states.png"))
-    # ---- Fig. 6b-like: surfaces and throttle
-    fig, axes = figure(6, f"{data.scenario}: surfaces and throttle (cf. paper Figs. 6b-8b)",
-                       row_height=1.6)
-    for i, s in enumerate(SURFACES):
-        axes[i].plot(t, col("controls", s) * R2D, lw=1, label=s)
-        axes[i].axhline(config.actuator.position_max_deg, color="0.5", lw=0.6, ls="--")
-        axes[i].axhline(config.actuator.position_min_deg, color="0.5", lw=0.6, ls="--")
-        axes[i].set_ylabel(f"{s} [deg]")
-    axes[5].plot(t, col("controls", "throttle"), lw=1, label="throttle")
-    axes[5].set_ylabel("throttle [-]")
-    axes[5].set_xlabel("time [s]")
-    finish(fig, axes, data)
-    files.append(save(fig, out_dir / "fig6b_surfaces_throttle.png"))
-    # ---- neuron counts (ABNC only)
-    if not isinstance(config.controller, dg.Abnc):
-        return files
-    fig, axes = figure(1, f"{data.scenario}: neurons per MISO network")
-    for key in ("nn3", "nn2", "nn1"):
-        for lab in data.signals[key]:
-            if lab.startswith("neurons_"):
-                name = lab.split(" [")[0]
-                axes[0].plot(data.times[key], col(key, name), lw=1,
-                             label=f"{key.upper()} {name[8:]}")
-    axes[0].yaxis.set_major_locator(MaxNLocator(integer=True))
-    axes[0].set_ylabel("neurons [-]")
-    axes[0].set_xlabel("time [s]")
-    finish(fig, axes, data)
-    files.append(save(fig, out_dir / "neurons.png"))
-    return files
+    files = [_fig4(data, config, td, out_dir), _fig4b(data, td, out_dir), _fig5(data, out_dir)]
+    return files + draw(data, time_plots(config), out_dir)
 
 
 def after_run(closed_loop, root_context, data: RunData, config) -> None:
