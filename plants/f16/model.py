@@ -276,7 +276,9 @@ def thrust_command(throttle: float, altitude_m: float, mach: float) -> float:
 # ---------------------------------------------------------------------------
 # The model
 # ---------------------------------------------------------------------------
-from neuroadapt.plants.f16.atmosphere import adc as _adc  # noqa: E402
+from neuroadapt.plants.f16 import atmosphere as _atm  # noqa: E402
+
+_adc = _atm.adc
 
 _MASS = d.MASS_KG
 _G = d.G_MPS2
@@ -285,6 +287,20 @@ _IXX, _IYY, _IZZ, _IXZ = d.IXX, d.IYY, d.IZZ, d.IXZ
 _XCGR = d.XCG_REF
 _CZ_EL = d.CZ_EL_PER_DEG
 _CZB = d.CZ_BETA_DEG_SCALE
+
+# Fused rows for ``evaluate``: the same numbers as the tables above, grouped so that
+# one index fetches every table that shares the breakpoints.
+_CXM = [[(a, b) for a, b in zip(ra, rb)] for ra, rb in zip(_CX, _CM)]
+_CLN = [[(a, b) for a, b in zip(ra, rb)] for ra, rb in zip(_CL, _CN)]
+_LAT = [[t for t in zip(*rows)] for rows in zip(_DLDA, _DLDR, _DNDA, _DNDR)]
+_AROW = [(z,) + tuple(dr) for z, dr in zip(_CZ0, np.asarray(d.DAMP, float).tolist())]
+_THR = [[t for t in zip(*rows)] for rows in zip(_TIDL, _TMIL, _TMAX)]
+_TG_BREAK, _TG_LOW = d.TGEAR_BREAK, d.TGEAR_LOW_SLOPE
+_TG_HIGH, _TG_OFF = d.TGEAR_HIGH_SLOPE, d.TGEAR_HIGH_OFFSET
+
+_ADC_TFAC, _ADC_RHO, _ADC_EXP = _atm._TFAC_PER_M, _atm._RHO_SI, d.ADC_RHO_EXP
+_ADC_A, _ADC_STRAT = _atm._A_SI, _atm._STRAT_M
+_ADC_T0, _ADC_TSTRAT = d.ADC_T0_R, d.ADC_T_STRAT_R
 
 
 def evaluate(x, u, wind_ned, params: F16Params):
@@ -308,6 +324,12 @@ def evaluate(x, u, wind_ned, params: F16Params):
         (airspeed m/s, alpha_air rad, beta_air rad, qbar Pa, mach, n_z [-],
         C_bn rows (tuple of 9: body-from-NED direction cosines), u, v, w inertial m/s)
     """
+    # One pass, written for speed: every table lookup of the helpers above
+    # (``_ia``, ``_i1``, ``_lin``, ``_bil``), ``tgear``, ``table_thrust_lbf`` and
+    # ``atmosphere.adc`` is inlined with the same operations in the same order, so the
+    # numbers are those of the straightforward code bit for bit
+    # (tests/plants/test_f16_speed.py keeps that code as the reference and compares
+    # with ==).  Tables that share breakpoints are read through fused rows.
     (vt, alpha, beta, phi, theta, psi, p, q, r, _n, _e, h, thrust) = x
     thtl, el_l, el_r, ail_l, ail_r, rdr = u
     wn, we, wd = wind_ned
@@ -351,7 +373,11 @@ def evaluate(x, u, wind_ned, params: F16Params):
         den = math.hypot(ua, wa)
         caa, saa = ua / den, wa / den
 
-    rho, mach, qbar, _ps = _adc(h, vta)
+    # --- air data (atmosphere.adc)
+    tfac = 1.0 - _ADC_TFAC * h
+    rho = _ADC_RHO * tfac ** _ADC_EXP
+    mach = vta / (_ADC_A * math.sqrt(_ADC_TSTRAT if h >= _ADC_STRAT else _ADC_T0 * tfac))
+    qbar = 0.5 * rho * vta * vta
 
     # --- aerodynamic coefficients (S&L F16 + CX..DNDR, DAMP), degrees inside
     a_deg = alfa * _R2D
@@ -360,34 +386,90 @@ def evaluate(x, u, wind_ned, params: F16Params):
     ail_deg = 0.5 * (ail_r - ail_l) * _R2D
     rdr_deg = rdr * _R2D
 
-    ia, fa = _ia(a_deg)
-    je, ge = _i1((el_deg + 24.0) / 12.0, 5)
-    jb, gb = _i1(abs(b_deg) / 5.0, 7)
-    jd, gd = _i1((b_deg + 30.0) / 10.0, 7)
+    # indices and fractions (_ia, _i1)
+    sx = (a_deg + 10.0) / 5.0
+    ia = math.floor(sx + 1e-12)
+    if sx - ia < 1e-12:
+        sx = float(ia)
+    if ia < 0:
+        ia = 0
+    elif ia > 10:
+        ia = 10
+    fa = sx - ia
+    sx = (el_deg + 24.0) / 12.0
+    je = math.floor(sx + 1e-12)
+    if sx - je < 1e-12:
+        sx = float(je)
+    if je < 0:
+        je = 0
+    elif je > 3:
+        je = 3
+    ge = sx - je
+    sx = abs(b_deg) / 5.0
+    jb = math.floor(sx + 1e-12)
+    if sx - jb < 1e-12:
+        sx = float(jb)
+    if jb < 0:
+        jb = 0
+    elif jb > 5:
+        jb = 5
+    gb = sx - jb
+    sx = (b_deg + 30.0) / 10.0
+    jd = math.floor(sx + 1e-12)
+    if sx - jd < 1e-12:
+        sx = float(jd)
+    if jd < 0:
+        jd = 0
+    elif jd > 5:
+        jd = 5
+    gd = sx - jd
+    ga = 1.0 - fa
 
-    cxt = _bil(_CX, ia, fa, je, ge)
+    # CX, CM (alpha, el): _bil
+    r0, r1 = _CXM[ia], _CXM[ia + 1]
+    (x00, m00), (x01, m01) = r0[je], r0[je + 1]
+    (x10, m10), (x11, m11) = r1[je], r1[je + 1]
+    g1 = 1.0 - ge
+    cxt = g1 * (ga * x00 + fa * x10) + ge * (ga * x01 + fa * x11)
+    cmt = g1 * (ga * m00 + fa * m10) + ge * (ga * m01 + fa * m11)
+    # CL, CN (alpha, |beta|), odd in beta
+    r0, r1 = _CLN[ia], _CLN[ia + 1]
+    (l00, n00), (l01, n01) = r0[jb], r0[jb + 1]
+    (l10, n10), (l11, n11) = r1[jb], r1[jb + 1]
+    g1 = 1.0 - gb
+    clb = g1 * (ga * l00 + fa * l10) + gb * (ga * l01 + fa * l11)
+    cnb = g1 * (ga * n00 + fa * n10) + gb * (ga * n01 + fa * n11)
+    # DLDA, DLDR, DNDA, DNDR (alpha, beta)
+    r0, r1 = _LAT[ia], _LAT[ia + 1]
+    (la00, lr00, na00, nr00), (la01, lr01, na01, nr01) = r0[jd], r0[jd + 1]
+    (la10, lr10, na10, nr10), (la11, lr11, na11, nr11) = r1[jd], r1[jd + 1]
+    g1 = 1.0 - gd
+    dlda = g1 * (ga * la00 + fa * la10) + gd * (ga * la01 + fa * la11)
+    dldr = g1 * (ga * lr00 + fa * lr10) + gd * (ga * lr01 + fa * lr11)
+    dnda = g1 * (ga * na00 + fa * na10) + gd * (ga * na01 + fa * na11)
+    dndr = g1 * (ga * nr00 + fa * nr10) + gd * (ga * nr01 + fa * nr11)
+    # CZ0 and the damping derivatives (alpha): _lin
+    (z0, dxq0, dyr0, dyp0, dzq0, dlr0, dlp0, dmq0, dnr0, dnp0) = _AROW[ia]
+    (z1, dxq1, dyr1, dyp1, dzq1, dlr1, dlp1, dmq1, dnr1, dnp1) = _AROW[ia + 1]
+
     cyt = -0.02 * b_deg + 0.021 * (ail_deg / 20.0) + 0.086 * (rdr_deg / 30.0)
-    czt = _lin(_CZ0, ia, fa) * (1.0 - (b_deg / _CZB) ** 2) + _CZ_EL * el_deg
+    czt = (ga * z0 + fa * z1) * (1.0 - (b_deg / _CZB) ** 2) + _CZ_EL * el_deg
     dail = ail_deg / 20.0
     drdr = rdr_deg / 30.0
     sgn = 1.0 if b_deg >= 0.0 else -1.0
-    clt = (sgn * _bil(_CL, ia, fa, jb, gb) + _bil(_DLDA, ia, fa, jd, gd) * dail
-           + _bil(_DLDR, ia, fa, jd, gd) * drdr)
-    cmt = _bil(_CM, ia, fa, je, ge)
-    cnt = (sgn * _bil(_CN, ia, fa, jb, gb) + _bil(_DNDA, ia, fa, jd, gd) * dail
-           + _bil(_DNDR, ia, fa, jd, gd) * drdr)
+    clt = sgn * clb + dlda * dail + dldr * drdr
+    cnt = sgn * cnb + dnda * dail + dndr * drdr
 
-    dmp = _DAMP
     tvt = 0.5 / vta
     b2v = _B * tvt
     cq = _CBAR * q * tvt
-    cxt += cq * _lin(dmp[0], ia, fa)
-    cyt += b2v * (_lin(dmp[1], ia, fa) * r + _lin(dmp[2], ia, fa) * p)
-    czt += cq * _lin(dmp[3], ia, fa)
-    clt += b2v * (_lin(dmp[4], ia, fa) * r + _lin(dmp[5], ia, fa) * p)
+    cxt += cq * (ga * dxq0 + fa * dxq1)
+    cyt += b2v * ((ga * dyr0 + fa * dyr1) * r + (ga * dyp0 + fa * dyp1) * p)
+    czt += cq * (ga * dzq0 + fa * dzq1)
+    clt += b2v * ((ga * dlr0 + fa * dlr1) * r + (ga * dlp0 + fa * dlp1) * p)
     dx = _XCGR - params.xcg
-    cmt += cq * _lin(dmp[6], ia, fa) + czt * dx
-    cnt += b2v * (_lin(dmp[7], ia, fa) * r + _lin(dmp[8], ia, fa) * p) - cyt * dx * _CBAR / _B
+    cmt += cq * (ga * dmq0 + fa * dmq1) + czt * dx
+    cnt += b2v * ((ga * dnr0 + fa * dnr1) * r + (ga * dnp0 + fa * dnp1) * p) - cyt * dx * _CBAR / _B
 
     # --- split-surface extension: differential elevator rolling moment
     clt += c[5] * (el_l - el_r)
@@ -443,7 +525,38 @@ def evaluate(x, u, wind_ned, params: F16Params):
     hdot = uu * sth - vv * s5 - ww * s8
 
     # --- engine: first-order lag to the S&L table thrust at the throttle
-    tcmd = table_thrust_lbf(tgear(thtl), h / _FT, mach) * _LBF
+    # (tgear, then table_thrust_lbf at (h / FT, mach))
+    power = (_TG_LOW * thtl if thtl <= _TG_BREAK else _TG_HIGH * thtl + _TG_OFF)
+    sx = (h / _FT) / 10000.0
+    i = math.floor(sx + 1e-12)
+    if sx - i < 1e-12:
+        sx = float(i)
+    if i < 0:
+        i = 0
+    elif i > 4:
+        i = 4
+    f = sx - i
+    sx = mach / 0.2
+    j = math.floor(sx + 1e-12)
+    if sx - j < 1e-12:
+        sx = float(j)
+    if j < 0:
+        j = 0
+    elif j > 4:
+        j = 4
+    g = sx - j
+    r0, r1 = _THR[i], _THR[i + 1]
+    (i00, m00, x00), (i01, m01, x01) = r0[j], r0[j + 1]
+    (i10, m10, x10), (i11, m11, x11) = r1[j], r1[j + 1]
+    gf = 1.0 - f
+    g1 = 1.0 - g
+    tmil = g1 * (gf * m00 + f * m10) + g * (gf * m01 + f * m11)
+    if power < 50.0:
+        tidl = g1 * (gf * i00 + f * i10) + g * (gf * i01 + f * i11)
+        tcmd = (tidl + (tmil - tidl) * power * 0.02) * _LBF
+    else:
+        tmax = g1 * (gf * x00 + f * x10) + g * (gf * x01 + f * x11)
+        tcmd = (tmil + (tmax - tmil) * (power - 50.0) * 0.02) * _LBF
     thrustdot = (tcmd - thrust) / params.engine_tau_s
 
     xdot = [vtdot, alphadot, betadot, phidot, thetadot, psidot, pdot, qdot, rdot,

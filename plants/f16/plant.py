@@ -17,20 +17,26 @@ output ``flight_data`` (3)
     [dynamic pressure Pa, Mach -, normal load factor n_z -] (n_z = -Z_aero/(m g),
     S&L AN).  Direct feedthrough from both inputs.
 
-The model is evaluated once per context (state, controls, wind) into a cache
-entry that the derivatives and every output port read: a controller sampling
-``wind_axes`` and ``flight_data`` and the integrator's first stage at that time
-share one evaluation.
+The output ports ``wind_axes`` and ``flight_data`` read one model evaluation per
+context (state, controls, wind), kept in a cache entry.  The derivatives use that
+evaluation when it is up to date and otherwise evaluate the model directly, without
+storing it: in a sampled loop the controllers read the outputs before their update
+and the integrator's stages come after it, with new controls and wind, so the two
+never share a context there, and the cache's bookkeeping would be pure cost.
+``state`` is Drake's own continuous-state output port (no Python callback).  The
+numbers are those of the straightforward plant bit for bit
+(tests/plants/test_f16_speed.py).
 
 The plant is double-only: the inner loop is plain-float Python for speed (about
-20 us per derivative), so it is not scalar-convertible; linearise with
-``plants/f16/linearize.py`` (central differences) instead of Drake's Linearize.
+6 us per model evaluation on the quiet machine), so it is not scalar-convertible;
+linearise with ``plants/f16/linearize.py`` (central differences) instead of Drake's Linearize.
 """
 from __future__ import annotations
 
 import numpy as np
 from pydrake.common.value import AbstractValue
-from pydrake.systems.framework import BasicVector, LeafSystem, ValueProducer
+from pydrake.systems.framework import (BasicVector, ContinuousStateIndex, LeafSystem,
+                                       ValueProducer)
 
 from neuroadapt.plants.f16 import model as m
 from neuroadapt.params import check_size
@@ -68,15 +74,13 @@ class F16Plant(LeafSystem):
         self.DeclareContinuousState(BasicVector(self._x0))
         self._u_port = self.DeclareVectorInputPort("controls", m.N_CONTROL)
         self._w_port = self.DeclareVectorInputPort("wind_ned", 3)
-        xc = {self.xc_ticket()}
         self._eval_cache = self.DeclareCacheEntry(
             "model_evaluation",
             ValueProducer(allocate=AbstractValue.Make((None,)).Clone, calc=self._calc_model),
             prerequisites_of_calc={self.xc_ticket(), self._u_port.ticket(),
                                    self._w_port.ticket()})
         ev = {self._eval_cache.ticket()}
-        self.DeclareVectorOutputPort("state", m.N_STATE, self._calc_state,
-                                     prerequisites_of_calc=xc)
+        self.DeclareStateOutputPort("state", ContinuousStateIndex(0))
         self.DeclareVectorOutputPort("wind_axes", 6, self._calc_wind_axes,
                                      prerequisites_of_calc=ev)
         self.DeclareVectorOutputPort("flight_data", 3, self._calc_flight_data,
@@ -106,12 +110,16 @@ class F16Plant(LeafSystem):
 
     # -- dynamics
     def DoCalcTimeDerivatives(self, context, derivatives):
-        derivatives.get_mutable_vector().SetFromVector(self._eval_cache.Eval(context)[0])
+        cache = self._eval_cache
+        if cache.is_out_of_date(context):
+            xdot = m.evaluate(context.get_continuous_state_vector().CopyToVector().tolist(),
+                              self._u_port.Eval(context).tolist(),
+                              self._w_port.Eval(context).tolist(), self.params)[0]
+        else:
+            xdot = cache.Eval(context)[0]
+        derivatives.SetFromVector(xdot)
 
     # -- outputs
-    def _calc_state(self, context, output):
-        output.SetFromVector(context.get_continuous_state_vector().CopyToVector())
-
     def _calc_wind_axes(self, context, output):
         # the aerodynamic angles do not depend on the controls
         _xdot, ex, x, w = self._eval_cache.Eval(context)
