@@ -7,11 +7,15 @@ changes on every run.  ``readable_dot`` draws a loop the way a control engineer 
 
 - the signal path left to right: commands and guidance, the controller stages,
   allocation, actuators, failures, the plant at the right;
-- the plant's outputs are feedback: each is drawn once, dashed, back to a small
-  signal node (a bus) at the left, and the blocks that read it branch off that node,
-  so a plant read by many blocks (the landing's F-16: 11 readers) is not a tangle;
+- the plant's outputs are feedback: an output read by several blocks is drawn once,
+  dashed and labelled (``F16.state``), back along the drawing, with a tap (a dot)
+  before each column of blocks that read it, as drawn by hand; so a plant read by many
+  blocks (the landing's F-16: 11 readers, 3 outputs) is not a tangle.  Feedback edges
+  are written as reversed constrained edges (``dir=back``), so Graphviz gives them a
+  lane of their own instead of routing them across the boxes;
 - any other signal that goes back to an earlier block (an inner loop, a delayed
-  output) is dashed too; a legend says so;
+  output) is dashed too; a legend above the drawing says what solid, dashed and taps
+  mean;
 - one box per system, titled with its given name and its class; input ports on the
   left, output ports on the right, named (the ports that a diagram module labels with
   ``LoopBuilder.add(..., inputs=[...], outputs=[...])`` use those labels);
@@ -37,7 +41,7 @@ from pydrake.systems.primitives import VectorLogSink
 
 _LOG_PREFIX = "log_"
 _FEEDBACK = 'color="#5a6f8f", style=dashed'
-_BUS_MIN_READERS = 2
+_TAP_MIN_READERS = 2        # an output read by fewer blocks is one plain dashed edge
 
 
 def _esc(text: str) -> str:
@@ -284,7 +288,7 @@ def readable_dot(diagram, max_depth: int = 1, port_labels: dict | None = None,
     tapped: set = set()
     for (aid, i), rs in sorted(readers.items(), key=lambda kv: (int(kv[0][0][1:].split("_")[0]),
                                                                   kv[0])):
-        if len(rs) < _BUS_MIN_READERS:
+        if len(rs) < _TAP_MIN_READERS:
             continue
         s, k = g.exported.get((aid, i), (block_of[aid].system, i))
         label = port_labels.get(s.get_name(), (None, None))[1]
