@@ -43,7 +43,7 @@ from neuroadapt.plants.crane import (PIVOT_HEIGHT_M, STATE_LABELS, Coulomb, Cran
 from neuroadapt.systems.crane.hji import TERM_LABELS, HjiParams, HjiSlidingController
 from neuroadapt.systems.crane.rbf import AxisRbfNetwork, AxisRbfParams
 from neuroadapt.systems.crane.reference import (REFERENCE_LABELS, CraneReference, ReferenceParams,
-                                                reference)
+                                                Step, reference)
 from neuroadapt.systems.crane.saturation import ForceSaturation, SaturationParams
 from neuroadapt.systems.crane.sliding import (N_A, N_Q, SLIDING_LABELS, CraneSlidingVariable,
                                               DisturbanceFeatures)
@@ -156,7 +156,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     lb = LoopBuilder("crane_hji")
     crane = lb.add(CranePlant(config.plant, config.friction), "crane")
     rp, start = config.reference, list(config.initial_position_m)
-    if rp.profile == "step":     # a constant: a C++ source instead of a Python output
+    if isinstance(rp.profile, Step):     # a constant: a C++ source instead of a Python output
         ref = lb.add(ConstantVectorSource(reference(rp, 0.0, start)), "reference")
     else:
         ref = lb.add(CraneReference(rp, start), "reference")

@@ -4,4 +4,4 @@ base: crane
 description: "3-D crane, adaptive HJI + 2 RBF nets, step targets (1, 1, 3) m, 15 N"
 duration_s: 20.0
 config:
-  reference: {target_m: [1.0, 1.0, 3.0], profile: step}
+  reference: {target_m: [1.0, 1.0, 3.0]}

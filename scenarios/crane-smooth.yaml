@@ -5,4 +5,4 @@ diagram: crane
 base: crane
 description: "3-D crane, adaptive HJI + 2 RBF nets, minimum-jerk reference to (1, 0.5, 1.5) m, 15 N"
 config:
-  reference: {target_m: [1.0, 0.5, 1.5], profile: min_jerk, max_accel_m_s2: [0.2, 0.2, 0.3]}
+  reference: {profile: !MinJerk {max_accel_m_s2: [0.2, 0.2, 0.3]}}

@@ -4,6 +4,7 @@ import numpy as np
 
 from neuroadapt.diagrams import crane as dg
 from neuroadapt.plants.crane import PositionSign
+from neuroadapt.systems.crane.reference import MinJerk
 
 
 def _names(cl):
@@ -34,7 +35,7 @@ def test_the_diagram_sets_sizes_periods_and_the_reference_start():
     assert net2.GetInputPort("features").size() == 6          # (s_i, qd_i) per axis
     assert net1.bank.period_s == net2.bank.period_s == 0.004
     # a step reference is the target from t = 0; the min-jerk path starts at the initial position
-    c.reference.profile = "min_jerk"
+    c.reference.profile = MinJerk()
     ref = dg.build(c).diagram.GetSubsystemByName("reference")
     ctx = ref.CreateDefaultContext()
     np.testing.assert_allclose(ref.GetOutputPort("reference").Eval(ctx)[:3], [0.5, 0.0, 2.0])

@@ -71,7 +71,7 @@ def test_smooth_reference_keeps_swing_below_2deg_and_networks_beat_baseline():
     ("config.initial_position_m=[0.0, 0.0, -1.0]", "initial_position_m"),
     ("config.controller.gamma=0.0", "gamma"),
     ("config.friction=!Viscous {}", "friction"),
-    ("config.reference.profile=cubic", "profile"),
+    ("config.reference.profile=!Cubic {}", "profile"),
     ("config.disturbance_network.width=-1.0", "width"),
 ])
 def test_bad_config_names_the_field(override, field):

@@ -35,6 +35,11 @@ ALLOWED_IDLE: dict[str, str] = {
     # S_0 = exp(-||x + 3||^2) <= 3e-21 (measured), so its gain Gamma_0 (the paper's 0.1)
     # moves W^T S by less than a double resolves; the other six gammas act
     "config.nn.gamma[0]": "neuron 0 is never excited in helicopter-ppc (S_0 <= 3e-21)",
+    # crane: divergence monitors act only on a run that leaves them; the paper's run stays
+    # far inside (swing <= 5.3 deg of 60, travel <= 1 m of 20, rope <= 1.5 m of 20)
+    "config.monitor.swing_max_deg": "a divergence monitor: idle while the crane run is healthy",
+    "config.monitor.travel_max_m": "a divergence monitor: idle while the crane run is healthy",
+    "config.monitor.rope_max_m": "a divergence monitor: idle while the crane run is healthy",
 }
 
 

@@ -2,16 +2,16 @@
 import numpy as np
 import pytest
 
-from neuroadapt.systems.crane.reference import CraneReference, ReferenceParams, durations, reference
+from neuroadapt.systems.crane.reference import (CraneReference, MinJerk, ReferenceParams, durations,
+                                                reference)
 
 
 def test_step_and_min_jerk_references():
     step = ReferenceParams(target_m=[1.0, 0.5, 1.5])
     assert np.allclose(reference(step, 0.0), [1.0, 0.5, 1.5, 0, 0, 0, 0, 0, 0])
-    mj = ReferenceParams(target_m=[1.0, 0.5, 3.0], profile="min_jerk",
-                         max_accel_m_s2=[0.2, 0.2, 0.3])
+    mj = ReferenceParams(target_m=[1.0, 0.5, 3.0], profile=MinJerk(max_accel_m_s2=[0.2, 0.2, 0.3]))
     start = [0.0, 0.0, 1.0]
-    T = durations(mj, start)
+    T = durations(mj.target_m, mj.profile, start)
     ts = np.linspace(0, T.max() + 1, 4001)
     r = np.array([reference(mj, t, start) for t in ts])
     assert np.allclose(r[0], [0, 0, 1, 0, 0, 0, 0, 0, 0])
@@ -27,8 +27,8 @@ def test_step_and_min_jerk_references():
     c = blk.CreateDefaultContext()
     c.SetTime(2.0)
     assert np.allclose(blk.GetOutputPort("reference").Eval(c), reference(mj, 2.0, start))
-    with pytest.raises(ValueError, match="profile"):
-        CraneReference(ReferenceParams(profile="cubic"))
+    with pytest.raises(ValueError, match="max_accel_m_s2"):
+        CraneReference(ReferenceParams(profile=MinJerk(max_accel_m_s2=[0.2, 0.0, 0.3])))
     with pytest.raises(ValueError, match="target_m: the rope length"):
         CraneReference(ReferenceParams(target_m=[1.0, 0.5, -1.0]))
 
