@@ -82,6 +82,8 @@ _HEADLINES = 8      # at most this many metric lines in the summary
 
 
 def _value(v) -> str:
+    if v is None:
+        return "null"
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, float):
@@ -113,12 +115,14 @@ def summary(result, out: Path) -> list[str]:
     for k in heads[:_HEADLINES]:
         v = m[k]
         e = legend.entry(result.scenario.family_name, k)
-        unit = f" {e.unit}" if e is not None and e.unit and e.unit != "count" and v is not None else ""
+        has_number = v is not None and not (isinstance(v, list) and all(x is None for x in v))
+        unit = f" {e.unit}" if e is not None and e.unit and e.unit != "count" and has_number else ""
         text = "null" + (f" ({reasons[k]})" if k in reasons else "") if v is None else _value(v) + unit
         lines.append(f"  {k:<{w}}  {text}")
     more = heads[_HEADLINES:] + groups
     if more:
-        lines.append(f"  more in report.md: {', '.join(more)}")
+        shown = more if len(more) <= 6 else more[:4] + [f"and {len(more) - 4} more"]
+        lines.append(f"  more in report.md: {', '.join(shown)}")
     lines.append(f"files: {out}/ (report.md, metrics.json, timeseries.npz, scenario.yaml, plots, "
                  f"diagram)")
     return lines

@@ -44,8 +44,13 @@ def run(name_or_path: str, overrides: Sequence[str] = (), out_dir=None,
     out = artifacts.prepare_out_dir(out_dir, scenario.name) if out_dir is not None else None
     closed_loop = simulation.build(scenario)
     notes = event_warnings(scenario, closed_loop)
-    for n in notes:
-        warnings.warn(n, stacklevel=2)
+    if len(notes) == 1:
+        warnings.warn(notes[0], stacklevel=2)
+    elif notes:                      # one line for all of them
+        late = [e for e in closed_loop.events if e.time_s > scenario.spec.duration_s]
+        warnings.warn(f"{len(late)} events are after the end of the run (duration_s = "
+                      f"{fmt(scenario.spec.duration_s)} s): they will not happen: "
+                      + "; ".join(f"{e.label} at t = {fmt(e.time_s)} s" for e in late), stacklevel=2)
     data = simulation.run_loop(scenario, closed_loop, progress)
     metrics = artifacts.run_metrics(scenario, data)
     analysis = (scenario.family.analysis(scenario.config)
