@@ -140,7 +140,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     dt = config.period_s
     lb = LoopBuilder(("rbv_nn" if robust else "rbv_nn_no_robust") if nn else "rbv_ndi")
     plant = lb.add(RbvPlant(config.plant), "rbv")
-    model_params = RbvParams(**{**vars(config.plant), "moment_scale": [1.0, 1.0, 1.0]})
+    model_params = dataclasses.replace(config.plant, perturbation=None)     # k = 1
     model = RbvNominalModel(model_params)
 
     times, vals = config.command.knots()

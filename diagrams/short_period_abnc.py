@@ -128,6 +128,10 @@ class Config:
                              f"(got {fmt(self.initial_alpha_deg)})")
         if self.actuator.size != 2:
             raise ValueError(f"actuator.size: must be 2 (left, right elevator) (got {self.actuator.size})")
+        # the failures against the elevators and their travel, at load time (the same
+        # checks the failure block makes when the diagram builds it)
+        SurfaceFailure(2, self.failures, position_limits_deg=(self.actuator.position_min_deg,
+                                                              self.actuator.position_max_deg))
         for i, net in enumerate(("nn1", "nn2")):
             params = getattr(self.controller, net, None)
             if params is not None and params.n_inputs not in (0, 3):

@@ -19,12 +19,14 @@ Kinematics (3.3, the paper's (63) slow loop):  Omega_dot = f_s(x) + g_s(alpha, b
 Dynamics (3.4, the paper's (63) fast loop):    J omega_dot = -omega x J omega + M_aero + M_act.
 
 Moment perturbation (spec 3.6, reading A9): the plant multiplies the TOTAL moment
-coefficients Cl, Cm, Cn by k = ``moment_scale`` (per axis) from t >= ``perturbation_onset_s``
-(k = 1 before); forces and the x_cg transfer term are not scaled.  Only the plant sees
+coefficients Cl, Cm, Cn by k = ``perturbation.scale`` (per axis) from t >=
+``perturbation.onset_s`` (k = 1 before; no ``perturbation``: k = 1 always); forces and the
+x_cg transfer term are not scaled.  Only the plant sees
 k; the controller's model (``RbvNominalModel``) always has k = 1.
 """
 import math
 from dataclasses import dataclass, field
+from typing import Optional
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
@@ -74,22 +76,43 @@ class RbvInitialState:
 
 
 @dataclass
+class MomentPerturbation:
+    """The plant's moment perturbation (spec 3.6): scale = (k_l, k_m, k_n) on Cl, Cm, Cn
+    (the paper's 30 %: 1.3 or 0.7), applied from onset_s on (0 = from the start)."""
+
+    scale: list[float] = field(default_factory=lambda: [1.3, 1.3, 1.3])
+    onset_s: float = 0.0
+
+    def check(self) -> None:
+        check_size("scale", self.scale, 3)
+        for i, v in enumerate(self.scale):
+            check_range(f"scale[{i}]", v, 0.0, 3.0)
+
+
+@dataclass
 class RbvParams:
     """Vehicle data (spec Table 2.2, thesis Table 2.1) and the perturbation.
 
     mass_kg, inertia_kg_m2 (J_x, J_y, J_z; J_xz = 0), x_cg_m (CG aft of the moment
     reference; 0 default, 4.467 m = thesis, scenario S3), thrust_N (along body x),
-    moment_scale (k_l, k_m, k_n of spec 3.6), perturbation_onset_s (k applies from this
-    time; 0 = from the start).
+    perturbation (``MomentPerturbation`` or None: the nominal aerodynamics).
     """
 
     mass_kg: float = 63500.0
     inertia_kg_m2: list[float] = field(default_factory=lambda: [637234.0, 6101181.0, 6101181.0])
     x_cg_m: float = 0.0
     thrust_N: float = 0.0
-    moment_scale: list[float] = field(default_factory=lambda: [1.0, 1.0, 1.0])
-    perturbation_onset_s: float = 0.0
+    perturbation: Optional[MomentPerturbation] = None
     initial: RbvInitialState = field(default_factory=RbvInitialState)
+
+    @property
+    def moment_scale(self) -> list[float]:
+        """k = (k_l, k_m, k_n) once the perturbation acts ([1, 1, 1] without one)."""
+        return list(self.perturbation.scale) if self.perturbation is not None else [1.0, 1.0, 1.0]
+
+    @property
+    def perturbation_onset_s(self) -> float:
+        return self.perturbation.onset_s if self.perturbation is not None else 0.0
 
     def check(self) -> None:
         check_positive("mass_kg", self.mass_kg)
@@ -98,10 +121,6 @@ class RbvParams:
             check_positive(f"inertia_kg_m2[{i}]", v)
         check_range("x_cg_m", self.x_cg_m, -30.0, 30.0)
         check_nonnegative("thrust_N", self.thrust_N)
-        check_size("moment_scale", self.moment_scale, 3)
-        for i, v in enumerate(self.moment_scale):
-            check_range(f"moment_scale[{i}]", v, 0.0, 3.0)
-        check_nonnegative("perturbation_onset_s", self.perturbation_onset_s)
 
 
 def aero_forces_moments(x, params: RbvParams, k=(1.0, 1.0, 1.0)):

@@ -4,4 +4,4 @@ diagram: rbv
 description: "RBV S1, moment coefficients x 0.7 (-30 %) from t = 0: NDI + SHL network + robust term"
 base: rbv
 config:
-  plant: {moment_scale: [0.7, 0.7, 0.7]}
+  plant: {perturbation: {scale: [0.7, 0.7, 0.7]}}

@@ -3,4 +3,4 @@ diagram: rbv
 description: "RBV S2: +30 % moment perturbation as a step at t = 20 s (adaptation transient)"
 base: rbv
 config:
-  plant: {moment_scale: [1.3, 1.3, 1.3], perturbation_onset_s: 20.0}
+  plant: {perturbation: {scale: [1.3, 1.3, 1.3], onset_s: 20.0}}

@@ -4,4 +4,4 @@ diagram: rbv
 description: "RBV S1, moment coefficients x 1.3 (+30 %) from t = 0: NDI + SHL network + robust term"
 base: rbv
 config:
-  plant: {moment_scale: [1.3, 1.3, 1.3]}
+  plant: {perturbation: {scale: [1.3, 1.3, 1.3]}}

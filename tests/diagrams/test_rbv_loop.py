@@ -6,6 +6,7 @@ import pytest
 from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 
 from neuroadapt.diagrams import rbv as dg
+from neuroadapt.plants.rbv import MomentPerturbation
 from neuroadapt.params import validate
 from neuroadapt.scenarios.loading import load_scenario
 from neuroadapt.systems.rbv.robust_term import RobustTermParams
@@ -56,7 +57,7 @@ def test_initial_conditions_start_in_the_reference():
 
 def test_same_seed_is_bit_identical_and_seed_changes_V0():
     cfg = dg.Config()
-    cfg.plant.moment_scale = [1.3, 1.3, 1.3]
+    cfg.plant.perturbation = MomentPerturbation(scale=[1.3, 1.3, 1.3])
     _, a = _run(cfg, 3.0)
     _, b = _run(cfg, 3.0)
     _, c = _run(cfg, 3.0, seed=1)

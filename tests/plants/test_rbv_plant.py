@@ -8,7 +8,7 @@ from scipy.integrate import solve_ivp
 
 from neuroadapt.plants import rbv_aero as aero
 from neuroadapt.plants import us76
-from neuroadapt.plants.rbv import (RbvInitialState, RbvNominalModel, RbvParams, RbvPlant,
+from neuroadapt.plants.rbv import (MomentPerturbation, RbvInitialState, RbvNominalModel, RbvParams, RbvPlant,
                                    aero_forces_moments, derivatives, slow_loop_terms)
 
 D2R = math.pi / 180
@@ -108,7 +108,7 @@ def _body_axis_rhs(params, k, moment_fn):
 
 def test_wind_axis_eom_match_body_axis_integration():
     """Spec 9.1: T = 200 kN, beta and bank excursions, time-varying moments, 20 s."""
-    params = RbvParams(thrust_N=2.0e5, moment_scale=[1.3, 0.7, 1.3])
+    params = RbvParams(thrust_N=2.0e5, perturbation=MomentPerturbation(scale=[1.3, 0.7, 1.3]))
     k = params.moment_scale
     init = RbvInitialState(alpha_deg=6.0, beta_deg=2.0, bank_deg=30.0, gamma_deg=3.0,
                            chi_deg=20.0, rates_rad_s=[0.05, 0.01, -0.02])
@@ -170,7 +170,7 @@ def test_slow_loop_terms_reproduce_kinematics():
 
 def test_perturbation_scales_moments_only_in_plant_and_after_onset():
     x = RbvInitialState(alpha_deg=8.0, beta_deg=1.0, rates_rad_s=[0.1, 0.05, -0.02]).state()
-    p = RbvParams(moment_scale=[1.3, 0.7, 1.3], perturbation_onset_s=20.0)
+    p = RbvParams(perturbation=MomentPerturbation(scale=[1.3, 0.7, 1.3], onset_s=20.0))
     base = aero_forces_moments(x, p)
     pert = aero_forces_moments(x, p, p.moment_scale)
     assert pert[:3] == base[:3]
@@ -179,6 +179,7 @@ def test_perturbation_scales_moments_only_in_plant_and_after_onset():
     assert plant.moment_scale_at(19.99) == (1.0, 1.0, 1.0)
     assert plant.moment_scale_at(20.0) == (1.3, 0.7, 1.3)
     assert RbvNominalModel(p).moments(x) == pytest.approx(base[3:6])
+    assert RbvPlant(RbvParams()).moment_scale_at(0.0) == (1.0, 1.0, 1.0)    # no perturbation
 
 
 def test_plant_ports_and_derivatives():
@@ -200,8 +201,8 @@ def test_plant_ports_and_derivatives():
 def test_bad_parameters_name_the_field():
     with pytest.raises(ValueError, match="mass_kg"):
         RbvPlant(RbvParams(mass_kg=-1.0))
-    with pytest.raises(ValueError, match="moment_scale"):
-        RbvPlant(RbvParams(moment_scale=[1.0, 1.0]))
+    with pytest.raises(ValueError, match=r"^RbvParams\.perturbation\.scale: must be a vector of length 3"):
+        RbvPlant(RbvParams(perturbation=MomentPerturbation(scale=[1.0, 1.0])))
     with pytest.raises(ValueError, match="h_m"):
         RbvPlant(RbvParams(initial=RbvInitialState(h_m=-5.0)))
 

@@ -31,6 +31,8 @@ CASES = [
     (SP, "config.command.filter_bandwidth_rad_s=0", "config.command.filter_bandwidth_rad_s: must be > 0 (got 0)"),
     (SP, "config.failures[0].effectiveness=2", "config.failures[0].effectiveness: must be in [0.0, 1.0] (got 2)"),
     (SP, "config.actuator.rate_limit_deg_s=0", "config.actuator.rate_limit_deg_s: must be > 0 (got 0)"),
+    (SP, "config.actuator.position_min_deg=-2.5",
+     "config.failures[0].position_deg: must be within the actuator's limits [-2.5, 25] deg (got -10)"),
     (SP, "config.plant.A=[[1,2],[3,nan]]", "config.plant.A: must be finite (got [[1, 2], [3, nan]])"),
 ]
 
