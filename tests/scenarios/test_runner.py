@@ -7,10 +7,6 @@ import pytest
 from neuroadapt import cli
 from neuroadapt.scenarios import runner
 
-#: the short-period failure is at 300 s: a test that shortens the run expects the warning
-SHORTENED = pytest.mark.filterwarnings("ignore:left elevator hardover -10 deg at t = 300 s is "
-                                       "after the end of the run:UserWarning")
-
 
 def test_list_shows_the_short_period_scenarios(capsys):
     assert cli.main(["list"]) == 0
@@ -83,7 +79,6 @@ def test_run_writes_every_artifact(tmp_path):
     assert list(ts["aircraft/labels"]) == ["alpha [rad]", "q [rad/s]"]
 
 
-@SHORTENED
 def test_same_scenario_same_numbers():
     a = runner.run("short-period", ["duration_s=15"], progress=None)
     b = runner.run("short-period", ["duration_s=15"], progress=None)
@@ -113,7 +108,6 @@ def test_diagram_command_writes_dot(tmp_path, capsys):
     assert "NN1_q_to_elevator" in dot and "elevator_failures" in dot
 
 
-@SHORTENED
 def test_ctrl_c_stops_cleanly_and_writes_partial_artifacts(tmp_path):
     """A KeyboardInterrupt during the run (here raised by the progress callback at
     t >= 2 s, as Ctrl-C would arrive) ends it as ``interrupted`` with its logs."""
