@@ -36,8 +36,10 @@ from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, 
 from neuroadapt.systems.landing.abnc import (LandingStageParams, NetworkGains, NetworkGrowth,
                                              Nn1Stage, Nn2Stage, Nn3Stage)
 from neuroadapt.systems.landing.allocation import ALLOCATIONS, SURFACES, Allocation, output_names
+from neuroadapt.systems.landing.flare import SinkRateFlare
 from neuroadapt.systems.landing.guidance import (COMMAND_LABELS, PATH_LABELS, LandingGuidance,
                                                  LandingPath, OuterLoopParams, TrajectoryParams)
+from neuroadapt.systems.landing.guidance_plus import LandingGuidancePlus
 from neuroadapt.systems.landing.ndi import (ControllerModel, LandingNdiParams, NdiK1Stage,
                                             NdiK2Stage, NdiK3Stage)
 from neuroadapt.systems.landing.stage import STAGE_ERRORS, STAGE_OUTPUTS
@@ -365,7 +367,9 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     plant = lb.add(F16Plant(config.plant, x0=x0), "F16")
     wind = lb.add(LandingWind(config.wind, seed=seed, period_s=dt,
                               ground_altitude_m=config.plant.ground_altitude_m), "wind")
-    guid = lb.add(LandingGuidance(config.trajectory, config.outer, dt), "guidance")
+    guidance = (LandingGuidancePlus if isinstance(config.trajectory.flare, SinkRateFlare)
+                else LandingGuidance)
+    guid = lb.add(guidance(config.trajectory, config.outer, dt), "guidance")
     s3, s2, s1 = controller_stages(config, tr)
     names = ("NN3_stage", "NN2_stage", "NN1_stage") if ctl == "abnc" else \
         ("NDI_K3_stage", "NDI_K2_stage", "NDI_K1_stage")

@@ -8,7 +8,9 @@ clipped at 10 ft:
   sigma_w = 0.1 W20,  sigma_u = sigma_w / (0.177 + 0.000823 h)^0.4;
 * medium/high altitude (h >= 2000 ft): L_u = 1750 ft, sigma_u from the
   probability-of-exceedance chart (8785C Fig. 7) at the POE of the W20 level;
-* 1000-2000 ft: both linear in h between the two (JSBSim's choice).
+* 1000-2000 ft: both linear in h between the two (JSBSim's choice);
+* W20 below 15 kt (the chart's lightest row): the chart sigma times W20 / 15 kt, so
+  that W20 = 0 is no turbulence at every height (the low-altitude sigma is 0.1 W20).
 
 Filter (8785C form): H_u(s) = sigma_u sqrt(2 L_u / (pi V)) / (1 + (L_u/V) s), i.e. a
 first-order Gauss-Markov process with variance sigma_u^2 and correlation time
@@ -25,7 +27,8 @@ tail wind component).
 Shear steps (R16): per NED axis a list of [altitude, value]: the value applies once
 h has first dropped below the altitude (latched; later steps override earlier).
 Defaults: east +5 m/s below 470 m, -5 m/s below 190 m; down -3 m/s (updraft) below
-150 m, +3 m/s (downdraft) below 90 m.
+150 m, +3 m/s (downdraft) below 90 m.  ``shear_scale`` multiplies every step value
+(1: as listed, 0: no shear); x * 1.0 is x, so scale 1 gives the same bytes.
 """
 
 import math
@@ -52,8 +55,10 @@ class TurbulenceParams:
     """Dryden turbulence (MIL-F-8785C).  ``w20_kt``: wind at 20 ft [kt] (15 light,
     30 moderate, 45 severe); ``poe``: probability of exceedance of the chart row used
     above 1000 ft (1e-2, 1e-3, 1e-5), or 0 for "follow W20": the chart sigma is then
-    interpolated linearly in W20 between the rows of 15, 30 and 45 kt (clamped outside),
-    so that a campaign varying W20 keeps the two altitude bands consistent;
+    interpolated linearly in W20 between the rows of 15, 30 and 45 kt (clamped above
+    45 kt), so that a campaign varying W20 keeps the two altitude bands consistent.
+    Below 15 kt the chart sigma (either way of choosing the row) is scaled by
+    W20 / 15 kt, so that W20 = 0 means no turbulence at any height (issue 16);
     ``axis``: only ``body_x`` (paper Sec. III)."""
 
     enabled: bool = True
@@ -81,9 +86,12 @@ def _steps_default_down():
 
 @dataclass
 class WindParams:
-    """Landing wind: turbulence + shear steps ([altitude m, value m/s] pairs)."""
+    """Landing wind: turbulence + shear steps ([altitude m, value m/s] pairs).
+    ``shear_scale`` multiplies every step value (1 = the spec's steps, 0 = no shear;
+    issue 16's wind envelope varies it)."""
 
     turbulence: TurbulenceParams = field(default_factory=TurbulenceParams)
+    shear_scale: float = 1.0
     north_steps_mps: list[list[float]] = field(default_factory=list)
     east_steps_mps: list[list[float]] = field(default_factory=_steps_default_east)
     down_steps_mps: list[list[float]] = field(default_factory=_steps_default_down)
@@ -95,6 +103,7 @@ class WindParams:
                     raise ValueError(f"{name}[{i}]: must be [altitude_m, value_mps] "
                                      f"(got {st!r})")
                 check_range(f"{name}[{i}][1]", float(st[1]), -50.0, 50.0)
+        check_range("shear_scale", self.shear_scale, 0.0, 5.0)
 
 
 def turbulence_scales(h_m: float, p: TurbulenceParams) -> tuple:
@@ -110,6 +119,10 @@ def turbulence_scales(h_m: float, p: TurbulenceParams) -> tuple:
                     for q in (1.0e-2, 1.0e-3, 1.0e-5)]
             return 1750.0, float(np.interp(p.w20_kt, (15.0, 30.0, 45.0), rows))
         return 1750.0, float(np.interp(hh, POE_TABLE_FT, POE_SIGMA_FT_S[p.poe]))
+    def high(hh, _high=high):
+        L, s = _high(hh)
+        # below the light-turbulence row the chart sigma goes linearly to 0 with W20
+        return L, (s * p.w20_kt / 15.0 if p.w20_kt < 15.0 else s)
     if h <= 1000.0:
         L, s = low(h)
     elif h >= 2000.0:
@@ -170,9 +183,10 @@ class LandingWind(LeafSystem):
         self.seed = int(seed)
         self.h_ground = float(ground_altitude_m)
         self._noise = NoiseStream(seed)
-        self._axes = [[list(map(float, s)) for s in self.params.north_steps_mps],
-                      [list(map(float, s)) for s in self.params.east_steps_mps],
-                      [list(map(float, s)) for s in self.params.down_steps_mps]]
+        k_s = float(self.params.shear_scale)
+        self._axes = [[[float(a), float(v) * k_s] for a, v in steps]
+                      for steps in (self.params.north_steps_mps, self.params.east_steps_mps,
+                                    self.params.down_steps_mps)]
         self.n_steps = sum(len(a) for a in self._axes)
         self._x = self.DeclareVectorInputPort("state", 13)
         self._wind = self.DeclareDiscreteState(3)

@@ -127,3 +127,43 @@ def test_poe_follows_w20():
     # below 1000 ft nothing changes
     assert (turbulence_scales(100.0, TurbulenceParams(w20_kt=37.5, poe=0.0))
             == turbulence_scales(100.0, TurbulenceParams(w20_kt=37.5, poe=1e-3)))
+
+
+@pytest.mark.parametrize("poe", [0.0, 1.0e-3])
+def test_w20_zero_is_no_turbulence_at_every_height(poe):
+    """W20 = 0: sigma_u = 0 below 1000 ft, in the blend and on the chart (issue 16)."""
+    for h in (3.0, 150.0, 400.0, 600.0, 900.0, 2000.0):
+        assert turbulence_scales(h, TurbulenceParams(w20_kt=0.0, poe=poe))[1] == 0.0
+    # and the block publishes no gust at 600 m (above 1000 ft, where the chart applies)
+    w = LandingWind(WindParams(turbulence=TurbulenceParams(w20_kt=0.0, poe=poe),
+                               east_steps_mps=[], down_steps_mps=[]), seed=3)
+    ctx = w.CreateDefaultContext()
+    _step(w, ctx, _state(600.0), 1.0)
+    assert list(w.GetOutputPort("wind_ned").Eval(ctx)) == [0.0, 0.0, 0.0]
+
+
+def test_chart_sigma_scales_with_w20_below_15_kt():
+    """Below 15 kt the chart row is scaled by W20/15.  Hand value at 2500 ft: the 1e-2
+    row interpolated between 1750 ft (6.9 ft/s) and 3750 ft (7.4 ft/s)."""
+    h = 2500.0 * FT                                # chart band, between 1750 and 3750 ft
+    row15 = (6.9 + (2500.0 - 1750.0) / 2000.0 * (7.4 - 6.9)) * FT
+    for w20 in (5.0, 10.0, 15.0):
+        L, s = turbulence_scales(h, TurbulenceParams(w20_kt=w20, poe=0.0))
+        assert L == pytest.approx(1750.0 * FT)
+        assert s == pytest.approx(row15 * w20 / 15.0, rel=1e-12)
+    # at and above 15 kt nothing changes (published scenarios: W20 = 30, POE 1e-3)
+    assert turbulence_scales(h, TurbulenceParams(w20_kt=30.0, poe=1e-3))[1] == pytest.approx(
+        (9.6 + 0.375 * (10.6 - 9.6)) * FT, rel=1e-12)
+
+
+def test_shear_scale_zero_and_half():
+    """shear_scale multiplies every step value: 0 removes the shear, 0.5 halves it."""
+    for k, east, down in ((0.0, 0.0, 0.0), (0.5, -2.5, -1.5), (1.0, -5.0, -3.0)):
+        w = LandingWind(WindParams(turbulence=TurbulenceParams(enabled=False), shear_scale=k))
+        ctx = w.CreateDefaultContext()
+        _step(w, ctx, _state(120.0), 0.05)
+        assert list(w.GetOutputPort("wind_ned").Eval(ctx)) == pytest.approx([0.0, east, down])
+        # the steps still latch (their times are logged) at scale 0
+        assert w.GetOutputPort("step_times").Eval(ctx)[2] >= 0.0
+    with pytest.raises(ValueError, match="shear_scale"):
+        LandingWind(WindParams(shear_scale=-1.0))

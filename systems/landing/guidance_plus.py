@@ -1,0 +1,65 @@
+"""ABNC+ guidance (issue 16, beyond paper 000): the paper's path, command generator
+and K4 (``guidance.LandingGuidance``, unchanged on segments 1-5) with the flare of
+``flare.SinkRateFlare`` (YAML ``trajectory.flare: !SinkRateFlare {...}``) in segment 6.
+
+In the flare, K4's altitude channel becomes gamma_d = asin(sat(h_dot_c / V_g)) with
+h_dot_c = -(h + T_L h_dot - h_a)/tau from the measured height and inertial climb
+rate (``flare.flare_climb_rate``); the published ``path`` output carries h_ref = the
+designed exponential at the flare time and h_dot_ref = h_dot_c.  The trigger (the
+first sample of segment 5 at h <= h_F), the speed schedule and the cross-track
+channel are the paper's.  With ``trigger_height_m`` the glide-2 line is the same and
+only extended down to that height (flare_altitude_m and flare_start_x_m moved along it).
+"""
+
+import dataclasses
+import math
+
+from neuroadapt.params import validated
+from neuroadapt.systems.landing.flare import (SinkRateFlare, exponential_flare,
+                                              flare_climb_rate, flare_constants)
+from neuroadapt.systems.landing.guidance import LandingGuidance, kinematics
+
+
+class LandingGuidancePlus(LandingGuidance):
+    """``LandingGuidance`` with the sink-rate flare (module docstring); the same ports:
+
+    Input ports: ``state`` (13) plant state [S&L SI].
+    Output ports (state outputs, one sample old): ``command`` (4) [chi_d rad, gamma_d rad,
+    V_d m/s, beta_d rad]; ``path`` (8) [segment -, cross-track m, h_ref m, h_dot_ref m/s
+    (in the flare: h_dot_c), chi_p rad, V_ref m/s, along-track x m, flare trigger time s].
+    """
+
+    def __init__(self, trajectory, outer, period_s: float = 0.02, name: str = "guidance"):
+        trajectory = validated(trajectory)
+        if not isinstance(trajectory.flare, SinkRateFlare):
+            raise ValueError(f"trajectory.flare: LandingGuidancePlus flies !SinkRateFlare "
+                             f"(got {type(trajectory.flare).__name__})")
+        self.flare = flare = trajectory.flare
+        h_f = flare.trigger_height_m
+        if h_f > 0.0 and h_f != trajectory.flare_altitude_m:
+            # the same glide line, ended (and the flare triggered) at h_f instead
+            tan2 = math.tan(math.radians(-trajectory.glide2_deg))
+            trajectory = dataclasses.replace(
+                trajectory, flare_altitude_m=h_f,
+                flare_start_x_m=trajectory.flare_start_x_m
+                + (trajectory.flare_altitude_m - h_f) / tan2)
+        super().__init__(trajectory, outer, period_s, name)
+        p = self.path.p
+        glide_sink = p.speed_mps * math.sin(math.radians(-p.glide2_deg))
+        self.tau, self.h_a = flare_constants(p.flare_altitude_m, p.touchdown_cg_height_m,
+                                             glide_sink, self.flare.sink_mps)
+
+    def evaluate(self, x, element: int, flare_t: float, t: float):
+        element, flare_t, cmd, path = super().evaluate(x, element, flare_t, t)
+        if flare_t < 0.0:
+            return element, flare_t, cmd, path
+        h = x[11]
+        _nd, _ed, hd, vg, _chi, _gam = kinematics(x)
+        hdot_c = flare_climb_rate(h, hd, self.tau, self.h_a, self.flare.lead_s)
+        sg = hdot_c / vg
+        gamma_d = math.asin(min(max(sg, -self._sin_g), self._sin_g))
+        h_ref = exponential_flare(t - flare_t, self.path.p.flare_altitude_m, self.tau,
+                                  self.h_a)[0]
+        cmd = (cmd[0], gamma_d, cmd[2], cmd[3])
+        path = (path[0], path[1], h_ref, hdot_c) + tuple(path[4:])
+        return element, flare_t, cmd, path
