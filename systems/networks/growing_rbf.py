@@ -440,9 +440,9 @@ class StackedWorkspace:
         U = np.empty((K, N, n + 2))
         ones = np.ones((K, N))
         ones.flags.writeable = False
-        k1 = [np.empty(K) for _ in range(6)]
+        k1 = [np.empty(K) for _ in range(4)]
         w = (ones, d2, ss, q, v, h, g_col[:, :, 0], g_col, R, R[:, :, 0], R[:, :, 1:1 + n],
-             R[:, :, 1 + n], U, U[:, :, 0], *k1)
+             R[:, :, 1 + n], U, U[:, :, 0], np.empty((K, 1)), *k1)
         self._sets[K, N, n] = w
         return w
 
@@ -481,10 +481,9 @@ def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarra
     separate calls; it costs about as many numpy calls as one.
     """
     (ones, d2, ss, q, v, h, g, g_col, R, phi, D, d2_s, U, U_w,
-     b0, sd, t1, t2, lam, out) = work.arrays(K, lay.N, lay.n)
+     t2c, t1, t2, lam, out) = work.arrays(K, lay.N, lay.n)
     Zr, P, W, mu, s, cnt, bias, outp = work.views(Z, K, lay)
     cnt += 1.0
-    b0[:] = bias
     np.subtract(x, mu, out=D)
     np.vecdot(D, D, out=d2)
     np.multiply(s, s, out=ss)
@@ -493,16 +492,12 @@ def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarra
         np.negative(q, out=q)
         np.exp(q, out=q)
         np.vecdot(q, W, out=out)
-        out += b0
-        outp[:] = out
+        np.add(out, bias, out=outp)                    # output = phi.W + b0
         return
     np.negative(q, out=phi)
     np.exp(phi, out=phi)
     np.vecdot(phi, W, out=t1)
-    t1 += b0
-    t1 *= omega
-    np.negative(e, out=sd)
-    sd -= t1                                           # sigma_dot = -e - omega (b0 + phi.W)
+    pw = t1.tolist()
     np.multiply(phi, W, out=g)
     g /= ss
     np.multiply(g, d2, out=v)
@@ -510,15 +505,19 @@ def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarra
     q += ones
     np.vecdot(phi, phi, out=t1)
     np.vecdot(v, q, out=t2)
-    t1 += 1.0
-    t2 *= 4.0
-    t1 += t2
-    np.multiply(sd, period_s, out=lam)
-    lam /= t1
-    b0 += lam
-    bias[:] = b0
-    np.multiply(lam, 2.0, out=t2)
-    g *= t2[:, None]
+    # the K scalars in plain floats, operation by operation those of step_inplace:
+    # sigma_dot = -e - omega (b0 + phi.W), lam = dt sigma_dot / (1 + phi.phi + 4 v.q)
+    pp, vq, b0, ek, om = t1.tolist(), t2.tolist(), bias.tolist(), e.tolist(), omega.tolist()
+    lam_l, b_l, two_l = [], [], []
+    for k in range(K):
+        lk = (-ek[k] - (pw[k] + b0[k]) * om[k]) * period_s / ((pp[k] + 1.0) + vq[k] * 4.0)
+        lam_l.append(lk)
+        b_l.append(b0[k] + lk)
+        two_l.append(lk * 2.0)
+    bias[:] = b_l
+    lam[:] = lam_l
+    t2c[:, 0] = two_l
+    g *= t2c
     np.divide(d2, s, out=d2_s)
     np.multiply(R, g_col, out=U)
     np.multiply(phi, lam[:, None], out=U_w)
@@ -527,12 +526,11 @@ def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarra
     h *= h
     h *= d2
     np.multiply(s, s, out=ss)
-    if ss.min() <= min_width * min_width:
+    if np.minimum.reduce(ss, axis=None) <= min_width * min_width:
         np.copysign(np.maximum(np.abs(s), min_width), s, out=s)
         np.multiply(s, s, out=ss)
     h /= ss
     np.negative(h, out=h)
     np.exp(h, out=h)
     np.vecdot(h, W, out=out)
-    out += b0
-    outp[:] = out
+    np.add(out, bias, out=outp)
