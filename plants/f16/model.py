@@ -632,10 +632,3 @@ def wind_axes(x, wind_ned, extras) -> tuple:
     ve = s2 * uu + s4 * vv + s7 * ww - we
     chi = math.atan2(ve, vn)
     return mu, gamma, chi
-
-
-def body_velocity(x) -> np.ndarray:
-    """Inertial velocity in body axes [u, v, w] (m/s) from (V, alpha, beta)."""
-    vt, a, b = float(x[0]), float(x[1]), float(x[2])
-    return np.array([vt * math.cos(a) * math.cos(b), vt * math.sin(b),
-                     vt * math.sin(a) * math.cos(b)])

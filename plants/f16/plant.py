@@ -104,10 +104,6 @@ class F16Plant(LeafSystem):
         xdot, ex = m.evaluate(x, u, w, self.params)
         value.set_value((xdot, ex, x, w))
 
-    def evaluation(self, context):
-        """(xdot, extras, x, wind) of ``model.evaluate`` at this context (cached)."""
-        return self._eval_cache.Eval(context)
-
     # -- dynamics
     def DoCalcTimeDerivatives(self, context, derivatives):
         cache = self._eval_cache
