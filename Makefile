@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY     := $(VENV)/bin/python
 OUT    ?= out
 
-.PHONY: setup demo test bench clean graphviz
+.PHONY: setup demo test test-full bench clean graphviz
 
 $(VENV)/.installed: pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -28,6 +28,10 @@ demo: setup
 
 test: setup
 	$(PY) -m pytest -q
+
+# Only the long runs (marker `reproduction`: each paper's case at full length).
+test-full: setup
+	NEUROADAPT_FULL=1 $(PY) -m pytest -q -m reproduction
 
 bench: setup
 	$(PY) benchmarks/run.py
