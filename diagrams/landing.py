@@ -181,7 +181,7 @@ class Config:
     allocation: str = "ssrc"
     period_s: float = 0.02
     plant: f16m.F16Params = field(default_factory=f16m.F16Params)
-    actuator: ActuatorParams = field(default_factory=lambda: ActuatorParams(size=5))
+    actuator: ActuatorParams = field(default_factory=ActuatorParams)
     throttle_limits: list[float] = field(default_factory=lambda: [0.0, 1.0])
     trajectory: TrajectoryParams = field(default_factory=TrajectoryParams)
     outer: OuterLoopParams = field(default_factory=OuterLoopParams)
@@ -197,9 +197,6 @@ class Config:
     def check(self) -> None:
         check_choice("allocation", self.allocation, ALLOCATIONS)
         check_positive("period_s", self.period_s)
-        if self.actuator.size != 5:
-            raise ValueError(f"actuator.size: must be 5 ({', '.join(SURFACES)}) "
-                             f"(got {self.actuator.size})")
         check_size("throttle_limits", self.throttle_limits, 2)
         lo, hi = self.throttle_limits
         if not 0.0 <= lo <= hi <= 1.0:
@@ -376,7 +373,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     nn3, nn2, nn1 = (lb.add(s, n) for s, n in zip((s3, s2, s1), names))
     alloc = lb.add(Allocation(config.allocation), f"{config.allocation.upper()}_allocation",
                    inputs=["NN1 command"], outputs=["surface commands"])
-    act = lb.add(Actuator(config.actuator, name="actuators"), "actuators")
+    act = lb.add(Actuator(config.actuator, len(SURFACES), name="actuators"), "actuators")
     fail = lb.add(SurfaceFailure(5, list(config.failures), name="surface_failures"),
                   "surface_failures")
     g_split = lb.add(Demultiplexer([3, 1]), "guidance_command_split", inputs=["command"],

@@ -110,7 +110,7 @@ class Config:
     initial_q_deg_s: float = 0.0
     plant: ShortPeriodParams = field(default_factory=ShortPeriodParams)
     command: PulseTrainParams = field(default_factory=PulseTrainParams)
-    actuator: ActuatorParams = field(default_factory=lambda: ActuatorParams(size=2))
+    actuator: ActuatorParams = field(default_factory=ActuatorParams)
     failures: list[FailureSpec] = field(default_factory=_failures_default)
     log_period_s: float = 0.02
     parameter_log_period_s: float = 0.1
@@ -126,8 +126,6 @@ class Config:
         if not abs(self.initial_alpha_deg) < math.degrees(ALPHA_ENVELOPE_RAD):
             raise ValueError(f"initial_alpha_deg: must be inside the +/-90 deg envelope "
                              f"(got {fmt(self.initial_alpha_deg)})")
-        if self.actuator.size != 2:
-            raise ValueError(f"actuator.size: must be 2 (left, right elevator) (got {self.actuator.size})")
         # the failures against the elevators and their travel, at load time (the same
         # checks the failure block makes when the diagram builds it)
         SurfaceFailure(2, self.failures, position_limits_deg=(self.actuator.position_min_deg,
@@ -218,7 +216,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     # SSRC: the one elevator command drives both elevators (Sec. II.F)
     ssrc = lb.add(MatrixGain(np.ones((2, 1))), "SSRC_elevator_split", inputs=["delta_e"],
                   outputs=["left, right"])
-    act = lb.add(Actuator(config.actuator), "elevator_actuators")
+    act = lb.add(Actuator(config.actuator, 2), "elevator_actuators")  # left, right elevator
     limits = (config.actuator.position_min_deg, config.actuator.position_max_deg)
     try:
         fail = lb.add(SurfaceFailure(2, config.failures, position_limits_deg=limits),

@@ -34,22 +34,19 @@ from neuroadapt.params import (check_choice, check_int, check_nonnegative, check
 
 @dataclass
 class ActuatorParams:
-    """n identical surface actuators.
+    """Identical surface actuators (their number is the diagram's: ``Actuator(params, size)``).
 
-    size : number of surfaces.
     tau_s : lag time constant [s] (> 0).
     rate_limit_deg_s : rate limit [deg/s] (> 0; inf = none).
     position_min_deg, position_max_deg : position limits [deg].
     """
 
-    size: int = 1
     tau_s: float = 0.05
     rate_limit_deg_s: float = 60.0
     position_min_deg: float = -25.0
     position_max_deg: float = 25.0
 
     def check(self) -> None:
-        check_int("size", self.size, lo=1)
         check_positive("tau_s", self.tau_s)
         if not self.rate_limit_deg_s > 0:
             raise ValueError(f"rate_limit_deg_s: must be > 0 (got {fmt(self.rate_limit_deg_s)})")
@@ -62,14 +59,20 @@ class ActuatorParams:
 class Actuator(Diagram):
     """First-order lag with rate and position limits (see module docstring).
 
+    Parameters
+    ----------
+    params : the actuators' lag and limits (the scenario's ``actuator:``).
+    size : number of surfaces, set by the diagram (2 elevators, 5 landing surfaces).
+
     Input port ``command`` (size) [rad]; output port ``position`` (size) [rad].
     The continuous state (one per surface) is the surface position.
     """
 
-    def __init__(self, params: ActuatorParams, name: str = "actuators"):
+    def __init__(self, params: ActuatorParams, size: int, name: str = "actuators"):
         super().__init__()
+        check_int("size", size, lo=1)
         self.params = params = validated(params)
-        n = params.size
+        self.size = n = int(size)
         b = DiagramBuilder()
         lo = np.full(n, math.radians(params.position_min_deg))
         hi = np.full(n, math.radians(params.position_max_deg))

@@ -55,7 +55,7 @@ CASES = [
     (SP, ["config.failures[3].time_s=1"], "config.failures[3]: no such element (the list has 1)"),
     (SP, ["config.failures[x].time_s=1"], "config.failures[x]: the index must be a whole number"),
     (SP, ["config.actuator.tau_s=-0.05"], "config.actuator.tau_s: must be > 0 (got -0.05)"),
-    (SP, ["config.actuator.size=3"], "config.actuator.size: must be 2 (left, right elevator) (got 3)"),
+    (SP, ["config.actuator.size=3"], "config.actuator.size: unknown key"),
     (SP, ["config.actuator.position_min_deg=30"], "config.actuator.position_max_deg: must be >"),
     (SP, ["config.Gamma_q=-5"], "config.Gamma_q: must be > 0 (got -5)"),
     (SP, ["config.integral_gain=-0.5"], "config.integral_gain: must be >= 0 (got -0.5)"),

@@ -61,7 +61,7 @@ CASES = [
     (LN, ["config.initial_offset_m=[500, 0]"], "config.initial_offset_m[0]: must be in [-200.0, 200.0] (got 500)"),
     (LN, ["config.initial_offset_m=[0]"], "config.initial_offset_m: must be a vector of length 2 (got [0])"),
     # actuators, failures, timing
-    (LN, ["config.actuator.size=3"], "config.actuator.size: must be 5 (el_l, el_r, ail_l, ail_r, rdr) (got 3)"),
+    (LN, ["config.actuator.size=3"], "config.actuator.size: unknown key"),
     (LF, ["config.failures[0].surface=7"], "config.failures[0].surface: must be < 5 (got 7)"),
     (LF, ["config.failures[0].position_deg=40"],
      "config.failures[0].position_deg: must be within the actuator's limits [-25, 25] deg (got 40)"),

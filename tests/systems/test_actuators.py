@@ -13,9 +13,10 @@ from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, 
 
 
 def _run(params, command, T, failures=(), x0=None, source=None):
+    size = len(np.atleast_1d(command))
     b = DiagramBuilder()
-    act = b.AddSystem(Actuator(params))
-    fail = b.AddSystem(SurfaceFailure(params.size, failures))
+    act = b.AddSystem(Actuator(params, size))
+    fail = b.AddSystem(SurfaceFailure(size, failures))
     src = source or ConstantVectorSource(np.atleast_1d(command))
     b.AddSystem(src)
     b.Connect(src.get_output_port(), act.GetInputPort("command"))
@@ -32,7 +33,7 @@ def _run(params, command, T, failures=(), x0=None, source=None):
 
 
 def test_ports_and_sizes():
-    a = Actuator(ActuatorParams(size=3))
+    a = Actuator(ActuatorParams(), 3)
     assert a.GetInputPort("command").size() == 3
     assert a.GetOutputPort("position").size() == 3
     f = SurfaceFailure(3, ())
@@ -41,7 +42,7 @@ def test_ports_and_sizes():
 
 
 def test_step_reaches_63_percent_at_tau():
-    p = ActuatorParams(size=1, tau_s=0.05, rate_limit_deg_s=1e6)
+    p = ActuatorParams(tau_s=0.05, rate_limit_deg_s=1e6)
     step = math.radians(2.0)
     t, y, *_ = _run(p, [step], 0.2)
     i = np.argmin(np.abs(t - 0.05))
@@ -50,7 +51,7 @@ def test_step_reaches_63_percent_at_tau():
 
 
 def test_rate_limited_ramp_has_the_limit_slope():
-    p = ActuatorParams(size=1, tau_s=0.05, rate_limit_deg_s=60.0)
+    p = ActuatorParams(tau_s=0.05, rate_limit_deg_s=60.0)
     t, y, *_ = _run(p, [math.radians(20.0)], 0.2)     # (20 deg)/tau >> 60 deg/s
     m = (t > 0.02) & (t < 0.15)
     slope = np.polyfit(t[m], y[0, m], 1)[0]
@@ -58,7 +59,7 @@ def test_rate_limited_ramp_has_the_limit_slope():
 
 
 def test_position_limit_holds():
-    p = ActuatorParams(size=1, tau_s=0.05, rate_limit_deg_s=1e6, position_max_deg=25.0)
+    p = ActuatorParams(tau_s=0.05, rate_limit_deg_s=1e6, position_max_deg=25.0)
     t, y, *_ = _run(p, [math.radians(40.0)], 1.0)
     assert math.degrees(y[0].max()) == pytest.approx(25.0, abs=1e-3)
     assert math.degrees(y[0].max()) <= 25.0 + 1e-9
@@ -66,12 +67,12 @@ def test_position_limit_holds():
 
 @pytest.mark.parametrize("mode", ["hardover", "stuck", "loss"])
 def test_failure_starts_exactly_at_tf(mode):
-    p = ActuatorParams(size=2, tau_s=0.05, rate_limit_deg_s=1e6)
+    p = ActuatorParams(tau_s=0.05, rate_limit_deg_s=1e6)
     t_f = 0.3
     f = FailureSpec(surface=0, time_s=t_f, mode=mode, position_deg=-10.0, effectiveness=0.4)
     src = Sine(np.full(2, 0.1), np.full(2, 3.0), np.zeros(2))
     b = DiagramBuilder()
-    act = b.AddSystem(Actuator(p))
+    act = b.AddSystem(Actuator(p, 2))
     fail = b.AddSystem(SurfaceFailure(2, (f,)))
     b.AddSystem(src)
     b.Connect(src.get_output_port(0), act.GetInputPort("command"))
@@ -104,11 +105,15 @@ def test_failure_starts_exactly_at_tf(mode):
 
 @pytest.mark.parametrize("kw,field", [(dict(tau_s=-0.05), "tau_s"),
                                       (dict(rate_limit_deg_s=0.0), "rate_limit_deg_s"),
-                                      (dict(position_min_deg=30.0), "position_max_deg"),
-                                      (dict(size=0), "size")])
+                                      (dict(position_min_deg=30.0), "position_max_deg")])
 def test_bad_actuator_parameters_name_the_field(kw, field):
     with pytest.raises(ValueError, match=field):
         validated(ActuatorParams(**kw))
+
+
+def test_size_is_the_diagrams_and_checked():
+    with pytest.raises(ValueError, match="size: must be >= 1"):
+        Actuator(ActuatorParams(), 0)
 
 
 @pytest.mark.parametrize("kw,field", [(dict(mode="broken"), "mode"),
