@@ -104,6 +104,13 @@ def summary(result, out: Path) -> list[str]:
                 if m.get("real_time_factor") is not None else "")]
     reasons = m.get("null_reasons") or {}
     heads, groups = [], []
+    first = result.scenario.family.headline           # the family's verdict first
+    wf = max((len(k) for k in first), default=0)
+    for key in first:
+        v = m
+        for part in key.split("."):
+            v = v.get(part) if isinstance(v, dict) else None
+        lines.append(f"  {key:<{wf}}  {'null' if v is None else _value(v)}")
     for k, v in m.items():
         if k in _BASE_KEYS:
             continue

@@ -70,6 +70,8 @@ class Family:
         printed by ``neuroadapt run`` and written to ``analysis.md``; campaigns skip it.
     after_run : optional (ClosedLoop, root_context, RunData, config) -> None, run after
         the simulation (also after a divergence) to add snapshots or files to RunData.
+    headline : dotted metric keys that ``neuroadapt run`` prints in its summary before
+        the top-level ones (a family whose verdict sits in a group, like the pill box).
     """
 
     config_type: type
@@ -79,3 +81,4 @@ class Family:
     analysis: Optional[Callable[[Any], str]] = None
     after_run: Optional[Callable[[ClosedLoop, Any, RunData, Any], None]] = None
     description: str = ""
+    headline: tuple = ()      # dotted metric keys ``run`` prints first (``pill_box.pass``)

@@ -410,4 +410,6 @@ def analysis(config: dg.Config) -> str:
 FAMILY = Family(config_type=dg.Config, build=dg.build, metrics=metrics, plots=plots,
                 description="F-16 landing, full ABNC cascade or NDI baseline, SSRC/MSRC "
                             "(paper 000, Sec. III-IV)",
-                analysis=analysis, after_run=after_run)
+                analysis=analysis, after_run=after_run,
+                headline=("pill_box.pass", "pill_box.worst", "touchdown.x_m", "touchdown.y_m",
+                          "touchdown.sink_rate_mps", "touchdown.V_T_mps"))
