@@ -50,7 +50,7 @@ def airframe(V=83.0, h=30.0, gamma_deg=-3.0):
     c.trajectory.speed_mps, c.trajectory.altitude_m = V, h
     c.trajectory.initial_heading_deg = -90.0
     tr = L.start_trim(c)
-    p = c.plant.f16()
+    p = c.plant
     x0 = np.array(tr.state, float)
     u0 = np.array(tr.controls, float)
     x0[5] = 0.0

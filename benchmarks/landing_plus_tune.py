@@ -4,6 +4,7 @@ CLI's runner (no artifacts); a pool of ``--workers`` processes runs them.
 
     .venv/bin/python benchmarks/landing_plus_tune.py NAME [NAME ...] --seeds 100-119
         [--set KEY=VALUE ...] [--tag TEXT] [--workers 2] [--jsonl FILE] [--rows]
+    .venv/bin/python benchmarks/landing_plus_tune.py --from-jsonl FILE   # the docs table
 
 Prints per scenario: passes / runs, the worst variables (counts), touchdown x
 (median, min, max), sink rate (median, max), the height error at the flare trigger
@@ -80,9 +81,39 @@ def summary(recs):
             f"x_trigger {rng(xt)}")
 
 
+def table(path):
+    """Markdown rows per (tag, scenario) of a --jsonl file: passes, worst variables of the
+    failures, touchdown x median [min, max], sink median [max], seeds."""
+    recs = [json.loads(ln) for ln in open(path) if ln.strip()]
+    keys = []
+    for r in recs:
+        k = (r.get("tag", ""), r["scenario"])
+        if k not in keys:
+            keys.append(k)
+    print("| tag | scenario | seeds | in the box | worst variable of the misses | x median [min, max] m "
+          "| sink median [max] m/s |")
+    print("|---|---|---|---|---|---|---|")
+    for k in keys:
+        rr = sorted((r for r in recs if (r.get("tag", ""), r["scenario"]) == k),
+                    key=lambda r: r["seed"])
+        seeds = sorted({r["seed"] for r in rr})
+        ok = sum(bool(r.get("pass")) for r in rr)
+        worst = Counter(r.get("worst") or r["status"] for r in rr if not r.get("pass"))
+        xs = [r["x"] for r in rr if r.get("x") is not None]
+        sk = [r["sink_rate"] for r in rr if r.get("sink_rate") is not None]
+        srange = f"{seeds[0]}-{seeds[-1]}" if seeds == list(range(seeds[0], seeds[-1] + 1)) \
+            else ",".join(map(str, seeds))
+        w = ", ".join(f"{n} {c}" for n, c in worst.most_common()) or "-"
+        xm = f"{statistics.median(xs):.0f} [{min(xs):.0f}, {max(xs):.0f}]" if xs else "-"
+        sm = f"{statistics.median(sk):.2f} [{max(sk):.2f}]" if sk else "-"
+        print(f"| {k[0]} | {k[1]} | {srange} | {ok}/{len(rr)} | {w} | {xm} | {sm} |")
+
+
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("names", nargs="+")
+    ap.add_argument("names", nargs="*")
+    ap.add_argument("--from-jsonl", default="",
+                    help="no runs: print the markdown table of the runs in this file")
     ap.add_argument("--seeds", type=seeds_arg, default=seeds_arg("100-104"))
     ap.add_argument("--set", dest="sets", action="append", default=[])
     ap.add_argument("--tag", default="")
@@ -90,7 +121,10 @@ def main():
     ap.add_argument("--jsonl", default="")
     ap.add_argument("--rows", action="store_true")
     a = ap.parse_args()
-    jobs = [(n, s, a.sets) for n in a.names for s in a.seeds]
+    if a.from_jsonl:
+        return table(a.from_jsonl)
+    # seed-major: an interrupted sweep has every scenario at the same seeds
+    jobs = [(n, s, a.sets) for s in a.seeds for n in a.names]
     print(f"# {a.tag} load {os.getloadavg()[0]:.1f} sets {a.sets}", flush=True)
     ctx = mp.get_context("fork")
     recs = []

@@ -113,14 +113,14 @@ def turbulence_scales(h_m: float, p: TurbulenceParams) -> tuple:
     def low(hh):
         c = 0.177 + 0.000823 * hh
         return hh / c ** 1.2, sig_w_low / c ** 0.4
-    def high(hh):
+    def chart(hh):
         if p.poe == 0.0:
             rows = [float(np.interp(hh, POE_TABLE_FT, POE_SIGMA_FT_S[q]))
                     for q in (1.0e-2, 1.0e-3, 1.0e-5)]
             return 1750.0, float(np.interp(p.w20_kt, (15.0, 30.0, 45.0), rows))
         return 1750.0, float(np.interp(hh, POE_TABLE_FT, POE_SIGMA_FT_S[p.poe]))
-    def high(hh, _high=high):
-        L, s = _high(hh)
+    def high(hh):
+        L, s = chart(hh)
         # below the light-turbulence row the chart sigma goes linearly to 0 with W20
         return L, (s * p.w20_kt / 15.0 if p.w20_kt < 15.0 else s)
     if h <= 1000.0:
