@@ -10,7 +10,7 @@
    ``families``, one after another with ``cli.run_campaign`` (its own journal and
    resume) into ``DIR/campaigns/NAME/``; the quick form runs the first
    ``quick_samples`` samples of an envelope campaign and the first
-   ``QUICK_ABLATION_DRAWS`` draws (all controllers) of an ablation.
+   ``QUICK_ABLATION_DRAWS`` draw(s) (all controllers) of an ablation.
 3. The page: ``page.write_page`` (index.html + assets/).
 """
 import json
@@ -32,7 +32,7 @@ from neuroadapt.campaigns.gallery.work import run_with_artifacts
 from neuroadapt.scenarios.artifacts import prepare_out_dir
 from neuroadapt.scenarios.loading import ScenarioError
 
-QUICK_ABLATION_DRAWS = 2        # --quick: the first 2 draws of each ablation (every controller)
+QUICK_ABLATION_DRAWS = 1        # --quick: the first draw of each ablation (every controller): a smoke test
 
 
 @dataclass
@@ -64,7 +64,7 @@ class Gallery:
     runs: dict                   # name -> record (made runs)
     run_defs: dict               # name -> RunDef (every run the claims files name)
     campaigns: dict              # name -> CampaignResult (made or tried)
-    planned_campaigns: dict      # paper -> [(name, role)]
+    planned_campaigns: dict      # paper -> [(name, role, samples limit)]
     engine: str
     workers: int
     resumed: int

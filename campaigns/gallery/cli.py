@@ -7,14 +7,19 @@ DIR/index.html with DIR/assets/ (default DIR: out/gallery).  --quick runs the sh
 form (fewer runs and campaign samples, stated on the page); --resume skips the runs
 and campaign samples already in DIR's journals.
 """
+import sys
 from pathlib import Path
 
 
 def _cmd_gallery(args) -> int:
     from neuroadapt.campaigns.gallery.build import build
 
-    path = build(Path(args.out), workers=args.workers, scheduler=args.scheduler,
-                 quick=args.quick, resume=args.resume)
+    try:
+        path = build(Path(args.out), workers=args.workers, scheduler=args.scheduler,
+                     quick=args.quick, resume=args.resume)
+    except KeyboardInterrupt:
+        print("neuroadapt: interrupted; run again with --resume to finish", file=sys.stderr)
+        return 130
     print(f"gallery: {path}")
     return 0
 

@@ -119,13 +119,16 @@ def _figures(paper, g, assets) -> str:
     for k, f in enumerate(paper.figures):
         if isinstance(f, Overlay):
             rel = f"figures/{paper.paper}-{k:02d}.png"
-            path, note = figures.overlay(f, dirs, assets.path(rel))
+            try:
+                path, note = figures.overlay(f, dirs, assets.path(rel))
+            except (ValueError, KeyError, OSError) as exc:     # the page is drawn anyway
+                path, note = None, f"not drawn: {type(exc).__name__}: {exc}"
             if path is None:
                 parts.append(f'<div class="missing"><b>{e(f.title)}</b>: {e(note)}</div>')
                 continue
-            cap = e(f.title) + (f" <span class='note'>{e(f.note)}</span>" if f.note else "") \
-                + (f" <span class='note'>{e(note)}</span>" if note else "") \
-                + f" <span class='src'>drawn from timeseries.npz of {', '.join(e(r) for r in f.runs)}</span>"
+            cap = f"<b>{e(f.title)}</b>" + (f". <span class='note'>{e(f.note)}</span>" if f.note else "") \
+                + (f". <span class='note'>{e(note)}</span>" if note else "") \
+                + f". <span class='src'>Drawn from the timeseries.npz of {', '.join(e(r) for r in f.runs)}.</span>"
             parts.append(f'<div class="figrow one">{_img("assets/" + rel, f.title, cap, "wide")}</div>')
         elif isinstance(f, Images):
             cells = []
