@@ -181,13 +181,20 @@ def _replays(paper, g, assets) -> str:
     return "\n".join(parts)
 
 
-def _stats_table(st: list[dict], metric: str) -> str:
-    rows = "".join(
-        f"<tr><td>{e(s['controller'])}</td><td>{s['n_ok']}/{s['n']}</td>"
-        f"<td>{e(fmt_value(s['mean']))} ± {e(fmt_value(s['std']))}</td>"
-        f"<td>{e(fmt_value(s['min']))} – {e(fmt_value(s['max']))}</td></tr>" for s in st)
-    return (f'<table class="stats"><thead><tr><th>controller</th><th>status ok</th>'
-            f"<th>{e(metric)}: mean ± std</th><th>min – max</th></tr></thead><tbody>{rows}</tbody></table>")
+def _stats_table(table: list[dict], metrics: list[str]) -> str:
+    """One row per controller: status ok / samples, then mean ± std [min, max] per metric."""
+    per = [figures.ablation_stats(table, m) for m in metrics]
+    if not per:
+        return ""
+    rows = []
+    for k, s0 in enumerate(per[0]):
+        cells = "".join(f"<td>{e(fmt_value(st[k]['mean']))} ± {e(fmt_value(st[k]['std']))} "
+                        f"<span class='src'>[{e(fmt_value(st[k]['min']))}, {e(fmt_value(st[k]['max']))}]</span></td>"
+                        for st in per)
+        rows.append(f"<tr><td>{e(s0['controller'])}</td><td>{s0['n_ok']}/{s0['n']}</td>{cells}</tr>")
+    head = "".join(f"<th>{e(m)}<br><span class='src'>mean ± std [min, max]</span></th>" for m in metrics)
+    return (f'<table class="stats"><thead><tr><th>controller</th><th>status ok</th>{head}</tr></thead>'
+            f"<tbody>{''.join(rows)}</tbody></table>")
 
 
 def _sample_note(res, markup: bool = True) -> str:
@@ -224,8 +231,7 @@ def _campaign_block(res, assets, role) -> str:
             body.append(_img("assets/" + rel, f"ablation {name}", f"ablation chart of {e(name)}", "wide"))
         else:
             body.append('<p class="missing">no numeric metric to chart</p>')
-        for m in metrics[:3]:
-            body.append(_stats_table(figures.ablation_stats(res.table, m), m))
+        body.append(_stats_table(res.table, metrics[:3]))
     else:
         ctrls = list(dict.fromkeys(r["controller"] for r in res.table))
         rows = []
