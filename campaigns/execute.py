@@ -267,9 +267,11 @@ def dask_client(address: str, workers: int):
         raise ScenarioError(f"--scheduler {address}: needs the optional Dask extra, which is not "
                             f"installed: pip install 'neuroadapt[campaigns]'") from None
     if address == "local":
+        # no dashboard; the scheduler's own HTTP server (health routes) on a free port,
+        # not on 8787 (taken by another cluster: Dask would warn and move)
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                               dashboard_address=None, silence_logs=40,
-                               env={v: "1" for v in _THREAD_VARS})
+                               dashboard_address=None, scheduler_kwargs={"dashboard_address": ":0"},
+                               silence_logs=40, env={v: "1" for v in _THREAD_VARS})
         return Client(cluster), cluster
     try:
         return Client(address, timeout=CONNECT_TIMEOUT), None

@@ -142,8 +142,7 @@ def envelope_figure(campaign: Campaign, table: list[dict], env):
         vmin, vmax = (0.0, 1.0) if success or finite.size == 0 else (float(finite.min()), float(finite.max()))
         if vmax <= vmin:
             vmax = vmin + 1e-12
-        cmap = plt.get_cmap("RdYlGn" if success else "viridis_r").copy()
-        cmap.set_bad(NO_VALUE_GREY)
+        cmap = plt.get_cmap("RdYlGn" if success else "viridis_r").with_extremes(bad=NO_VALUE_GREY)
         norm = _norm(vmin, vmax, success)
         im = None
         any_not_run = any_no_value = False
