@@ -11,7 +11,6 @@ per controller, a bar at the mean over the samples with status ok and a finite v
 an error bar of one standard deviation, and every sample as a dot; the x label
 says n ok / n samples.
 """
-import math
 from pathlib import Path
 
 import matplotlib
@@ -174,7 +173,3 @@ def ablation_chart(name: str, table: list[dict], metrics: list[str], path: Path,
     fig.suptitle(f"ablation {name}: mean over the variants, error bar 1 std, dots = each variant"
                  + (f"\n{note}" if note else ""), fontsize=9)
     return save(fig, path)
-
-
-def finite_or_none(v):
-    return v if isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) else None
