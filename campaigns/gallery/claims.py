@@ -14,7 +14,7 @@ makes for it, the figures to show, and each claim of the paper in one line::
       - {name: crane, quick_set: [duration_s=12]}  # the --quick short form (stated on the page)
     campaigns:
       - {name: short-period-envelope, quick_samples: 6}   # 0: not run by --quick
-      - {name: landing-wind-envelope, samples: 168, quick_samples: 4}   # full: the first 168
+      - {name: landing-wind-envelope, samples: 252}   # the full gallery: the first 252 samples
     claims:
       - where: "Fig. 3, 100-300 s"
         claim: "alpha tracks the pulse commands before the failure"

@@ -23,9 +23,9 @@ runs:
   - {name: landing-ssrc-ail-ail}
 campaigns:
   - {name: short-period-envelope, quick_samples: 6}
-  # 336 draws x 2 controllers in the file; the seed is its outermost grid entry, so the first
-  # 168 samples are every cell at turbulence seeds 0 and 1 (about 12 min on 2 cores)
-  - {name: landing-wind-envelope, samples: 168, quick_samples: 0}
+  # 336 draws x 3 controllers in the file; the seed is its outermost grid entry, so the first
+  # 252 samples are every cell at turbulence seeds 0 and 1 (about 2300 s of CPU)
+  - {name: landing-wind-envelope, samples: 252, quick_samples: 0}
 claims:
   - where: "Fig. 3a, 100-300 s"
     claim: "alpha tracks the periodic pulse commands before the failure"
