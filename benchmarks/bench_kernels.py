@@ -53,7 +53,7 @@ def main():
     ap.add_argument("--calls", type=int, default=20000)
     ap.add_argument("--repeat", type=int, default=5)
     a = ap.parse_args()
-    params = grbf.GrowingRbfParams(n_inputs=3, Lambda=(25.0,), Omega=(7.0,), n_max=20)
+    params = grbf.GrowingRbfParams(Lambda=(25.0,), Omega=(7.0,), n_max=20).placed(3, 1, 0.02)
     z0, lay = _full_network(params)
     x = grbf.neuron_block(z0, lay)[:, 1:4].mean(axis=0)    # inside the cloud of centres
     rows = []

@@ -38,8 +38,8 @@ def bench_scenarios(names, repeat):
 
 
 def bench_kernel(n_calls=20000):
-    p = grbf.GrowingRbfParams(n_inputs=3, Lambda=[25.0], Omega=[7.0], n_max=20,
-                              eps_min=1e-9, eps_max=1e-9)
+    p = grbf.GrowingRbfParams(Lambda=[25.0], Omega=[7.0], n_max=20,
+                              eps_min=1e-9, eps_max=1e-9).placed(3, 1, 0.02)
     lay = grbf.layout_of(p)
     rng = np.random.default_rng(0)
     z = grbf.initial_state(p)

@@ -36,9 +36,6 @@ from neuroadapt.systems.networks.rbf_system import GrowingRbfNetwork, LinearInve
 from neuroadapt.params import check_finite, check_nonnegative, check_positive, fmt
 
 SURFACES = ("left elevator", "right elevator")
-# GrowingRbfParams' own period: the value a scenario leaves alone (the diagram sets the
-# networks' period to config.period_s; the field cannot leave the class yet, docs/abnc.md)
-_UNSET_PERIOD_S = grbf.GrowingRbfParams().period_s
 ALPHA_ENVELOPE_RAD = math.radians(90.0)
 
 
@@ -56,8 +53,8 @@ def _nn2_default() -> grbf.GrowingRbfParams:
 class Abnc:
     """The ABNC networks (YAML ``controller: !Abnc {...}``): NN1 and NN2 of Fig. 2.
 
-    Their ``n_inputs``, ``n_outputs`` and ``period_s`` are set by this diagram
-    (3 inputs, 1 output, ``config.period_s``); leave them out.
+    Their sizes and period are this diagram's (3 inputs, 1 output, ``config.period_s``:
+    ``GrowingRbfParams.placed``), not scenario keys.
     """
 
     nn1: grbf.GrowingRbfParams = field(default_factory=_nn1_default)
@@ -130,16 +127,6 @@ class Config:
         # checks the failure block makes when the diagram builds it)
         SurfaceFailure(2, self.failures, position_limits_deg=(self.actuator.position_min_deg,
                                                               self.actuator.position_max_deg))
-        for i, net in enumerate(("nn1", "nn2")):
-            params = getattr(self.controller, net, None)
-            if params is not None and params.n_inputs not in (0, 3):
-                raise ValueError(f"controller.{net}.n_inputs: set by the diagram (3); leave it out "
-                                 f"(got {params.n_inputs})")
-            if params is not None and params.n_outputs != 1:
-                raise ValueError(f"controller.{net}.n_outputs: must be 1 (got {params.n_outputs})")
-            if params is not None and params.period_s != _UNSET_PERIOD_S:
-                raise ValueError(f"controller.{net}.period_s: set by the diagram (config.period_s); "
-                                 f"leave it out (got {fmt(params.period_s)})")
 
 
 def failure_label(f: FailureSpec, surfaces=SURFACES) -> str:
@@ -153,7 +140,8 @@ def failure_label(f: FailureSpec, surfaces=SURFACES) -> str:
 
 
 def _network_params(p: grbf.GrowingRbfParams, period_s: float) -> grbf.GrowingRbfParams:
-    return dataclasses.replace(p, n_inputs=3, n_outputs=1, period_s=period_s)
+    """A network of the pair placed here: inputs (alpha, q, delta^Delta), one output."""
+    return p.placed(3, 1, period_s)
 
 
 def inversion_terms(plant: ShortPeriodParams):

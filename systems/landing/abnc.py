@@ -197,9 +197,9 @@ class _AbncStage(LandingStage):
                              f"(got {len(P.input_offset)}, {len(P.input_scale)})")
         G, W = P.gains, P.growth
         self.net_params = [grbf.GrowingRbfParams(
-            n_inputs=self.n_inputs, n_outputs=1, n_max=W.n_max, Lambda=(1.0,),
-            Omega=(float(w),), eps_max=_TINY, eps_min=_TINY, r=W.r, kappa_p=W.kappa_p,
-            novelty_distance=W.novelty_distance, period_s=self.period_s, freeze_at_s=0.0)
+            n_max=W.n_max, Lambda=(1.0,), Omega=(float(w),), eps_max=_TINY, eps_min=_TINY,
+            r=W.r, kappa_p=W.kappa_p, novelty_distance=W.novelty_distance,
+            freeze_at_s=0.0).placed(self.n_inputs, 1, self.period_s)
             for w in G.Omega]
         self.layout = grbf.layout_of(self.net_params[0])
         self._size = self.layout.size

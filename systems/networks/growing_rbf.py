@@ -45,6 +45,7 @@ kappa_p * novelty_distance) and its weight is zero, so the output does not jump
 (MRAN, ref. [12] of the paper).
 """
 
+import dataclasses
 import math
 from dataclasses import dataclass, field
 
@@ -58,24 +59,27 @@ from neuroadapt.params import (check_int, check_nonnegative, check_positive,
 class GrowingRbfParams:
     """Parameters of one growing RBF network.
 
-    Parameters
+    Parameters (the scenario's keys)
     ----------
-    n_inputs, n_outputs : network input size n and output size p.  In a scenario
-        these are left out (n_inputs = 0): the diagram that places the network sets
-        them, with ``period_s``, before it builds the block.
     n_max : capacity N_max (neurons).
     Lambda : p x p gain on the tracking error in (14) (flattened row-major, p*p).
     Omega : p leak gains in (14) [1/s].
     eps_max, eps_min, r : dead zone eps = max(eps_max r^k, eps_min), 0 < r < 1.
     kappa_p : overlap factor, new width = kappa_p * distance to nearest centre.
     novelty_distance : input-space distance a new neuron must be from every centre.
-    period_s : update period dt [s].
     min_width : widths are kept at |s| >= min_width so that (17) stays finite.
     freeze_at_s : learning switch: parameters stop changing from this time on.
+
+    Set by the diagram that places the network, never by a scenario: the input size n,
+    the output size p and the update period dt [s].  ``placed(n, p, dt)`` returns the
+    copy a network is built from; they are plain attributes, not fields, so a scenario
+    neither shows nor accepts them.
     """
 
-    n_inputs: int = 0
-    n_outputs: int = 1
+    n_inputs = 0                       # set by placed(): not dataclass fields
+    n_outputs = 1
+    period_s = 0.02
+
     n_max: int = 20
     Lambda: list[float] = field(default_factory=lambda: [1.0])
     Omega: list[float] = field(default_factory=lambda: [1.0])
@@ -84,13 +88,19 @@ class GrowingRbfParams:
     r: float = 0.877
     kappa_p: float = 2.5
     novelty_distance: float = 0.01
-    period_s: float = 0.02
     min_width: float = 1e-6
     freeze_at_s: float = float("inf")
 
+    def placed(self, n_inputs: int, n_outputs: int, period_s: float) -> "GrowingRbfParams":
+        """A copy with the sizes and the period of the place the network sits in."""
+        check_int("n_inputs", n_inputs, lo=1)
+        check_int("n_outputs", n_outputs, lo=1)
+        check_positive("period_s", period_s)
+        q = dataclasses.replace(self)
+        q.n_inputs, q.n_outputs, q.period_s = int(n_inputs), int(n_outputs), float(period_s)
+        return q
+
     def check(self) -> None:
-        check_int("n_inputs", self.n_inputs, lo=0)
-        check_int("n_outputs", self.n_outputs, lo=1)
         check_int("n_max", self.n_max, lo=0)
         p = self.n_outputs
         check_size("Lambda", np.ravel(self.Lambda), p * p)
@@ -103,7 +113,6 @@ class GrowingRbfParams:
         check_range("r", self.r, 0.0, 1.0, lo_open=True, hi_open=True)
         check_positive("kappa_p", self.kappa_p)
         check_positive("novelty_distance", self.novelty_distance)
-        check_positive("period_s", self.period_s)
         check_positive("min_width", self.min_width)
         if not self.freeze_at_s >= 0:
             raise ValueError(f"freeze_at_s: must be >= 0 (got {fmt(self.freeze_at_s)})")

@@ -63,7 +63,7 @@ CASES = [
     (SP, ["config.controller.nn1.Omega=[-1]"], "config.controller.nn1.Omega: must be >= 0"),
     (SP, ["config.controller.nn1.eps_min=0.01"], "config.controller.nn1.eps_min: must be <= eps_max"),
     (SP, ["config.controller.nn1.n_max=-1"], "config.controller.nn1.n_max: must be >= 0 (got -1)"),
-    (SP, ["config.controller.nn1.n_inputs=5"], "config.controller.nn1.n_inputs: set by the diagram (3)"),
+    (SP, ["config.controller.nn1.n_inputs=5"], "config.controller.nn1.n_inputs: unknown key"),
     (SP, ["config.controller.nn1.n_mx=3"], "config.controller.nn1.n_mx: unknown key (did you mean 'n_max'?)"),
     (SP, ["config.controller=!Pid {}"], "config.controller: unknown type tag !Pid; one of !Abnc, !Ndi"),
     (SP, ["config.nn1.n_max=3"], "config.nn1: unknown key"),

@@ -175,8 +175,8 @@ def test_stacked_full_kernel_equals_separate_calls(learn, K):
     rng = np.random.default_rng(3)
     n, N = 13, 20
     omega = np.array([60.0, 37.8, 5.0, 13.5, 7.0])[:K]
-    ps = [grbf.GrowingRbfParams(n_inputs=n, n_outputs=1, n_max=N, Lambda=(1.0,), Omega=(w,),
-                                eps_max=1e-300, eps_min=1e-300, period_s=0.02, freeze_at_s=0.0)
+    ps = [grbf.GrowingRbfParams(n_max=N, Lambda=(1.0,), Omega=(w,), eps_max=1e-300,
+                                eps_min=1e-300, freeze_at_s=0.0).placed(n, 1, 0.02)
           for w in omega]
     lay = grbf.layout_of(ps[0])
     Z = np.concatenate([grbf.initial_state(p, [0.1 * j]) for j, p in enumerate(ps)])

@@ -7,11 +7,10 @@ from neuroadapt.params import validated
 from neuroadapt.systems.networks import growing_rbf as g
 
 
-def _params(**kw):
-    base = dict(n_inputs=3, n_outputs=1, n_max=6, Lambda=(25.0,), Omega=(7.0,),
-                novelty_distance=0.05, period_s=0.02)
+def _params(n_inputs=3, n_outputs=1, period_s=0.02, **kw):
+    base = dict(n_max=6, Lambda=(25.0,), Omega=(7.0,), novelty_distance=0.05)
     base.update(kw)
-    return g.GrowingRbfParams(**base)
+    return g.GrowingRbfParams(**base).placed(n_inputs, n_outputs, period_s)
 
 
 def _random_state(params, m, rng):
@@ -146,11 +145,28 @@ def test_freeze_switch_stops_learning():
 
 
 @pytest.mark.parametrize("field,value", [("r", 1.5), ("eps_min", -1.0), ("n_max", -1),
-                                         ("Omega", (-1.0,)), ("period_s", 0.0),
-                                         ("Lambda", (1.0, 2.0))])
+                                         ("Omega", (-1.0,)), ("Lambda", (1.0, 2.0))])
 def test_bad_parameters_name_the_field(field, value):
     with pytest.raises(ValueError, match=field):
         validated(_params(**{field: value}))
+
+
+@pytest.mark.parametrize("where,message", [((0, 1, 0.02), "n_inputs: must be >= 1"),
+                                           ((3, 0, 0.02), "n_outputs: must be >= 1"),
+                                           ((3, 1, 0.0), "period_s: must be > 0")])
+def test_placement_is_checked(where, message):
+    with pytest.raises(ValueError, match=message):
+        g.GrowingRbfParams().placed(*where)
+
+
+def test_sizes_and_period_are_not_scenario_keys():
+    """The diagram places a network (sizes, period); a scenario cannot name them."""
+    import dataclasses
+    names = {f.name for f in dataclasses.fields(g.GrowingRbfParams)}
+    assert not names & {"n_inputs", "n_outputs", "period_s"}
+    q = g.GrowingRbfParams(n_max=4, Lambda=[1.0, 0.0, 0.0, 1.0], Omega=[1.0, 1.0]).placed(5, 2, 0.01)
+    assert (q.n_inputs, q.n_outputs, q.period_s, q.n_max) == (5, 2, 0.01, 4)
+    assert validated(q).n_inputs == 5           # the checked copy keeps the placement
 
 
 def test_evaluate_many_matches_network_output():

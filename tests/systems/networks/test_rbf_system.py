@@ -10,7 +10,7 @@ from neuroadapt.systems.networks.rbf_system import GrowingRbfNetwork, LinearInve
 
 
 def _params():
-    return g.GrowingRbfParams(n_inputs=3, Lambda=(25.0,), Omega=(7.0,), period_s=0.02)
+    return g.GrowingRbfParams(Lambda=(25.0,), Omega=(7.0,)).placed(3, 1, 0.02)
 
 
 def test_ports_and_sizes():
