@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import json
 import os
 
 import numpy as np
@@ -24,6 +25,7 @@ import pytest
 
 from neuroadapt.scenarios.loading import (ScenarioError, list_scenarios, load_scenario, read_yaml,
                                           scenario_path)
+from neuroadapt.scenarios.artifacts import run_metrics
 from neuroadapt.scenarios.simulation import simulate
 
 ROOTS = [n for n, _, _ in list_scenarios() if not read_yaml(scenario_path(n)).get("base")]
@@ -40,6 +42,18 @@ ALLOWED_IDLE: dict[str, str] = {
     "config.monitor.swing_max_deg": "a divergence monitor: idle while the crane run is healthy",
     "config.monitor.travel_max_m": "a divergence monitor: idle while the crane run is healthy",
     "config.monitor.rope_max_m": "a divergence monitor: idle while the crane run is healthy",
+    # landing: an integrator's limit acts only where that stage integrates (Table 2: only NN3)
+    "config.integral_limit.nn1": "limits an integral whose gain is 0 in the paper's design",
+    "config.integral_limit.nn2": "limits an integral whose gain is 0 in the paper's design",
+    # manipulator (measured by the sweep): the link length l2 draws the replay (the dynamics
+    # use lc2, I2); psi <= 0.045 never reaches its cap; the beta command is 0 throughout
+    "config.arm.l2": "shapes the 3-D replay only (the dynamics use lc2 and I2)",
+    "config.robust_term.max_psi": "a cap the adaptive gain psi (<= 0.045) never reaches",
+    "config.prefilter.natural_frequency_rad_s[1]": "filters a beta command that is 0 throughout",
+    # manipulator: the controller model's error scale acts on !Nominal only (the RBF and Elman
+    # laws use no model); it sits beside the controller so that one campaign varies the
+    # model error over all three controllers (a known leftover, docs/manipulator.md)
+    "config.model_scale": "acts on the !Nominal controller only",
 }
 
 
@@ -124,12 +138,18 @@ def candidates(value):
 
 
 def fingerprint(name: str, overrides: list[str]) -> str:
-    data = simulate(load_scenario(name, overrides))
+    """The run's logs, events and metrics (a key may act on the metrics only: a window)."""
+    scenario = load_scenario(name, overrides)
+    data = simulate(scenario)
     h = hashlib.sha256()
     h.update(f"{data.status}|{data.sim_time_s!r}|{[(e.time_s, e.label) for e in data.events]}".encode())
     for key in sorted(data.values):
         h.update(key.encode())
         h.update(np.ascontiguousarray(data.values[key]).tobytes())
+    metrics = run_metrics(scenario, data)
+    for k in ("wall_time_s", "real_time_factor", "overrides"):
+        metrics.pop(k, None)
+    h.update(json.dumps(metrics, sort_keys=True, default=str).encode())
     return h.hexdigest()
 
 
@@ -154,6 +174,8 @@ def idle_keys(name: str, prefix: str = "config") -> list[str]:
         tried = False
         acted = False
         for cand in candidates(value):
+            if cand == value:                 # -0.0, 0.0 * 0.1, ...: not a perturbation
+                continue
             text = str(cand).lower() if isinstance(cand, bool) else repr(cand)
             try:
                 load_scenario(name, [f"{path}={text}"])
