@@ -39,6 +39,7 @@ PUBLISHED = dict(
     L3=15.0, O3=16.0, kI3=0.10,  # NN3 gamma row
     LV=1.0, OV=5.0, kIV=0.05,    # NN3 speed row
     Gh=0.2,                      # K4 Gamma_h
+    Mde=1.0,                     # elevator effectiveness factor (0.5: one elevator failed)
 )
 
 
@@ -78,7 +79,7 @@ def build(g, V=83.0, sigma_u=2.65, L_u=154.0, dt=0.02, tau_act=0.05):
     Gw = np.zeros(n)                # white noise into the gust state
     ap = [I[k] for k in ("V", "al", "th", "q", "h", "T")]
     F[np.ix_(ap, ap)] = A
-    F[ap, I["de"]] = B[:, 0]
+    F[ap, I["de"]] = B[:, 0] * g.get("Mde", 1.0)
     F[ap, I["sV"]] += B[:, 1]       # throttle = sigma_V (published one sample late: small)
     F[ap, I["ug"]] = Eg
     # air-relative alpha_a, V_a with the body-x gust (tail wind positive)

@@ -30,7 +30,7 @@ def test_plus_scenarios_load_with_the_sink_rate_flare(name):
     assert c.outer.Gamma_h == 0.4
     assert isinstance(c.controller, L.Ndi if "-ndi-" in name else L.Abnc)
     if isinstance(c.controller, L.Abnc):
-        assert c.controller.nn3.Lambda[1][1] == 48.0 and c.integral_gain.nn3[1] == 0.3
+        assert c.controller.nn3.Lambda[1][1] == 32.0 and c.integral_gain.nn3[1] == 0.3
 
 
 @pytest.mark.parametrize("name", ["landing-ssrc-nominal", "landing-msrc-ail-ail",
