@@ -81,16 +81,7 @@ _BASE_KEYS = ("scenario", "status", "reason", "seed", "overrides", "sim_time_s",
 _HEADLINES = 8      # at most this many metric lines in the summary
 
 
-def _value(v) -> str:
-    if v is None:
-        return "null"
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, float):
-        return fmt(float(f"{v:.4g}"))
-    if isinstance(v, list):
-        return "[" + ", ".join(_value(x) for x in v) + "]"
-    return fmt(v) if not isinstance(v, str) else v
+_value = artifacts.value_text        # the same wording as report.md
 
 
 def summary(result, out: Path) -> list[str]:

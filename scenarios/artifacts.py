@@ -162,19 +162,24 @@ def write_timeseries(data: RunData, path: Path) -> Path:
     return path
 
 
-def _cell(v) -> str:
-    """A metric value as a reader wants it: 4 significant digits, lists inline."""
+def value_text(v) -> str:
+    """A metric value as a reader wants it: 4 significant digits, lists inline, null."""
     if isinstance(v, bool):
         return "true" if v else "false"
     if isinstance(v, float):
         return fmt(float(f"{v:.4g}"))
     if isinstance(v, list):
-        return "[" + ", ".join(_cell(x) for x in v) + "]"
+        return "[" + ", ".join(value_text(x) for x in v) + "]"
     if isinstance(v, dict):
-        return ", ".join(f"{k}: {_cell(x)}" for k, x in v.items()) or "-"
+        return ", ".join(f"{k}: {value_text(x)}" for k, x in v.items()) or "-"
     if v is None:
         return "null"
-    return str(v).replace("|", "\\|")
+    return str(v)
+
+
+def _cell(v) -> str:
+    """``value_text`` inside a Markdown table cell (a ``|`` would end the cell)."""
+    return value_text(v).replace("|", "\\|")
 
 
 _HEADER_KEYS = ("scenario", "status", "reason", "overrides")
