@@ -1,6 +1,6 @@
 """The layers import only downwards (docs/architecture.md, "Layers").
 
-parameter checks (0, ``neuroadapt.params``) < plants and blocks side by side (1: neither
+parameter checks and the optional compiler (0, ``neuroadapt.params``, ``neuroadapt.compiled``) < plants and blocks side by side (1: neither
 imports the other) < diagrams (3) < scenarios (4) < campaigns (5) < the CLI (6).
 A design's blocks (``systems/<design>/``) never import another design's.
 Every import in every module is read, including those inside functions.
@@ -20,7 +20,7 @@ DESIGNS = ("short_period", "landing", "rbv", "manipulator", "helicopter", "crane
 
 
 def layer(module: str) -> int:
-    if module == "neuroadapt.params" or module.startswith("neuroadapt.params."):
+    if module in ("neuroadapt.params", "neuroadapt.compiled"):
         return 0
     if module == "neuroadapt.cli":
         return 6
