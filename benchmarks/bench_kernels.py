@@ -35,7 +35,7 @@ def _full_network(params):
     z = grbf.initial_state(params)
     while int(z[0]) < params.n_max:
         z = grbf.step(z, rng.normal(size=params.n_inputs) * 0.05, np.array([0.01]), 0.0,
-                      params, lay)
+                      params)
     return z, lay
 
 
@@ -60,13 +60,13 @@ def main():
     for label, e in (("learning", np.array([0.01])), ("dead zone", np.array([1e-4]))):
         def copying(n, e=e):
             for _ in range(n):
-                grbf.step(z0, x, e, 0.0, params, lay)
+                grbf.step(z0, x, e, 0.0, params)
 
         def inplace(n, e=e):
             z = z0.copy()
             for _ in range(n):
                 z[:] = z0
-                grbf.step_inplace(z, x, e, 0.0, params, lay)
+                grbf.step_inplace(z, x, e, grbf.learning(z, e, 0.0, params), params)
 
         def copy_only(n):
             z = z0.copy()

@@ -2,7 +2,8 @@
 
 The systems are the ones the scenarios really build (every scenario's closed loop,
 top level) and every public System class that builds with its defaults.  For each
-input and output port, the class docstring (or its ``__init__``'s) must name the
+input and output port, the class docstring (or its ``__init__``'s, or a project base
+class's, where the base declares the port) must name the
 port as ````name```` followed, before the next port is named, by its size in
 parentheses and its unit in brackets: ````alpha_d`` (1) [rad]``.
 """
@@ -57,7 +58,14 @@ INSTANCES = _instances()
 
 
 def _doc(cls) -> str:
-    return (cls.__doc__ or "") + "\n" + (cls.__init__.__doc__ or "")
+    """The class's docstring and its ``__init__``'s, and those of the project classes it
+    inherits from (a port declared by a base class is documented there, once)."""
+    parts = []
+    for c in cls.__mro__:
+        if c.__module__.startswith("neuroadapt."):
+            init = vars(c).get("__init__")
+            parts += [c.__doc__ or "", getattr(init, "__doc__", None) or ""]
+    return "\n".join(parts)
 
 
 def _documented(doc: str, port: str) -> bool:

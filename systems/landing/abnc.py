@@ -39,11 +39,12 @@ Inputs per stage (R2, R5), one class each on the shared ``stage.LandingStage``:
 
 delta^Delta = the equivalent commanded surfaces (delta_a, delta_e, delta_r) of the
 previous sample (``surfaces_delayed`` is the allocation output fed by NN1's state
-output).  The kernel is ``systems/networks/growing_rbf.step_inplace`` (single
-output); the stage's error reaches it as the scalar Lambda_j . e_eff with a unit
-Lambda, and the dead zone on ||e_eff|| is applied here (the kernel's own dead zone
-is disabled), which is the vector-error / norm-dead-zone extension of R1 without
-changing the shared kernel.
+output).  The networks are stepped by the shared kernel
+``systems/networks/growing_rbf.update_many`` (network j with row j of Lambda and the
+stage's e_eff); the dead zone on ||e_eff|| is decided here, once per stage, and handed
+to the kernel as ``learn`` (the vector-error / norm-dead-zone extension of R1).  The
+stage's own arithmetic (R4 integral with its anti-windup, (5)) is ``stage_error``,
+compiled with numba where it is installed.
 """
 
 from dataclasses import dataclass, field
@@ -51,13 +52,12 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import BasicVector
 
+from neuroadapt.compiled import njit
 from neuroadapt.params import check_int, check_positive, check_range, check_size, validated
 from neuroadapt.systems.landing.allocation import EQUIVALENT
 from neuroadapt.systems.landing.guidance import kinematics, wrap
 from neuroadapt.systems.landing.stage import LandingStage
 from neuroadapt.systems.networks import growing_rbf as grbf
-
-_TINY = 1e-300
 
 
 @dataclass
@@ -176,12 +176,57 @@ def nn1_features(p, q, r, alpha, beta, qbar, V, v, terms) -> list:
             t[7] * beta, t[8] * beta]
 
 
+@njit
+def stage_error(e, z, sigma_old, k_I, z_max, Lambda, command_min, command_max, dt):
+    """The stage's effective error and its integral (R4), with the anti-windup.
+
+    e_eff = e + k_I z;  z_{k+1} = sat(z_k + dt e_k, +-z_max), where e_j is not integrated
+    while output j (of a three-output stage) is beyond its command limit and the
+    integral would push it further out: the push of e_j on output j is -Lambda_jj e_j.
+    A stage without an integral has k_I = z_max = 0 (z stays 0, e_eff = e).
+
+    Returns (e_eff, z_{k+1}).
+    """
+    e_eff = e + k_I * z
+    z_new = np.empty(3)
+    square = sigma_old.shape[0] == 3
+    for i in range(3):
+        de = dt * e[i]
+        if square:
+            push = -Lambda[i, i] * e[i]
+            if ((sigma_old[i] > command_max[i] and push > 0.0)
+                    or (sigma_old[i] < command_min[i] and push < 0.0)):
+                de = 0.0
+        z_new[i] = min(max(z[i] + de, -z_max[i]), z_max[i])
+    return e_eff, z_new
+
+
+@njit
+def stage_networks(Z, raw, input_offset, input_scale_inv, e_eff, eps_max, eps_min, r,
+                   Lambda, Omega, dt, n, N, kappa_p, novelty_distance, min_width):
+    """The stage's networks for one sample: the scaled input (R2), the dead zone on
+    ||e_eff|| (R1), (14)-(18) for every network (``growing_rbf.update_many``).
+
+    ``Z`` holds the stage's n_out single-output network states one after the other and
+    is stepped in place.  Returns (sigma (n_out), neuron counts (n_out)).
+    """
+    x_net = (raw - input_offset) * input_scale_inv
+    k = Z[1]                                         # sample count (the same in every net)
+    eps = max(eps_max * r ** k, eps_min)
+    learn = np.dot(e_eff, e_eff) > eps * eps
+    grbf.update_many(Z, x_net, e_eff, learn, Lambda, Omega, dt, n, N, kappa_p,
+                     novelty_distance, min_width)
+    size = Z.shape[0] // Omega.shape[0]
+    return Z[size - 1::size].copy(), Z[0::size].copy()
+
+
 class _AbncStage(LandingStage):
     """One ABNC stage with its MISO networks (module docstring), at ``period_s``.
 
-    Ports: ``stage.LandingStage``.  ``diagnostics`` (6 + 2 n_out) = [e_eff (3), v (3),
-    sigma (n_out) unclamped, neurons (n_out) -].  A subclass per stage says what is
-    tracked and what the networks read (``measured``, ``network_input``).
+    Ports: those of every landing stage (``stage.LandingStage``); ``diagnostics``
+    (6 + 2 n_out) = [e_eff (3), v (3), sigma (n_out) unclamped, neurons (n_out) -].
+    A subclass per stage says what is tracked and what the networks read
+    (``measured``, ``network_input``).
     """
 
     n_inputs = 0
@@ -196,43 +241,21 @@ class _AbncStage(LandingStage):
             raise ValueError(f"input_offset, input_scale: must have {self.n_inputs} entries "
                              f"(got {len(P.input_offset)}, {len(P.input_scale)})")
         G, W = P.gains, P.growth
-        self.net_params = [grbf.GrowingRbfParams(
-            n_max=W.n_max, Lambda=(1.0,), Omega=(float(w),), eps_max=_TINY, eps_min=_TINY,
-            r=W.r, kappa_p=W.kappa_p, novelty_distance=W.novelty_distance,
-            freeze_at_s=0.0).placed(self.n_inputs, 1, self.period_s)
-            for w in G.Omega]
-        self.layout = grbf.layout_of(self.net_params[0])
-        self._size = self.layout.size
-        self._Lam = np.asarray(G.Lambda, float)
-        self._Gam = np.asarray(G.Gamma, float)
-        self._Lam_diag = (np.diag(self._Lam[:3, :3]).copy() if self._Lam.shape[0] == 3
-                          else np.zeros(3))
-        self._kI = np.asarray(P.integral_gain, float)
-        self._zmax = np.array([(lim / k) if k > 0 else 0.0
+        self.layout = grbf.Layout(self.n_inputs, 1, W.n_max)       # each MISO network
+        self.Lambda = np.asarray(G.Lambda, float)                  # n_out x 3
+        self.Omega = np.asarray(G.Omega, float)
+        self.Gamma = np.asarray(G.Gamma, float)
+        self.k_I = np.asarray(P.integral_gain, float)
+        self.z_max = np.array([lim / k if k > 0 else 0.0
                                for lim, k in zip(P.integral_limit, P.integral_gain)])
-        self._off = np.asarray(P.input_offset, float)
-        self._scale_inv = 1.0 / np.asarray(P.input_scale, float)
-        self._lo = np.asarray(P.command_min, float)
-        self._hi = np.asarray(P.command_max, float)
-        self._lo_l, self._hi_l = self._lo.tolist(), self._hi.tolist()
-        self._work = grbf.Workspace()
-        self._swork = grbf.StackedWorkspace()
-        self._omega = np.asarray(G.Omega, float)
-        self._N = float(W.n_max)
-        self._eps_max, self._eps_min, self._r = G.eps_max, G.eps_min, W.r
-        self._zmax_l = self._zmax.tolist()
-        self._kI_l = [float(k) for k in P.integral_gain]
-        self._has_integral = any(k != 0.0 for k in self._kI_l)
-        self._Gam_l = self._Gam.tolist()
-        self._Lam_l = self._Lam.tolist()
-        self._Lam_diag_l = self._Lam_diag.tolist()
-        self._min_width = self.net_params[0].min_width
-        self._ebuf = np.empty(1)
-        nets0 = np.concatenate([grbf.initial_state(self.net_params[j], [P.output_bias[j]])
-                                for j in range(n_out)])
+        self.command_min = np.asarray(P.command_min, float)
+        self.command_max = np.asarray(P.command_max, float)
+        self.input_offset = np.asarray(P.input_offset, float)
+        self.input_scale_inv = 1.0 / np.asarray(P.input_scale, float)
+        nets0 = np.concatenate([grbf.initial_state(self.layout, [b]) for b in P.output_bias])
         self._nets = self.DeclareDiscreteState(BasicVector(nets0))
         self._z = self.DeclareDiscreteState(BasicVector(np.asarray(P.initial_integral, float)))
-        cmd0 = np.clip(np.asarray(P.output_bias, float), self._lo, self._hi)
+        cmd0 = np.clip(np.asarray(P.output_bias, float), self.command_min, self.command_max)
         diag0 = np.concatenate([np.zeros(6), np.asarray(P.output_bias, float), np.zeros(n_out)])
         self.declare_outputs(cmd0, diag0)
 
@@ -247,72 +270,29 @@ class _AbncStage(LandingStage):
         return raw
 
     def _update(self, context, ds):
-        # plain float arithmetic on the 3-vectors (each numpy call on a tiny array
-        # costs about a microsecond); operation by operation the arithmetic of the
-        # numpy form, so the numbers are unchanged
-        dt = self.period_s
         x = self._state.Eval(context).tolist()
         wa = self._wa.Eval(context).tolist()
-        des = self._des.Eval(context).tolist()
         tracked, raw, iv = self.measured(context, x, wa)
-        e = [tracked[0] - des[0], tracked[1] - des[1], tracked[2] - des[2]]
+        e = np.subtract(tracked, self._des.Eval(context))                    # (6)
         if self.wrap_first:
             e[0] = wrap(e[0])
-        kI = self._kI_l
-        if self._has_integral:
-            z = context.get_discrete_state(self._z).get_value().tolist()
-            e_eff = [e[i] + kI[i] * z[i] for i in range(3)]
-            # conditional integration (anti-windup): no integration of e_j while output j
-            # is beyond its limit and the integral would push it further out
-            zmax, hi, lo = self._zmax_l, self._hi_l, self._lo_l
-            hold3 = self.n_out == 3
-            if hold3:
-                sig_old = context.get_discrete_state(self._diag).get_value()[6:9].tolist()
-            z_new = []
-            for i in range(3):
-                de = dt * e[i]
-                if hold3:
-                    push = -self._Lam_diag_l[i] * e[i]
-                    if (sig_old[i] > hi[i] and push > 0) or (sig_old[i] < lo[i] and push < 0):
-                        de = 0.0
-                z_new.append(min(max(z[i] + de, -zmax[i]), zmax[i]))
-            ds.get_mutable_vector(self._z).SetFromVector(z_new)
-        else:
-            e_eff = [e[0] + 0.0, e[1] + 0.0, e[2] + 0.0]
-        G = self._Gam_l
-        v = [-G[0] * e_eff[0], -G[1] * e_eff[1], -G[2] * e_eff[2]]
-        raw = self.network_input(context, raw, iv, x, wa, v)
-        xn = (np.array(raw) - self._off) * self._scale_inv
-        Z = ds.get_mutable_value(self._nets)
-        S = self._size
-        k = int(Z[1])
-        eps = max(self._eps_max * self._r ** k, self._eps_min)
-        ea = np.array(e_eff)
-        # the two products through numpy (BLAS, possibly fused multiply-adds) as before
-        learn = float(ea @ ea) > eps * eps
-        lam_e = (self._Lam @ ea).tolist()
-        n_out = self.n_out
-        ebuf_l = [le if (le != 0.0 or not learn) else 1e-150 for le in lam_e]
-        full = self._N > 0 and min(Z[0::S].tolist()) == self._N
-        if full and (not learn or all(q * q > 0.0 for q in ebuf_l)):
-            # every net full (no growth any more): one vectorised pass over the stage's
-            # networks, operation by operation the same arithmetic as the loop below
-            grbf.step_stacked_full_inplace(Z, n_out, xn, np.array(ebuf_l), learn,
-                                           self._omega, dt, self._min_width,
-                                           self.layout, self._swork)
-        else:
-            t_arg = -1.0 if learn else 1.0
-            ebuf = self._ebuf
-            for j in range(n_out):
-                ebuf[0] = ebuf_l[j]
-                grbf.step_inplace(Z[j * S:(j + 1) * S], xn, ebuf, t_arg, self.net_params[j],
-                                  self.layout, self._work)
-        sig = Z[S - 1::S].tolist()
-        neu = Z[0::S].tolist()
-        lo, hi = self._lo_l, self._hi_l
+        sigma_old = context.get_discrete_state(self._diag).get_value()[6:6 + self.n_out]
+        e_eff, z_new = stage_error(e, context.get_discrete_state(self._z).get_value(),
+                                   sigma_old, self.k_I, self.z_max, self.Lambda,
+                                   self.command_min, self.command_max, self.period_s)
+        v = -self.Gamma * e_eff                                               # (5)
+        raw = self.network_input(context, raw, iv, x, wa, v.tolist())
+        G, W = self.params.gains, self.params.growth
+        sigma, neurons = stage_networks(
+            ds.get_mutable_value(self._nets), np.array(raw), self.input_offset,
+            self.input_scale_inv, e_eff, G.eps_max, G.eps_min, W.r, self.Lambda, self.Omega,
+            self.period_s, self.n_inputs, W.n_max, W.kappa_p, W.novelty_distance,
+            grbf.GrowingRbfParams.min_width)
+        ds.get_mutable_vector(self._z).SetFromVector(z_new)
         ds.get_mutable_vector(self._cmd).SetFromVector(
-            [min(max(sig[j], lo[j]), hi[j]) for j in range(n_out)])
-        ds.get_mutable_vector(self._diag).SetFromVector(e_eff + v + sig + neu)
+            np.clip(sigma, self.command_min, self.command_max))             # R6
+        ds.get_mutable_vector(self._diag).SetFromVector(
+            np.concatenate((e_eff, v, sigma, neurons)))
 
 
 class Nn3Stage(_AbncStage):

@@ -6,18 +6,7 @@ alpha_d, delta_p), stage 2 (x2 = mu_a, alpha_a, beta_a -> p_d, q_d, r_d) and sta
 (``ndi.py``: K3, K2, K1) fill each stage with a different law, but every stage reads the
 same measurements and publishes the same two outputs, declared once here.
 
-Input ports: ``state`` (13) plant state [S&L SI: V m/s, alpha, beta, phi, theta, psi rad,
-p, q, r rad/s, north, east, h m, thrust N]; ``wind_axes`` (6) [mu rad, gamma rad, chi rad,
-V_a m/s, alpha_a rad, beta_a rad]; ``flight_data`` (3) [qbar Pa, Mach -, n_z -];
-``desired`` (3) the stage's commands [stage 3: chi_d rad, gamma_d rad, V_d m/s; stage 2:
-mu_d, alpha_d, beta_d rad; stage 1: p_d, q_d, r_d rad/s]; ``surfaces_delayed`` (5)
-commanded surfaces [el_l, el_r, ail_l, ail_r, rdr] rad of the previous sample;
-``throttle_delayed`` (1) commanded throttle [-] of the previous sample.
-
-Output ports (state outputs, so each stage reads its upstream command one sample old):
-``command`` (n_out) [stage 3: mu_d rad, alpha_d rad, delta_p -; stage 2: p_d, q_d,
-r_d rad/s; stage 1: surfaces rad]; ``diagnostics`` (6 + 2 n_out) [e_eff (3), v (3),
-n_out outputs, n_out counts] (the subclass says which).
+Every stage has the ports of ``LandingStage`` (its docstring lists them).
 """
 
 import numpy as np
@@ -31,33 +20,30 @@ STAGE_ERRORS = {3: ("e_chi", "e_gamma", "e_V"), 2: ("e_mu", "e_alpha", "e_beta")
 STAGE_OUTPUTS = {3: ("mu_d", "alpha_d", "dp"), 2: ("p_d", "q_d", "r_d")}
 
 
-#: the ports of every stage, appended to each stage class's docstring
-PORTS_DOC = """Ports (``stage.LandingStage``, the same for every stage):
-
-    Input ports: ``state`` (13) plant state [S&L SI]; ``wind_axes`` (6) [mu rad, gamma rad,
-    chi rad, V_a m/s, alpha_a rad, beta_a rad]; ``flight_data`` (3) [qbar Pa, Mach -,
-    n_z -]; ``desired`` (3) the stage's commands [stage 3: chi_d, gamma_d rad, V_d m/s;
-    stage 2: mu_d, alpha_d, beta_d rad; stage 1: p_d, q_d, r_d rad/s];
-    ``surfaces_delayed`` (5) [el_l, el_r, ail_l, ail_r, rdr rad]; ``throttle_delayed`` (1)
-    [-].  Output ports (state outputs): ``command`` (n_out) [stage 3: mu_d rad, alpha_d rad,
-    delta_p -; stage 2: p_d, q_d, r_d rad/s; stage 1: surfaces rad]; ``diagnostics``
-    (6 + 2 n_out) [units of the stage's errors, pseudo-controls and outputs; counts -].
-"""
-
-
 class LandingStage(LeafSystem):
     """Ports and periodic update shared by every landing stage (module docstring).
 
+    Input ports: ``state`` (13) plant state [S&L SI: V m/s, alpha, beta, phi, theta,
+    psi rad, p, q, r rad/s, north, east, h m, thrust N]; ``wind_axes`` (6) [mu rad,
+    gamma rad, chi rad, V_a m/s, alpha_a rad, beta_a rad]; ``flight_data`` (3) [qbar Pa,
+    Mach -, n_z -]; ``desired`` (3) the stage's commands [stage 3: chi_d rad, gamma_d rad,
+    V_d m/s; stage 2: mu_d, alpha_d, beta_d rad; stage 1: p_d, q_d, r_d rad/s];
+    ``surfaces_delayed`` (5) commanded surfaces [el_l, el_r, ail_l, ail_r, rdr] rad of the
+    previous sample; ``throttle_delayed`` (1) commanded throttle [-] of the previous
+    sample.
+
+    Output ports (state outputs, so each stage reads its upstream command one sample
+    old), declared by ``declare_outputs``: ``command`` (n_out) [stage 3: mu_d rad,
+    alpha_d rad, delta_p -; stage 2: p_d, q_d, r_d rad/s; stage 1: surfaces rad];
+    ``diagnostics`` (6 + 2 n_out) [e_eff (3), v (3), n_out outputs, n_out counts] (the
+    subclass says which).
+
     Subclasses set ``stage`` (3, 2 or 1), call ``declare_outputs`` with their initial
-    command and diagnostics and implement ``_update(context, discrete_state)``; their
-    docstrings get ``PORTS_DOC`` appended.  The base alone has the six inputs only.
+    command and diagnostics and implement ``_update(context, discrete_state)``.  The base
+    alone has the six inputs only.
     """
 
     stage = 0
-
-    def __init_subclass__(cls, **kwargs):
-        super().__init_subclass__(**kwargs)
-        cls.__doc__ = (cls.__doc__ or "").rstrip() + "\n\n    " + PORTS_DOC
 
     def __init__(self, n_out: int = 3, period_s: float = 0.02, name: str = "LandingStage"):
         super().__init__()
@@ -83,5 +69,3 @@ class LandingStage(LeafSystem):
     def _update(self, context, discrete_state):
         """The stage law (each subclass); the base holds its state."""
 
-
-LandingStage.__doc__ += "\n    " + PORTS_DOC

@@ -32,13 +32,19 @@ last active neuron is exactly the parameter vector w of (17), in its order
 
 Discrete form (controller period dt): one step of the algorithm box of Sec. II.C:
 
-    eps = max(eps_max r^k, eps_min)               dead zone
-    if ||e|| > eps:
+    eps = max(eps_max r^k, eps_min)               dead zone (``dead_zone``)
+    learn = ||e|| > eps and t < freeze_at_s       (``learning``; the caller decides)
+    if learn:
         w <- w + dt pinv(G(x)) sigma_dot          (14), (18), forward Euler
         if m < N_max and novel(x): add a neuron at x
     sigma <- g(x, w)
 
-Growth reading (papers/README): add a neuron at the current input when the error
+``update`` is that step, written once, for any number of outputs p; ``update_many`` runs
+it for K single-output networks that share one input and one error (the landing
+stages' MISO networks, spec reading R1).  Both are compiled with numba where it is
+installed (``neuroadapt.compiled``); without it the same functions run as Python.
+
+Growth reading (docs/abnc.md, "Novelty threshold of growth"): add a neuron at the current input when the error
 is outside the dead zone, m < N_max, and the distance d to the nearest centre
 exceeds ``novelty_distance``; its width is kappa_p * d (for the first neuron
 kappa_p * novelty_distance) and its weight is zero, so the output does not jump
@@ -51,8 +57,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from neuroadapt.compiled import njit
+
 from neuroadapt.params import (check_int, check_nonnegative, check_positive,
-                                check_range, check_shape, check_size, fmt)
+                                check_range, check_size, fmt)
 
 
 @dataclass
@@ -119,33 +127,13 @@ class GrowingRbfParams:
 
     @property
     def Lambda_matrix(self) -> np.ndarray:
-        return self._arrays[0]
+        """Lambda as its p x p matrix."""
+        p = self.n_outputs
+        return np.asarray(self.Lambda, dtype=float).reshape(p, p)
 
     @property
     def Omega_array(self) -> np.ndarray:
-        return self._arrays[1]
-
-    @property
-    def _single_output_gains(self):
-        """(-Lambda, Omega, dt) as floats for the single-output path of ``step``."""
-        try:
-            return self.__dict__["_cached_p1"]
-        except KeyError:
-            g = (-float(np.ravel(self.Lambda)[0]), float(np.ravel(self.Omega)[0]),
-                 float(self.period_s))
-            object.__setattr__(self, "_cached_p1", g)
-            return g
-
-    @property
-    def _arrays(self):
-        try:
-            return self.__dict__["_cached_arrays"]
-        except KeyError:
-            p = self.n_outputs
-            arrs = (np.asarray(self.Lambda, dtype=float).reshape(p, p),
-                    np.asarray(self.Omega, dtype=float))
-            object.__setattr__(self, "_cached_arrays", arrs)
-            return arrs
+        return np.asarray(self.Omega, dtype=float)
 
 
 @dataclass(frozen=True)
@@ -189,54 +177,80 @@ def unpack(state: np.ndarray, lay: Layout):
     return m, int(state[1]), state[lay.bias], P[:, :p], P[:, p:p + n], P[:, p + n]
 
 
-def network_output(x, W0, W, mu, s) -> np.ndarray:
+@njit
+def squared_distance(x, c):
+    """||x - c||^2 (a loop: no temporary array)."""
+    d2 = 0.0
+    for i in range(x.shape[0]):
+        d2 += (x[i] - c[i]) * (x[i] - c[i])
+    return d2
+
+
+@njit
+def network_output(x, W0, W, mu, s):
     """Eq. (8): y = W0 + W^T phi(x), phi_k = exp(-||x - mu_k||^2 / s_k^2)."""
-    if W.shape[0] == 0:
-        return np.array(W0, dtype=float, copy=True)
-    D = x - mu
-    return W0 + np.exp(-np.einsum("ij,ij->i", D, D) / (s * s)) @ W
+    y = W0.copy()
+    for k in range(mu.shape[0]):
+        phi = np.exp(-squared_distance(x, mu[k]) / (s[k] * s[k]))
+        for j in range(y.shape[0]):
+            y[j] += phi * W[k, j]
+    return y
 
 
-def output_gradient(x, W0, W, mu, s) -> np.ndarray:
-    """Eq. (17): the p x P Jacobian d y / d w in the order of (17).
+@njit
+def output_gradient(x, W0, W, mu, s):
+    """Eq. (17): the p x P Jacobian d y / d w, in the order of w:
 
-    d y_j / d W0_j = 1;  d y_j / d W_kj = phi_k;
+    d y / d W0 = I;  d y_j / d W_kj = phi_k;
     d y / d mu_k = 2 phi_k / s_k^2 W_k (x - mu_k)^T;
     d y / d s_k  = 2 phi_k / s_k^3 W_k ||x - mu_k||^2.
     """
     p = W0.shape[0]
     m, n = mu.shape
-    G = np.zeros((p, p + m * (p + n + 1)))
-    G[:, :p] = np.eye(p)
-    if m == 0:
-        return G
-    D = x - mu
-    d2 = np.einsum("ij,ij->i", D, D)
-    phi = np.exp(-d2 / (s * s))
-    c = 2.0 * phi / (s * s)
-    blocks = np.empty((p, m, p + n + 1))
-    blocks[:, :, :p] = np.eye(p)[:, None, :] * phi[None, :, None]
-    blocks[:, :, p:p + n] = W.T[:, :, None] * (c[:, None] * D)[None, :, :]
-    blocks[:, :, p + n] = W.T * (c * d2 / s)[None, :]
-    G[:, p:] = blocks.reshape(p, -1)
+    row = p + n + 1
+    G = np.zeros((p, p + m * row))
+    for j in range(p):
+        G[j, j] = 1.0
+    for k in range(m):
+        d2 = squared_distance(x, mu[k])
+        phi = np.exp(-d2 / (s[k] * s[k]))
+        a = p + k * row
+        for j in range(p):
+            c = 2.0 * phi * W[k, j] / (s[k] * s[k])
+            G[j, a + j] = phi
+            for i in range(n):
+                G[j, a + p + i] = c * (x[i] - mu[k, i])
+            G[j, a + p + n] = c * d2 / s[k]
     return G
 
 
-def pinv_step(G: np.ndarray, sigma_dot: np.ndarray) -> np.ndarray:
-    """Eq. (18): w_dot = pinv(G) sigma_dot = G^T (G G^T)^-1 sigma_dot (G full row rank)."""
+@njit
+def pinv_step(G, sigma_dot):
+    """Eq. (18): w_dot = pinv(G) sigma_dot = G^T (G G^T)^-1 sigma_dot.
+
+    G has full row rank (its bias block is the identity), so the p x p solve exists;
+    for p = 1 it is the division by G G^T.
+    """
     if G.shape[0] == 1:
-        return G[0] * (sigma_dot[0] / (G[0] @ G[0]))
+        return G[0] * (sigma_dot[0] / np.dot(G[0], G[0]))
     return G.T @ np.linalg.solve(G @ G.T, sigma_dot)
 
 
 def dead_zone(k: int, params: GrowingRbfParams) -> float:
-    """eps = max(eps_max r^k, eps_min), k the sample count."""
+    """eps = max(eps_max r^k, eps_min), k the sample count (Sec. II.C)."""
     return max(params.eps_max * params.r ** k, params.eps_min)
 
 
-def initial_state(params: GrowingRbfParams, bias=None) -> np.ndarray:
+def learning(state: np.ndarray, e: np.ndarray, t: float, params: GrowingRbfParams) -> bool:
+    """The algorithm box's test: ||e|| outside the dead zone of sample k, before
+    ``freeze_at_s``."""
+    eps = dead_zone(int(state[1]), params)
+    return t < params.freeze_at_s and float(np.dot(e, e)) > eps * eps
+
+
+def initial_state(params: "GrowingRbfParams | Layout", bias=None) -> np.ndarray:
     """Zero neurons, bias ``bias`` (default zero), output = bias."""
-    lay = layout_of(params)
+    lay = params if isinstance(params, Layout) else layout_of(params)
     z = np.zeros(lay.size)
     if bias is not None:
         z[lay.bias] = bias
@@ -244,183 +258,104 @@ def initial_state(params: GrowingRbfParams, bias=None) -> np.ndarray:
     return z
 
 
-def step(state: np.ndarray, x: np.ndarray, e: np.ndarray, t: float,
-         params: GrowingRbfParams, lay: Layout | None = None) -> np.ndarray:
-    """One controller sample: dead zone, update (14)+(18), growth, new output.
+@njit
+def update(z, x, e, learn, Lambda, Omega, dt, n, p, N, kappa_p, novelty_distance, min_width):
+    """One controller sample of one network, in place on its state vector ``z``.
 
     Parameters
     ----------
-    state : flat network state (layout in the module docstring); not modified.
+    z : flat network state (module docstring) for n inputs, p outputs, capacity N.
     x : network input at this sample (n).
-    e : tracking error of the stage this network serves (p).
-    t : time [s] (for the learning switch ``freeze_at_s``).
+    e : the tracking error that drives (14) (q entries, q = columns of Lambda).
+    learn : whether the parameters move this sample (``learning``; the landing
+        stages decide it on their own error norm, R1).
+    Lambda : p x q gain of (14); Omega : p leaks of (14) [1/s]; dt : period [s].
+    kappa_p, novelty_distance, min_width : growth and width floor (module docstring).
 
-    Returns
-    -------
-    The new state; its output slot holds g(x, w_new).  Same arithmetic as
-    ``step_inplace`` on a copy.
+    The sample count z[1] advances; the output slot ends holding g(x, w_new).
     """
-    new = state.copy()
-    step_inplace(new, x, e, t, params, lay)
-    return new
-
-
-def step_inplace(z: np.ndarray, x: np.ndarray, e: np.ndarray, t: float,
-                 params: GrowingRbfParams, lay: Layout | None = None,
-                 work: "Workspace | None" = None) -> None:
-    """``step`` done in place on the state vector ``z`` (e.g. a Drake discrete state).
-
-    For a single output, pinv(G) sigma_dot = G^T sigma_dot / (G G^T) (18).  With
-    phi_k, d_k = x - mu_k, d2_k = ||d_k||^2 and c_k = 2 phi_k W_k / s_k^2, the neuron
-    rows of G^T are [phi_k, c_k d_k, c_k d2_k / s_k] (17), so
-
-        G G^T = 1 + sum_k phi_k^2 + c_k^2 d2_k (1 + d2_k / s_k^2),
-
-    and, with lam = dt sigma_dot / (G G^T) and g_k = lam c_k, the update is
-    W0 += lam, W_k += lam phi_k, mu_k += g_k d_k, s_k += g_k d2_k / s_k.  The
-    new centre gives x - mu_k' = (1 - g_k) d_k, so the new output (and the
-    novelty distance) needs d2_k' = (1 - g_k)^2 d2_k and no second pass over
-    the inputs.  The multi-output case goes through ``output_gradient`` and
-    ``pinv_step``.  Vectorised over neurons throughout: about 40 numpy calls when
-    learning and 14 inside the dead zone, most writing into the scratch arrays of
-    ``work`` (a ``Workspace``; a module-level one by default).  Each call costs
-    ~1 us (3-12 thousand instructions) whatever its size, which is the whole cost
-    of the kernel; see benchmarks/bench_kernels.py.
-    """
-    lay = lay or layout_of(params)
-    m, k, b0 = z[:3].tolist()       # one numpy call for the three leading scalars
-    m, k = int(m), int(k)
-    n, p = lay.n, lay.p
-    z[1] = k + 1
-    eps = max(params.eps_max * params.r ** k, params.eps_min)      # dead_zone(k, params)
-    if p == 1:
-        e0 = e.item(0)
-        learn = t < params.freeze_at_s and e0 * e0 > eps * eps
-    else:
-        learn = t < params.freeze_at_s and float(e @ e) > eps * eps
-    if m == 0:
-        W0 = z[lay.bias]
-        if learn:
-            W0 += params.period_s * (-(params.Lambda_matrix @ e) - params.Omega_array * W0)
-            if lay.N:
-                add_neuron(z, x, params.kappa_p * params.novelty_distance, lay)
-        z[lay.output] = W0
-        return
-    a = lay.neurons.start
-    P = z[a:a + m * lay.row].reshape(m, lay.row)
-    if p != 1:
-        _step_general(z, P, x, e, learn, params, lay)
-        return
-    w = (work or _WORK).arrays(m, n)
-    ones, d2, ss, q, v, h, g, g_col, R, phi, D, d2_s, U, U_w = w
-    W, mu, s = P[:, 0], P[:, 1:1 + n], P[:, 1 + n]
-    np.subtract(x, mu, out=D)
-    np.vecdot(D, D, out=d2)
-    np.multiply(s, s, out=ss)
-    np.divide(d2, ss, out=q)                        # d2 / s^2
-    if not learn:
-        np.negative(q, out=q)
-        z[-1] = b0 + float(np.exp(q, out=q).dot(W))
-        return
-    np.negative(q, out=phi)
-    np.exp(phi, out=phi)
-    lam_e, omega, dt = params._single_output_gains
-    sigma_dot = lam_e * e0 - omega * (b0 + float(phi.dot(W)))
-    np.multiply(phi, W, out=g)
-    g /= ss                                         # c / 2
-    np.multiply(g, d2, out=v)
-    v *= g                                          # c^2 d2 / 4
-    q += ones                                       # 1 + d2 / s^2
-    lam = dt * sigma_dot / (1.0 + float(phi.dot(phi)) + 4.0 * float(v.dot(q)))
-    b0 += lam
-    z[2] = b0
-    g *= 2.0 * lam                                  # g = lam c
-    # lam * (neuron rows of G^T) = g * [phi, d, d2/s] with lam * phi in the weight
-    # column: one broadcast product and one contiguous add update every parameter
-    np.divide(d2, s, out=d2_s)
-    np.multiply(R, g_col, out=U)
-    np.multiply(phi, lam, out=U_w)
-    P += U
-    np.subtract(ones, g, out=h)
-    h *= h
-    h *= d2                                         # new squared distances ||x - mu'||^2
-    np.multiply(s, s, out=ss)
-    if min(ss.tolist()) <= params.min_width * params.min_width:
-        np.copysign(np.maximum(np.abs(s), params.min_width), s, out=s)
-        np.multiply(s, s, out=ss)
-    if m < lay.N:
-        d = math.sqrt(min(h.tolist()))
-        if d > params.novelty_distance:
-            # the new neuron has zero weight: it does not change the output
-            add_neuron(z, x, params.kappa_p * d, lay)
-    h /= ss
-    np.negative(h, out=h)
-    z[-1] = b0 + float(np.exp(h, out=h).dot(W))
-
-
-class Workspace:
-    """Scratch arrays of the single-output ``step_inplace``, one set per neuron count.
-
-    Pure scratch: nothing in it survives from one call to the next, so one
-    workspace may serve any number of networks called one after the other (not
-    concurrently from several threads).  A LeafSystem keeps its own.
-    """
-
-    def __init__(self):
-        self._sets = {}
-
-    def arrays(self, m: int, n: int):
-        try:
-            return self._sets[m, n]
-        except KeyError:
-            pass
-        d2, ss, q, v, h = (np.empty(m) for _ in range(5))
-        g_col = np.empty((m, 1))
-        R = np.empty((m, n + 2))                        # [phi, d (n), d2 / s]
-        U = np.empty((m, n + 2))                        # lam * (rows of G^T)
-        ones = np.ones(m)
-        ones.flags.writeable = False
-        w = (ones, d2, ss, q, v, h, g_col[:, 0], g_col, R, R[:, 0], R[:, 1:1 + n],
-             R[:, 1 + n], U, U[:, 0])
-        self._sets[m, n] = w
-        return w
-
-
-_WORK = Workspace()
-
-
-def _step_general(z, P, x, e, learn, params, lay):
-    """Multi-output update through ``output_gradient`` and ``pinv_step`` (in place)."""
-    m, n, p = P.shape[0], lay.n, lay.p
-    W0 = z[lay.bias]
+    m = int(z[0])
+    z[1] += 1.0
+    row = p + n + 1
+    a = 2 + p
+    W0 = z[2:a]
+    P = z[a:a + m * row].reshape(m, row)          # neuron rows [W_k, mu_k, s_k]
     if learn:
         W, mu, s = P[:, :p], P[:, p:p + n], P[:, p + n]
-        sigma = network_output(x, W0, W, mu, s)
-        w_dot = pinv_step(output_gradient(x, W0, W, mu, s),
-                          -(params.Lambda_matrix @ e) - params.Omega_array * sigma)
-        W0 += params.period_s * w_dot[:p]
-        P += params.period_s * w_dot[p:].reshape(m, lay.row)
-        s = P[:, p + n]
-        if np.abs(s).min() < params.min_width:
-            np.copysign(np.maximum(np.abs(s), params.min_width), s, out=s)
-        if m < lay.N:
-            D = x - P[:, p:p + n]
-            d = float(np.sqrt(np.einsum("ij,ij->i", D, D).min()))
-            if d > params.novelty_distance:
-                add_neuron(z, x, params.kappa_p * d, lay)
-    z[lay.output] = network_output(x, W0, P[:, :p], P[:, p:p + n], P[:, p + n])
+        sigma_dot = -(Lambda @ e) - Omega * network_output(x, W0, W, mu, s)      # (14)
+        w_dot = pinv_step(output_gradient(x, W0, W, mu, s), sigma_dot)         # (16)-(18)
+        W0 += dt * w_dot[:p]                                                   # forward Euler
+        P += dt * w_dot[p:].reshape(m, row)
+        for k in range(m):                        # keep (17) finite
+            if abs(s[k]) < min_width:
+                s[k] = math.copysign(min_width, s[k])
+        if m < N:                                 # growth at the current input (R3)
+            if m == 0:
+                append_neuron(z, x, kappa_p * novelty_distance, n, p, N)
+            else:
+                d2_min = np.inf
+                for k in range(m):
+                    d2_min = min(d2_min, squared_distance(x, mu[k]))
+                d = np.sqrt(d2_min)
+                if d > novelty_distance:          # zero weight: the output does not jump
+                    append_neuron(z, x, kappa_p * d, n, p, N)
+    m = int(z[0])
+    P = z[a:a + m * row].reshape(m, row)
+    z[z.shape[0] - p:] = network_output(x, W0, P[:, :p], P[:, p:p + n], P[:, p + n])
+
+
+@njit
+def update_many(Z, x, e, learn, Lambda, Omega, dt, n, N, kappa_p, novelty_distance, min_width):
+    """``update`` for K single-output networks stacked in ``Z`` (each of size
+    3 + N (n + 2) + ... , see ``Layout``) that read the same input ``x`` and the same
+    error ``e``: network j uses row j of Lambda (K x q) and Omega[j] (K)."""
+    K = Omega.shape[0]
+    size = Z.shape[0] // K
+    for j in range(K):
+        update(Z[j * size:(j + 1) * size], x, e, learn, Lambda[j:j + 1], Omega[j:j + 1], dt,
+               n, 1, N, kappa_p, novelty_distance, min_width)
+
+
+def constants(params: GrowingRbfParams) -> tuple:
+    """The arguments of ``update`` after ``learn`` for a placed network: (Lambda, Omega,
+    dt, n, p, N, kappa_p, novelty_distance, min_width).  A LeafSystem computes them once."""
+    return (params.Lambda_matrix, params.Omega_array, float(params.period_s),
+            int(params.n_inputs), int(params.n_outputs), int(params.n_max),
+            float(params.kappa_p), float(params.novelty_distance), float(params.min_width))
+
+
+def step_inplace(z: np.ndarray, x: np.ndarray, e: np.ndarray, learn: bool,
+                 params: GrowingRbfParams) -> None:
+    """``update`` with the network's own parameters (``params``, placed)."""
+    update(z, np.asarray(x, dtype=float), np.asarray(e, dtype=float), bool(learn),
+           *constants(params))
+
+
+def step(state: np.ndarray, x: np.ndarray, e: np.ndarray, t: float,
+         params: GrowingRbfParams) -> np.ndarray:
+    """One sample of the algorithm box on a copy: the dead zone and the freeze switch
+    decide (``learning``), then ``update``.  Returns the new state."""
+    new = np.array(state, dtype=float)
+    step_inplace(new, x, e, learning(new, np.asarray(e, float), t, params), params)
+    return new
 
 
 def add_neuron(state: np.ndarray, centre: np.ndarray, width: float, lay: Layout) -> None:
     """Append a neuron (zero weight) at ``centre`` with ``width``, in place."""
-    m = int(state[0])
-    if m >= lay.N:
+    if int(state[0]) >= lay.N:
         raise ValueError(f"network full: n_max = {lay.N}")
-    a = lay.neurons.start + m * lay.row
-    state[a:a + lay.p] = 0.0
-    state[a + lay.p:a + lay.p + lay.n] = centre
-    state[a + lay.p + lay.n] = width
-    state[0] = m + 1
+    append_neuron(state, np.asarray(centre, dtype=float), float(width), lay.n, lay.p, lay.N)
+
+
+@njit
+def append_neuron(z, centre, width, n, p, N):
+    """``add_neuron`` on the raw layout numbers (the caller has checked m < N)."""
+    m = int(z[0])
+    a = 2 + p + m * (p + n + 1)
+    z[a:a + p] = 0.0
+    z[a + p:a + p + n] = centre
+    z[a + p + n] = width
+    z[0] = m + 1
 
 
 def evaluate_many(state: np.ndarray, X: np.ndarray, lay: Layout) -> np.ndarray:
@@ -430,116 +365,3 @@ def evaluate_many(state: np.ndarray, X: np.ndarray, lay: Layout) -> np.ndarray:
         return np.tile(W0, (X.shape[0], 1))
     d2 = ((X[:, None, :] - mu[None, :, :]) ** 2).sum(-1)
     return W0[None, :] + np.exp(-d2 / (s * s)[None, :]) @ W
-
-
-class StackedWorkspace:
-    """Scratch arrays of ``step_stacked_full_inplace`` (K networks of N neurons, n inputs)."""
-
-    def __init__(self):
-        self._sets = {}
-
-    def arrays(self, K: int, N: int, n: int):
-        try:
-            return self._sets[K, N, n]
-        except KeyError:
-            pass
-        d2, ss, q, v, h = (np.empty((K, N)) for _ in range(5))
-        g_col = np.empty((K, N, 1))
-        R = np.empty((K, N, n + 2))                     # [phi, d (n), d2 / s]
-        U = np.empty((K, N, n + 2))
-        ones = np.ones((K, N))
-        ones.flags.writeable = False
-        k1 = [np.empty(K) for _ in range(4)]
-        w = (ones, d2, ss, q, v, h, g_col[:, :, 0], g_col, R, R[:, :, 0], R[:, :, 1:1 + n],
-             R[:, :, 1 + n], U, U[:, :, 0], np.empty((K, 1)), *k1)
-        self._sets[K, N, n] = w
-        return w
-
-    @staticmethod
-    def views(Z: np.ndarray, K: int, lay: Layout):
-        """Views (Zr, P, W, mu, s, count, bias, output) into ``Z`` (plain slicing: a
-        few hundred nanoseconds each, cheaper than any cache key)."""
-        N, n, row = lay.N, lay.n, lay.row
-        Zr = Z.reshape(K, lay.size)
-        a = lay.neurons.start
-        P = Zr[:, a:a + N * row].reshape(K, N, row)
-        return (Zr, P, P[:, :, 0], P[:, :, 1:1 + n], P[:, :, 1 + n], Zr[:, 1], Zr[:, 2],
-                Zr[:, -1])
-
-
-def stacked_full(Z: np.ndarray, K: int, lay: Layout) -> bool:
-    """True when the K single-output networks stacked in ``Z`` (each ``lay.size`` long)
-    all hold ``lay.N`` neurons, the case ``step_stacked_full_inplace`` handles."""
-    return lay.p == 1 and lay.N > 0 and bool(
-        (Z.reshape(K, lay.size)[:, 0] == lay.N).all())
-
-
-def step_stacked_full_inplace(Z: np.ndarray, K: int, x: np.ndarray, e: np.ndarray,
-                              learn: bool, omega: np.ndarray, period_s: float,
-                              min_width: float, lay: Layout,
-                              work: "StackedWorkspace") -> None:
-    """``step_inplace`` for K single-output networks at once, in place.
-
-    ``Z`` holds K state vectors of layout ``lay`` (p = 1) one after the other, every
-    network full (m = N, so no growth; check with ``stacked_full``), all with the
-    same input ``x`` (n); ``e`` (K) their scalar errors with a unit Lambda (the
-    caller forms Lambda_j . e; sigma_dot_j = -e_j - omega_j sigma_j, (14)),
-    ``omega`` (K) their leaks, ``learn`` the dead-zone
-    decision (made by the caller).  The arithmetic is that of ``step_inplace``
-    operation by operation (row dots through ``np.vecdot``), so the result equals K
-    separate calls; it costs about as many numpy calls as one.
-    """
-    (ones, d2, ss, q, v, h, g, g_col, R, phi, D, d2_s, U, U_w,
-     t2c, t1, t2, lam, out) = work.arrays(K, lay.N, lay.n)
-    Zr, P, W, mu, s, cnt, bias, outp = work.views(Z, K, lay)
-    cnt += 1.0
-    np.subtract(x, mu, out=D)
-    np.vecdot(D, D, out=d2)
-    np.multiply(s, s, out=ss)
-    np.divide(d2, ss, out=q)
-    if not learn:
-        np.negative(q, out=q)
-        np.exp(q, out=q)
-        np.vecdot(q, W, out=out)
-        np.add(out, bias, out=outp)                    # output = phi.W + b0
-        return
-    np.negative(q, out=phi)
-    np.exp(phi, out=phi)
-    np.vecdot(phi, W, out=t1)
-    pw = t1.tolist()
-    np.multiply(phi, W, out=g)
-    g /= ss
-    np.multiply(g, d2, out=v)
-    v *= g
-    q += ones
-    np.vecdot(phi, phi, out=t1)
-    np.vecdot(v, q, out=t2)
-    # the K scalars in plain floats, operation by operation those of step_inplace:
-    # sigma_dot = -e - omega (b0 + phi.W), lam = dt sigma_dot / (1 + phi.phi + 4 v.q)
-    pp, vq, b0, ek, om = t1.tolist(), t2.tolist(), bias.tolist(), e.tolist(), omega.tolist()
-    lam_l, b_l, two_l = [], [], []
-    for k in range(K):
-        lk = (-ek[k] - (pw[k] + b0[k]) * om[k]) * period_s / ((pp[k] + 1.0) + vq[k] * 4.0)
-        lam_l.append(lk)
-        b_l.append(b0[k] + lk)
-        two_l.append(lk * 2.0)
-    bias[:] = b_l
-    lam[:] = lam_l
-    t2c[:, 0] = two_l
-    g *= t2c
-    np.divide(d2, s, out=d2_s)
-    np.multiply(R, g_col, out=U)
-    np.multiply(phi, lam[:, None], out=U_w)
-    P += U
-    np.subtract(ones, g, out=h)
-    h *= h
-    h *= d2
-    np.multiply(s, s, out=ss)
-    if np.minimum.reduce(ss, axis=None) <= min_width * min_width:
-        np.copysign(np.maximum(np.abs(s), min_width), s, out=s)
-        np.multiply(s, s, out=ss)
-    h /= ss
-    np.negative(h, out=h)
-    np.exp(h, out=h)
-    np.vecdot(h, W, out=out)
-    np.add(out, bias, out=outp)

@@ -42,8 +42,7 @@ class GrowingRbfNetwork(LeafSystem):
         self._g_state = self.DeclareDiscreteState(BasicVector(z0))
         self._g_out = self.DeclareDiscreteState(BasicVector(z0[self.layout.output].copy()))
         self._out_slice = self.layout.output
-        self._work = grbf.Workspace()      # the kernel's scratch arrays, reused every update
-        self._freezes = params.freeze_at_s != float("inf")   # else the time is not needed
+        self._constants = grbf.constants(params)
         self.DeclareStateOutputPort("output", self._g_out)
         self.DeclareStateOutputPort("parameters", self._g_state)
         self.DeclarePeriodicDiscreteUpdateEvent(params.period_s, 0.0, self._update)
@@ -52,13 +51,10 @@ class GrowingRbfNetwork(LeafSystem):
         # Drake hands the update the current discrete state in ``discrete_state``;
         # the kernel steps it in place, so no copy and no SetFromVector.
         z = discrete_state.get_mutable_value(self._g_state)
-        grbf.step_inplace(z, self._x.Eval(context), self._e.Eval(context),
-                          context.get_time() if self._freezes else 0.0,
-                          self.params, self.layout, self._work)
-        if self.layout.p == 1:
-            discrete_state.get_mutable_value(self._g_out)[0] = z[-1]
-        else:
-            discrete_state.get_mutable_value(self._g_out)[:] = z[self._out_slice]
+        e = self._e.Eval(context)
+        learn = grbf.learning(z, e, context.get_time(), self.params)
+        grbf.update(z, self._x.Eval(context), e, learn, *self._constants)
+        discrete_state.get_mutable_value(self._g_out)[:] = z[self._out_slice]
 
     def neuron_count(self, context) -> int:
         """Active neurons m in this system's ``context``."""

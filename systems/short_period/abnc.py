@@ -5,7 +5,7 @@ tracking error (6) and the pseudo-control (5), and assembles the network input
 with the linear-inversion scaling of Sec. II.C (end):
 
     e = x - x_d                                  (6)
-    e_eff = e + k_I * integral(e) dt             integral reading (papers/README)
+    e_eff = e + k_I * integral(e) dt             integral reading (docs/abnc.md, "Integral term")
     v = -Gamma e_eff                             (5)
     network input = [v_scale * v, feedback_scale * feedback]
 

@@ -167,39 +167,43 @@ def test_bad_parameters_name_the_field():
         _stage("nn3", speed_signal="ground")
 
 
-@pytest.mark.parametrize("learn, K", [(True, 3), (False, 3), (True, 5)])
-def test_stacked_full_kernel_equals_separate_calls(learn, K):
-    """The vectorised pass over full networks (speed, issue 8) gives the same bits as
-    K separate single-output kernel calls, and acts on the state in place."""
-    from neuroadapt.systems.networks import growing_rbf as grbf
-    rng = np.random.default_rng(3)
-    n, N = 13, 20
-    omega = np.array([60.0, 37.8, 5.0, 13.5, 7.0])[:K]
-    ps = [grbf.GrowingRbfParams(n_max=N, Lambda=(1.0,), Omega=(w,), eps_max=1e-300,
-                                eps_min=1e-300, freeze_at_s=0.0).placed(n, 1, 0.02)
-          for w in omega]
-    lay = grbf.layout_of(ps[0])
-    Z = np.concatenate([grbf.initial_state(p, [0.1 * j]) for j, p in enumerate(ps)])
-    S = lay.size
-    for j in range(K):                       # fill every net with random neurons
-        zj = Z[j * S:(j + 1) * S]
-        for _ in range(N):
-            grbf.add_neuron(zj, rng.normal(size=n), 0.5 + rng.random(), lay)
-        P = grbf.neuron_block(zj, lay)
-        P[:, 0] = rng.normal(size=N)
-    assert grbf.stacked_full(Z, K, lay)
-    Zs = Z.copy()
-    work, swork = grbf.Workspace(), grbf.StackedWorkspace()
-    for step in range(5):
-        x = rng.normal(size=n) * 0.5
-        e = rng.normal(size=K)
-        for j in range(K):
-            grbf.step_inplace(Z[j * S:(j + 1) * S], x, e[j:j + 1], -1.0 if learn else 1.0,
-                              ps[j], lay, work)
-        grbf.step_stacked_full_inplace(Zs, K, x, e, learn, omega, 0.02, ps[0].min_width,
-                                       lay, swork)
-        assert np.array_equal(Z, Zs)
-    assert not np.array_equal(Zs[S - 1::S], np.arange(K) * 0.1)   # the outputs moved
+def test_stage_error_integrates_and_holds_beyond_a_limit():
+    """R4 by hand: e_eff = e + k_I z, z' = sat(z + dt e); e_j is not integrated while
+    output j is beyond its limit and -Lambda_jj e_j pushes it further out."""
+    from neuroadapt.systems.landing.abnc import stage_error
+    e = np.array([0.1, -0.2, 0.3])
+    z = np.array([1.0, 2.0, -3.0])
+    kI, zmax = np.array([0.5, 0.0, 0.1]), np.array([10.0, 0.0, 3.01])
+    Lam = np.diag([2.0, 1.0, -1.0])
+    lo, hi = np.full(3, -1.0), np.full(3, 1.0)
+    inside = np.zeros(3)
+    e_eff, z_new = stage_error(e, z, inside, kI, zmax, Lam, lo, hi, 0.02)
+    np.testing.assert_allclose(e_eff, e + kI * z)
+    np.testing.assert_allclose(z_new, [1.002, 0.0, -2.994])      # z2 saturated at 0
+    # output 0 above its maximum, push -2 * 0.1 < 0 pulls it back: integrates;
+    # output 2 above its maximum, push +0.3 > 0 pushes further: held
+    beyond = np.array([1.5, 0.0, 1.5])
+    _, z_new = stage_error(e, z, beyond, kI, zmax, Lam, lo, hi, 0.02)
+    np.testing.assert_allclose(z_new, [1.002, 0.0, -3.0])
+
+
+def test_stage_networks_follow_their_lambda_row():
+    """Network j of a stage moves by dt (-Lambda_j . e_eff - Omega_j sigma_j) at its
+    first learning sample (zero neurons, (14) on the bias), and grows its first neuron
+    at the scaled input."""
+    s = _stage("nn2", Lambda=[[2.0, 1.0, 0], [0, 3.0, 0], [0, 0, -1.0]],
+               Omega=[1.0, 2.0, 3.0], output_bias=[0.1, 0.2, 0.3], eps_min=1e-6, eps_max=1e-6)
+    ctx = s.CreateDefaultContext()
+    x = np.zeros(13)
+    x[0], x[1], x[11] = 83.0, 0.2, 600.0
+    _fix(s, ctx, x, desired=(0.01, 0.15, 0.02))
+    Simulator(s, ctx).AdvanceTo(0.01)
+    e = np.array([0.0 - 0.01, 0.2 - 0.15, 0.0 - 0.02])        # (mu_a, alpha_a, beta_a) - desired
+    sig0 = np.array([0.1, 0.2, 0.3])
+    want = sig0 + 0.02 * (-np.array(s.params.gains.Lambda) @ e - np.array([1.0, 2.0, 3.0]) * sig0)
+    diag = s.GetOutputPort("diagnostics").Eval(ctx)
+    np.testing.assert_allclose(diag[6:9], want, rtol=1e-12)
+    assert _neurons(s, ctx) == [1, 1, 1]
 
 
 @pytest.mark.parametrize("signal, expect", [("airspeed", 88.0 - 80.0), ("inertial", 83.0 - 80.0)])

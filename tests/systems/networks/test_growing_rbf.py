@@ -68,24 +68,81 @@ def test_one_update_moves_output_by_sigma_dot_dt_to_first_order(p):
         m, _, W0, W, mu, s = g.unpack(z, lay)
         sigma = g.network_output(x, W0, W, mu, s)
         sigma_dot = -params.Lambda_matrix @ e - params.Omega_array * sigma
-        new = g.step(z, x, e, 0.0, params, lay)
+        new = g.step(z, x, e, 0.0, params)
         moved = new[lay.output] - sigma
         errs.append(np.max(np.abs(moved - dt * sigma_dot)))
         np.testing.assert_allclose(moved, dt * sigma_dot, rtol=1e-2)
     assert errs[1] < errs[0] / 50      # the residual is second order in dt
 
 
-def test_single_output_fast_path_equals_general_formula():
+def test_update_is_the_pseudoinverse_step_in_plain_numpy():
+    """(14), (17), (18) written independently with numpy's pinv and finite differences."""
     rng = np.random.default_rng(4)
-    params = _params(eps_min=1e-9, eps_max=1e-9)
+    params = _params(eps_min=1e-9, eps_max=1e-9, n_max=5)
     z, lay = _random_state(params, 5, rng)
     x, e = rng.normal(size=3) * 0.3, np.array([0.2])
-    new = g.step(z, x, e, 0.0, params, lay)
+    new = g.step(z, x, e, 0.0, params)
     m, _, W0, W, mu, s = g.unpack(z, lay)
-    sd = -params.Lambda_matrix @ e - params.Omega_array * g.network_output(x, W0, W, mu, s)
-    w_dot = g.pinv_step(g.output_gradient(x, W0, W, mu, s), sd)
-    w = z[2:lay.neurons.start + m * lay.row] + params.period_s * w_dot
-    np.testing.assert_allclose(new[2:2 + w.size], w, rtol=1e-12, atol=1e-14)
+    w0 = z[2:lay.neurons.start + m * lay.row].copy()
+
+    def out(wv):
+        zz = z.copy()
+        zz[2:2 + wv.size] = wv
+        _, _, a, b, c, d = g.unpack(zz, lay)
+        D = x - c
+        return a + np.exp(-(D * D).sum(1) / d ** 2) @ b
+
+    h = 1e-6
+    G_fd = np.column_stack([(out(w0 + h * u) - out(w0 - h * u)) / (2 * h) for u in np.eye(w0.size)])
+    sd = -25.0 * e - 7.0 * out(w0)
+    np.testing.assert_allclose(new[2:2 + w0.size], w0 + 0.02 * np.linalg.pinv(G_fd) @ sd,
+                               rtol=1e-6, atol=1e-9)
+
+
+def test_update_many_equals_one_network_per_lambda_row():
+    """K MISO networks sharing an input and a 3-vector error: network j is the
+    single-output network of (14) with Lambda row j."""
+    rng = np.random.default_rng(7)
+    K, n = 3, 4
+    Lam = rng.normal(size=(K, 3))
+    Om = np.array([1.0, 2.0, 3.0])
+    singles = [g.GrowingRbfParams(n_max=5, Lambda=(1.0,), Omega=(Om[j],), novelty_distance=0.2)
+               .placed(n, 1, 0.02) for j in range(K)]
+    lay = g.layout_of(singles[0])
+    Z = np.concatenate([g.initial_state(lay, [0.1 * j]) for j in range(K)])
+    zs = [Z[j * lay.size:(j + 1) * lay.size].copy() for j in range(K)]
+    for _ in range(30):
+        x, e = rng.normal(size=n), rng.normal(size=3) * 0.1
+        g.update_many(Z, x, e, True, Lam, Om, 0.02, n, 5, 2.5, 0.2, 1e-6)
+        for j in range(K):
+            g.step_inplace(zs[j], x, np.array([Lam[j] @ e]), True, singles[j])
+    np.testing.assert_allclose(Z, np.concatenate(zs), rtol=1e-12, atol=1e-15)
+    assert Z[0] == 5
+
+
+def test_plain_python_path_gives_the_same_numbers():
+    """NEUROADAPT_NO_NUMBA=1 runs the same functions uncompiled (numba is optional)."""
+    import json
+    import os
+    import subprocess
+    import sys
+    code = ("import json, numpy as np\n"
+            "from neuroadapt import compiled\n"
+            "from neuroadapt.systems.networks import growing_rbf as g\n"
+            "p = g.GrowingRbfParams(n_max=4, Lambda=(1.0, 0.2, 0.0, 1.0), Omega=(2.0, 3.0),"
+            " novelty_distance=0.2).placed(3, 2, 0.02)\n"
+            "z = g.initial_state(p, [0.1, -0.1]); rng = np.random.default_rng(0)\n"
+            "for _ in range(40): z = g.step(z, rng.normal(size=3), rng.normal(size=2), 0.0, p)\n"
+            "print(json.dumps([compiled.ENABLED, z.tolist()]))\n")
+    runs = {}
+    for flag in ("1", "0"):
+        env = dict(os.environ, NEUROADAPT_NO_NUMBA=flag)
+        out = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True,
+                             text=True, check=True).stdout
+        runs[flag] = json.loads(out)
+    assert runs["1"][0] is False
+    np.testing.assert_allclose(runs["1"][1], runs["0"][1], rtol=1e-12, atol=1e-15)
+    assert runs["1"][1][0] == 4
 
 
 def test_zero_neurons_only_bias_moves_and_first_neuron_added():
@@ -93,7 +150,7 @@ def test_zero_neurons_only_bias_moves_and_first_neuron_added():
     lay = g.layout_of(params)
     z = g.initial_state(params, bias=[0.5])
     x, e = np.array([0.1, 0.2, 0.3]), np.array([0.01])
-    new = g.step(z, x, e, 0.0, params, lay)
+    new = g.step(z, x, e, 0.0, params)
     expected_bias = 0.5 + params.period_s * (-25.0 * 0.01 - 7.0 * 0.5)
     assert new[lay.bias][0] == pytest.approx(expected_bias)
     assert new[0] == 1                                       # grew one neuron ...
@@ -109,16 +166,16 @@ def test_growth_needs_novelty_and_stops_at_n_max():
     lay = g.layout_of(params)
     z = g.initial_state(params)
     e = np.array([0.5])
-    z = g.step(z, np.zeros(3), e, 0.0, params, lay)
+    z = g.step(z, np.zeros(3), e, 0.0, params)
     assert z[0] == 1
-    z = g.step(z, np.array([0.01, 0, 0]), e, 0.0, params, lay)   # too close: no neuron
+    z = g.step(z, np.array([0.01, 0, 0]), e, 0.0, params)   # too close: no neuron
     assert z[0] == 1
-    z = g.step(z, np.array([1.0, 0, 0]), e, 0.0, params, lay)    # novel
+    z = g.step(z, np.array([1.0, 0, 0]), e, 0.0, params)    # novel
     assert z[0] == 2
     d = np.linalg.norm(np.array([1.0, 0, 0]) - g.neuron_block(z, lay)[0, 1:4])
     assert g.neuron_block(z, lay)[1, 4] == pytest.approx(params.kappa_p * d)
     for k in range(5):
-        z = g.step(z, np.array([0.0, 2.0 + k, 0.0]), e, 0.0, params, lay)
+        z = g.step(z, np.array([0.0, 2.0 + k, 0.0]), e, 0.0, params)
     assert z[0] == 3
 
 
@@ -129,10 +186,10 @@ def test_dead_zone_follows_its_rule_and_blocks_updates():
     assert g.dead_zone(100, params) == pytest.approx(0.001)
     lay = g.layout_of(params)
     z = g.initial_state(params, bias=[0.3])
-    new = g.step(z, np.zeros(3), np.array([0.0015]), 0.0, params, lay)   # inside eps_max
+    new = g.step(z, np.zeros(3), np.array([0.0015]), 0.0, params)   # inside eps_max
     assert new[lay.bias][0] == 0.3 and new[0] == 0 and new[1] == 1
     z[1] = 100                                                            # eps = eps_min now
-    new = g.step(z, np.zeros(3), np.array([0.0015]), 0.0, params, lay)
+    new = g.step(z, np.zeros(3), np.array([0.0015]), 0.0, params)
     assert new[lay.bias][0] != 0.3
 
 
@@ -140,7 +197,7 @@ def test_freeze_switch_stops_learning():
     params = _params(freeze_at_s=1.0)
     lay = g.layout_of(params)
     z = g.initial_state(params, bias=[0.3])
-    new = g.step(z, np.zeros(3), np.array([1.0]), 1.5, params, lay)
+    new = g.step(z, np.zeros(3), np.array([1.0]), 1.5, params)
     np.testing.assert_array_equal(new[2:lay.size - 1], z[2:lay.size - 1])
 
 
