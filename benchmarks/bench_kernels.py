@@ -66,7 +66,7 @@ def main():
             z = z0.copy()
             for _ in range(n):
                 z[:] = z0
-                grbf.step_inplace(z, x, e, grbf.learning(z, e, 0.0, params), params)
+                grbf.step_inplace(z, x, e, True, params)
 
         def copy_only(n):
             z = z0.copy()

@@ -41,10 +41,9 @@ delta^Delta = the equivalent commanded surfaces (delta_a, delta_e, delta_r) of t
 previous sample (``surfaces_delayed`` is the allocation output fed by NN1's state
 output).  The networks are stepped by the shared kernel
 ``systems/networks/growing_rbf.update_many`` (network j with row j of Lambda and the
-stage's e_eff); the dead zone on ||e_eff|| is decided here, once per stage, and handed
-to the kernel as ``learn`` (the vector-error / norm-dead-zone extension of R1).  The
-stage's own arithmetic (R4 integral with its anti-windup, (5)) is ``stage_error``,
-compiled with numba where it is installed.
+stage's e_eff, so that the dead zone is on ||e_eff||: the vector-error / norm-dead-zone
+extension of R1).  The stage's own arithmetic (R4 integral with its anti-windup) is
+``stage_error``, compiled with numba where it is installed.
 """
 
 from dataclasses import dataclass, field
@@ -201,25 +200,6 @@ def stage_error(e, z, sigma_old, k_I, z_max, Lambda, command_min, command_max, d
     return e_eff, z_new
 
 
-@njit
-def stage_networks(Z, raw, input_offset, input_scale_inv, e_eff, eps_max, eps_min, r,
-                   Lambda, Omega, dt, n, N, kappa_p, novelty_distance, min_width):
-    """The stage's networks for one sample: the scaled input (R2), the dead zone on
-    ||e_eff|| (R1), (14)-(18) for every network (``growing_rbf.update_many``).
-
-    ``Z`` holds the stage's n_out single-output network states one after the other and
-    is stepped in place.  Returns (sigma (n_out), neuron counts (n_out)).
-    """
-    x_net = (raw - input_offset) * input_scale_inv
-    k = Z[1]                                         # sample count (the same in every net)
-    eps = max(eps_max * r ** k, eps_min)
-    learn = np.dot(e_eff, e_eff) > eps * eps
-    grbf.update_many(Z, x_net, e_eff, learn, Lambda, Omega, dt, n, N, kappa_p,
-                     novelty_distance, min_width)
-    size = Z.shape[0] // Omega.shape[0]
-    return Z[size - 1::size].copy(), Z[0::size].copy()
-
-
 class _AbncStage(LandingStage):
     """One ABNC stage with its MISO networks (module docstring), at ``period_s``.
 
@@ -282,17 +262,19 @@ class _AbncStage(LandingStage):
                                    self.command_min, self.command_max, self.period_s)
         v = -self.Gamma * e_eff                                               # (5)
         raw = self.network_input(context, raw, iv, x, wa, v.tolist())
+        x_net = (np.array(raw) - self.input_offset) * self.input_scale_inv    # R2
+        Z = ds.get_mutable_value(self._nets)
         G, W = self.params.gains, self.params.growth
-        sigma, neurons = stage_networks(
-            ds.get_mutable_value(self._nets), np.array(raw), self.input_offset,
-            self.input_scale_inv, e_eff, G.eps_max, G.eps_min, W.r, self.Lambda, self.Omega,
-            self.period_s, self.n_inputs, W.n_max, W.kappa_p, W.novelty_distance,
-            grbf.GrowingRbfParams.min_width)
+        grbf.update_many(Z, x_net, e_eff, True, G.eps_max, G.eps_min, W.r, self.Lambda,
+                         self.Omega, self.period_s, self.n_inputs, W.n_max, W.kappa_p,
+                         W.novelty_distance, grbf.GrowingRbfParams.min_width)   # (14)-(18)
+        S = self.layout.size
+        sigma = Z[S - 1::S]
         ds.get_mutable_vector(self._z).SetFromVector(z_new)
         ds.get_mutable_vector(self._cmd).SetFromVector(
             np.clip(sigma, self.command_min, self.command_max))             # R6
         ds.get_mutable_vector(self._diag).SetFromVector(
-            np.concatenate((e_eff, v, sigma, neurons)))
+            np.concatenate((e_eff, v, sigma, Z[0::S])))
 
 
 class Nn3Stage(_AbncStage):

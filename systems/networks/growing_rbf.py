@@ -33,8 +33,7 @@ last active neuron is exactly the parameter vector w of (17), in its order
 Discrete form (controller period dt): one step of the algorithm box of Sec. II.C:
 
     eps = max(eps_max r^k, eps_min)               dead zone (``dead_zone``)
-    learn = ||e|| > eps and t < freeze_at_s       (``learning``; the caller decides)
-    if learn:
+    if learn and ||e|| > eps:                     learn: the switch (t < freeze_at_s)
         w <- w + dt pinv(G(x)) sigma_dot          (14), (18), forward Euler
         if m < N_max and novel(x): add a neuron at x
     sigma <- g(x, w)
@@ -236,16 +235,10 @@ def pinv_step(G, sigma_dot):
     return G.T @ np.linalg.solve(G @ G.T, sigma_dot)
 
 
-def dead_zone(k: int, params: GrowingRbfParams) -> float:
+@njit
+def dead_zone(k, eps_max, eps_min, r):
     """eps = max(eps_max r^k, eps_min), k the sample count (Sec. II.C)."""
-    return max(params.eps_max * params.r ** k, params.eps_min)
-
-
-def learning(state: np.ndarray, e: np.ndarray, t: float, params: GrowingRbfParams) -> bool:
-    """The algorithm box's test: ||e|| outside the dead zone of sample k, before
-    ``freeze_at_s``."""
-    eps = dead_zone(int(state[1]), params)
-    return t < params.freeze_at_s and float(np.dot(e, e)) > eps * eps
+    return max(eps_max * r ** k, eps_min)
 
 
 def initial_state(params: "GrowingRbfParams | Layout", bias=None) -> np.ndarray:
@@ -259,28 +252,32 @@ def initial_state(params: "GrowingRbfParams | Layout", bias=None) -> np.ndarray:
 
 
 @njit
-def update(z, x, e, learn, Lambda, Omega, dt, n, p, N, kappa_p, novelty_distance, min_width):
+def update(z, x, e, learn, eps_max, eps_min, r, Lambda, Omega, dt, n, p, N, kappa_p,
+           novelty_distance, min_width):
     """One controller sample of one network, in place on its state vector ``z``.
 
     Parameters
     ----------
     z : flat network state (module docstring) for n inputs, p outputs, capacity N.
     x : network input at this sample (n).
-    e : the tracking error that drives (14) (q entries, q = columns of Lambda).
-    learn : whether the parameters move this sample (``learning``; the landing
-        stages decide it on their own error norm, R1).
+    e : the tracking error that drives (14) (q entries, q = columns of Lambda); the
+        parameters move when ||e|| is outside the dead zone (for the landing's MISO
+        networks e is the stage's 3-vector, so the dead zone is on its norm, R1).
+    learn : the learning switch (False from ``freeze_at_s`` on).
+    eps_max, eps_min, r : the dead zone (``dead_zone``) of the sample count z[1].
     Lambda : p x q gain of (14); Omega : p leaks of (14) [1/s]; dt : period [s].
     kappa_p, novelty_distance, min_width : growth and width floor (module docstring).
 
     The sample count z[1] advances; the output slot ends holding g(x, w_new).
     """
     m = int(z[0])
+    eps = dead_zone(z[1], eps_max, eps_min, r)
     z[1] += 1.0
     row = p + n + 1
     a = 2 + p
     W0 = z[2:a]
     P = z[a:a + m * row].reshape(m, row)          # neuron rows [W_k, mu_k, s_k]
-    if learn:
+    if learn and np.dot(e, e) > eps * eps:
         W, mu, s = P[:, :p], P[:, p:p + n], P[:, p + n]
         sigma_dot = -(Lambda @ e) - Omega * network_output(x, W0, W, mu, s)      # (14)
         w_dot = pinv_step(output_gradient(x, W0, W, mu, s), sigma_dot)         # (16)-(18)
@@ -305,21 +302,24 @@ def update(z, x, e, learn, Lambda, Omega, dt, n, p, N, kappa_p, novelty_distance
 
 
 @njit
-def update_many(Z, x, e, learn, Lambda, Omega, dt, n, N, kappa_p, novelty_distance, min_width):
-    """``update`` for K single-output networks stacked in ``Z`` (each of size
-    3 + N (n + 2) + ... , see ``Layout``) that read the same input ``x`` and the same
-    error ``e``: network j uses row j of Lambda (K x q) and Omega[j] (K)."""
+def update_many(Z, x, e, learn, eps_max, eps_min, r, Lambda, Omega, dt, n, N, kappa_p,
+                novelty_distance, min_width):
+    """``update`` for K single-output networks stacked in ``Z`` (each of ``Layout(n, 1,
+    N).size``) that read the same input ``x`` and the same error ``e``: network j uses
+    row j of Lambda (K x q) and Omega[j] (K)."""
     K = Omega.shape[0]
     size = Z.shape[0] // K
     for j in range(K):
-        update(Z[j * size:(j + 1) * size], x, e, learn, Lambda[j:j + 1], Omega[j:j + 1], dt,
-               n, 1, N, kappa_p, novelty_distance, min_width)
+        update(Z[j * size:(j + 1) * size], x, e, learn, eps_max, eps_min, r, Lambda[j:j + 1],
+               Omega[j:j + 1], dt, n, 1, N, kappa_p, novelty_distance, min_width)
 
 
 def constants(params: GrowingRbfParams) -> tuple:
-    """The arguments of ``update`` after ``learn`` for a placed network: (Lambda, Omega,
-    dt, n, p, N, kappa_p, novelty_distance, min_width).  A LeafSystem computes them once."""
-    return (params.Lambda_matrix, params.Omega_array, float(params.period_s),
+    """The arguments of ``update`` after ``learn`` for a placed network: (eps_max, eps_min,
+    r, Lambda, Omega, dt, n, p, N, kappa_p, novelty_distance, min_width).  A LeafSystem
+    computes them once."""
+    return (float(params.eps_max), float(params.eps_min), float(params.r),
+            params.Lambda_matrix, params.Omega_array, float(params.period_s),
             int(params.n_inputs), int(params.n_outputs), int(params.n_max),
             float(params.kappa_p), float(params.novelty_distance), float(params.min_width))
 
@@ -333,10 +333,10 @@ def step_inplace(z: np.ndarray, x: np.ndarray, e: np.ndarray, learn: bool,
 
 def step(state: np.ndarray, x: np.ndarray, e: np.ndarray, t: float,
          params: GrowingRbfParams) -> np.ndarray:
-    """One sample of the algorithm box on a copy: the dead zone and the freeze switch
-    decide (``learning``), then ``update``.  Returns the new state."""
+    """One sample of the algorithm box on a copy, at time ``t`` [s] (the switch: learning
+    before ``freeze_at_s``).  Returns the new state."""
     new = np.array(state, dtype=float)
-    step_inplace(new, x, e, learning(new, np.asarray(e, float), t, params), params)
+    step_inplace(new, x, e, t < params.freeze_at_s, params)
     return new
 
 

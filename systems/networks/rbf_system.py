@@ -43,6 +43,7 @@ class GrowingRbfNetwork(LeafSystem):
         self._g_out = self.DeclareDiscreteState(BasicVector(z0[self.layout.output].copy()))
         self._out_slice = self.layout.output
         self._constants = grbf.constants(params)
+        self._freezes = params.freeze_at_s != float("inf")   # else the time is not read
         self.DeclareStateOutputPort("output", self._g_out)
         self.DeclareStateOutputPort("parameters", self._g_state)
         self.DeclarePeriodicDiscreteUpdateEvent(params.period_s, 0.0, self._update)
@@ -51,9 +52,8 @@ class GrowingRbfNetwork(LeafSystem):
         # Drake hands the update the current discrete state in ``discrete_state``;
         # the kernel steps it in place, so no copy and no SetFromVector.
         z = discrete_state.get_mutable_value(self._g_state)
-        e = self._e.Eval(context)
-        learn = grbf.learning(z, e, context.get_time(), self.params)
-        grbf.update(z, self._x.Eval(context), e, learn, *self._constants)
+        learn = not self._freezes or context.get_time() < self.params.freeze_at_s
+        grbf.update(z, self._x.Eval(context), self._e.Eval(context), learn, *self._constants)
         discrete_state.get_mutable_value(self._g_out)[:] = z[self._out_slice]
 
     def neuron_count(self, context) -> int:

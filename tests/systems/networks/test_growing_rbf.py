@@ -106,14 +106,15 @@ def test_update_many_equals_one_network_per_lambda_row():
     K, n = 3, 4
     Lam = rng.normal(size=(K, 3))
     Om = np.array([1.0, 2.0, 3.0])
-    singles = [g.GrowingRbfParams(n_max=5, Lambda=(1.0,), Omega=(Om[j],), novelty_distance=0.2)
-               .placed(n, 1, 0.02) for j in range(K)]
+    singles = [g.GrowingRbfParams(n_max=5, Lambda=(1.0,), Omega=(Om[j],), novelty_distance=0.2,
+                                  eps_max=1e-12, eps_min=1e-12).placed(n, 1, 0.02)
+               for j in range(K)]
     lay = g.layout_of(singles[0])
     Z = np.concatenate([g.initial_state(lay, [0.1 * j]) for j in range(K)])
     zs = [Z[j * lay.size:(j + 1) * lay.size].copy() for j in range(K)]
     for _ in range(30):
         x, e = rng.normal(size=n), rng.normal(size=3) * 0.1
-        g.update_many(Z, x, e, True, Lam, Om, 0.02, n, 5, 2.5, 0.2, 1e-6)
+        g.update_many(Z, x, e, True, 1e-12, 1e-12, 0.877, Lam, Om, 0.02, n, 5, 2.5, 0.2, 1e-6)
         for j in range(K):
             g.step_inplace(zs[j], x, np.array([Lam[j] @ e]), True, singles[j])
     np.testing.assert_allclose(Z, np.concatenate(zs), rtol=1e-12, atol=1e-15)
@@ -181,9 +182,9 @@ def test_growth_needs_novelty_and_stops_at_n_max():
 
 def test_dead_zone_follows_its_rule_and_blocks_updates():
     params = _params(eps_max=0.002, eps_min=0.001, r=0.877)
-    assert g.dead_zone(0, params) == pytest.approx(0.002)
-    assert g.dead_zone(3, params) == pytest.approx(0.002 * 0.877 ** 3)
-    assert g.dead_zone(100, params) == pytest.approx(0.001)
+    assert g.dead_zone(0, 0.002, 0.001, 0.877) == pytest.approx(0.002)
+    assert g.dead_zone(3, 0.002, 0.001, 0.877) == pytest.approx(0.002 * 0.877 ** 3)
+    assert g.dead_zone(100, 0.002, 0.001, 0.877) == pytest.approx(0.001)
     lay = g.layout_of(params)
     z = g.initial_state(params, bias=[0.3])
     new = g.step(z, np.zeros(3), np.array([0.0015]), 0.0, params)   # inside eps_max
