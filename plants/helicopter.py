@@ -34,12 +34,12 @@ Readings (docs/helicopter.md):
   lists an uncertainty Delta_Omega without giving it: zero here.
 * h and d enter at the torque level, like A v_c (they are written inside (59b)).
 """
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
+from neuroadapt.compiled import njit
 from neuroadapt.params import (check_finite, check_nonnegative, check_positive,
                                            check_size, validated)
 
@@ -119,7 +119,8 @@ def hover_trim(p: HelicopterParams) -> np.ndarray:
     return np.linalg.solve(A, -B)
 
 
-def euler_rate_matrix(theta_vec) -> np.ndarray:
+@njit
+def euler_rate_matrix(theta_vec):
     """R(Theta) of (60), Theta = [phi, theta, psi]."""
     phi, th = theta_vec[0], theta_vec[1]
     sp, cp, tt, ct = np.sin(phi), np.cos(phi), np.tan(th), np.cos(th)
@@ -128,21 +129,47 @@ def euler_rate_matrix(theta_vec) -> np.ndarray:
                      [0.0, sp / ct, cp / ct]])
 
 
-def delay_term(rates_tau, rates_3tau) -> np.ndarray:
+@njit
+def delay_term(rates_tau, rates_3tau):
     """h = Omega(t - tau)^2 + sin(0.1 Omega(t - 3 tau)), elementwise (Sec. 5)."""
-    return np.asarray(rates_tau) ** 2 + np.sin(0.1 * np.asarray(rates_3tau))
+    return rates_tau ** 2 + np.sin(0.1 * rates_3tau)
+
+
+@njit
+def disturbance_torque(t, amplitude, frequency, phase):
+    """d(t) = amp sin(freq t + phase) on each axis [N m] (Sec. 5)."""
+    return np.full(3, amplitude * np.sin(frequency * t + phase))
+
+
+@njit
+def lumped_torque(t, delayed_rates, delay_gain, amplitude, frequency, phase):
+    """h + d [N m] from the delayed rates [Omega(t - tau), Omega(t - 3 tau)] (6)."""
+    return (delay_gain * delay_term(delayed_rates[:3], delayed_rates[3:])
+            + disturbance_torque(t, amplitude, frequency, phase))
+
+
+@njit
+def rigid_body_rates(x, u, lumped, A, B, I):
+    """xdot of (59): Theta_dot = R(Theta) Omega (59a);
+    I Omega_dot = -Omega x (I Omega) + A v_c + B + (h + d) (59b)."""
+    om = x[3:]
+    xdot = np.empty(6)
+    xdot[:3] = euler_rate_matrix(x[:3]) @ om
+    xdot[3:] = (-np.cross(om, I * om) + A @ u + B + lumped) / I
+    return xdot
 
 
 def disturbance(t: float, p: HelicopterParams) -> np.ndarray:
-    """d(t) = amp sin(freq t + phase) on each axis [N m]."""
-    return np.full(3, p.disturbance_amplitude_N_m
-                   * np.sin(p.disturbance_frequency_rad_s * t + p.disturbance_phase_rad))
+    """d(t) with the parameters of ``p`` [N m]."""
+    return disturbance_torque(float(t), p.disturbance_amplitude_N_m,
+                              p.disturbance_frequency_rad_s, p.disturbance_phase_rad)
 
 
 def lumped_disturbance(t, delayed_rates, p: HelicopterParams) -> np.ndarray:
     """h + d [N m]: what the DOB and the network are meant to cancel."""
-    dr = np.asarray(delayed_rates, dtype=float)
-    return p.delay_term_gain * delay_term(dr[:3], dr[3:]) + disturbance(t, p)
+    return lumped_torque(float(t), np.asarray(delayed_rates, dtype=float), p.delay_term_gain,
+                         p.disturbance_amplitude_N_m, p.disturbance_frequency_rad_s,
+                         p.disturbance_phase_rad)
 
 
 def derivatives(x, u, t, delayed_rates, params: HelicopterParams,
@@ -151,17 +178,11 @@ def derivatives(x, u, t, delayed_rates, params: HelicopterParams,
 
     ``delayed_rates`` = [Omega(t - tau), Omega(t - 3 tau)] (6) [rad/s].
     """
-    x = np.asarray(x, dtype=float)
     if A is None or B is None:
         A, B = rotor_matrices(params)
-    I = params.inertia
-    om = x[3:]
-    xdot = np.empty(6)
-    xdot[:3] = euler_rate_matrix(x[:3]) @ om
-    torque = -np.cross(om, I * om) + A @ np.asarray(u, dtype=float) + B \
-        + lumped_disturbance(t, delayed_rates, params)
-    xdot[3:] = torque / I
-    return xdot
+    return rigid_body_rates(np.asarray(x, dtype=float), np.asarray(u, dtype=float),
+                            lumped_disturbance(t, delayed_rates, params), A, B,
+                            params.inertia)
 
 
 class HelicopterPlant(LeafSystem):
@@ -180,13 +201,9 @@ class HelicopterPlant(LeafSystem):
         self.params = validated(params if params is not None else HelicopterParams())
         self._A, self._B = rotor_matrices(self.params)
         self._I = self.params.inertia
-        self._Ixyz = tuple(float(v) for v in self._I)
-        self._Arows = tuple(tuple(float(v) for v in row) for row in self._A)
-        self._Bv = tuple(float(v) for v in self._B)
-        self._kh = float(self.params.delay_term_gain)
-        self._damp = float(self.params.disturbance_amplitude_N_m)
-        self._dw = float(self.params.disturbance_frequency_rad_s)
-        self._dphase = float(self.params.disturbance_phase_rad)
+        P = self.params
+        self._lumped_args = (float(P.delay_term_gain), float(P.disturbance_amplitude_N_m),
+                             float(P.disturbance_frequency_rad_s), float(P.disturbance_phase_rad))
         self.set_name(name)
         self._u = self.DeclareVectorInputPort("v_c", 3)
         self._dr = self.DeclareVectorInputPort("delayed_rates", 6)
@@ -210,35 +227,14 @@ class HelicopterPlant(LeafSystem):
         out.SetFromVector(self._x(context)[3:])
 
     def _calc_lumped(self, context, out: BasicVector):
-        dr = self._dr.Eval(context)
-        k = self._kh
-        d = self._damp * math.sin(self._dw * context.get_time() + self._dphase)
-        out.SetFromVector([k * (dr[i] ** 2 + math.sin(0.1 * dr[i + 3])) + d for i in range(3)])
+        out.SetFromVector(lumped_torque(context.get_time(), self._dr.Eval(context),
+                                        *self._lumped_args))
 
     def DoCalcTimeDerivatives(self, context, derivs):
-        # scalar inline of derivatives() with the cached A, B (hot path: numpy's cross and
-        # small-array calls cost more than the arithmetic)
-        phi, th, _, p, q, r = context.get_continuous_state_vector().CopyToVector()
-        t = context.get_time()
-        u0, u1, u2 = self._u.Eval(context)
-        dr = self._dr.Eval(context)
-        Ix, Iy, Iz = self._Ixyz
-        (a00, a01, a02), (a10, a11, a12), (a20, a21, a22) = self._Arows
-        b0, b1, b2 = self._Bv
-        k = self._kh
-        d = self._damp * math.sin(self._dw * t + self._dphase)
-        sp, cp, ct = math.sin(phi), math.cos(phi), math.cos(th)
-        tt = math.tan(th)
-        # -Omega x (I Omega)
-        g0 = -(q * Iz * r - r * Iy * q)
-        g1 = -(r * Ix * p - p * Iz * r)
-        g2 = -(p * Iy * q - q * Ix * p)
-        L = g0 + a00 * u0 + a01 * u1 + a02 * u2 + b0 + k * (dr[0] ** 2 + math.sin(0.1 * dr[3])) + d
-        M = g1 + a10 * u0 + a11 * u1 + a12 * u2 + b1 + k * (dr[1] ** 2 + math.sin(0.1 * dr[4])) + d
-        N = g2 + a20 * u0 + a21 * u1 + a22 * u2 + b2 + k * (dr[2] ** 2 + math.sin(0.1 * dr[5])) + d
-        w = sp * q + cp * r
-        derivs.get_mutable_vector().SetFromVector(
-            [p + w * tt, cp * q - sp * r, w / ct, L / Ix, M / Iy, N / Iz])
+        lumped = lumped_torque(context.get_time(), self._dr.Eval(context), *self._lumped_args)
+        derivs.get_mutable_vector().SetFromVector(rigid_body_rates(
+            context.get_continuous_state_vector().CopyToVector(), self._u.Eval(context),
+            lumped, self._A, self._B, self._I))
 
     def set_state(self, context, x) -> None:
         """Set [phi, theta, psi, p, q, r] in this system's ``context``."""

@@ -34,6 +34,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
+from neuroadapt.compiled import njit
 from neuroadapt.params import check_positive, check_size, validated
 
 
@@ -72,11 +73,26 @@ class PerformanceBound:
         return len(self.rho0_rad)
 
 
-def performance_bound(t: float, p: PerformanceBound):
-    """(rho(t), rho_dot(t)) of (6), arrays of size n."""
-    r0, ri, l = (np.asarray(v, dtype=float) for v in (p.rho0_rad, p.rho_inf_rad, p.decay_rate_per_s))
+def _arrays(p: PerformanceBound) -> tuple:
+    """(rho_0, rho_inf, l, alpha_lo, alpha_up) of ``p`` as float arrays."""
+    return tuple(np.asarray(v, dtype=float) for v in (p.rho0_rad, p.rho_inf_rad,
+                                                      p.decay_rate_per_s, p.alpha_lower,
+                                                      p.alpha_upper))
+
+
+@njit
+def bound_of(t, rho0, rho_inf, l):
+    """(rho(t), rho_dot(t)) of (6)."""
     ex = np.exp(-l * t)
-    return (r0 - ri) * ex + ri, -l * (r0 - ri) * ex
+    return (rho0 - rho_inf) * ex + rho_inf, -l * (rho0 - rho_inf) * ex
+
+
+def performance_bound(t, p: PerformanceBound):
+    """(rho(t), rho_dot(t)) of (6), arrays of size n (t a time [s], or an array of times
+    shaped to broadcast against n)."""
+    rho0, rho_inf, l, _, _ = _arrays(p)
+    return bound_of(float(t) if np.ndim(t) == 0 else np.asarray(t, dtype=float),
+                    rho0, rho_inf, l)
 
 
 def transform(err, rho, a_lo, a_up):
@@ -91,21 +107,24 @@ def inverse_transform(z, rho, a_lo, a_up):
     return rho * (a_up * ez - a_lo) / (1.0 + ez)
 
 
+@njit
+def terms_of(err, t, rho0, rho_inf, l, a_lo, a_up):
+    """(z, M, N, rho) of (5)-(8) on the bound's arrays (``transformation_terms``)."""
+    rho, rho_dot = bound_of(t, rho0, rho_inf, l)
+    k = 1.0 - CLIP_FRACTION
+    e = np.minimum(np.maximum(err / rho, -k * a_lo), k * a_up)
+    z = 0.5 * np.log((a_lo + e) / (a_up - e))
+    M = (a_lo + a_up) / (2.0 * rho * (a_lo + e) * (a_up - e))
+    N = M * (e * rho) * rho_dot / rho
+    return z, M, N, rho
+
+
 def transformation_terms(err, t, p: PerformanceBound):
     """(z, M, N, rho) of (5)-(8) at time t for tracking error z~ = ``err``.
 
     z_dot = M z~_dot - N; M is the diagonal of M_1 (a vector).
     """
-    rho, rho_dot = performance_bound(t, p)
-    a_lo = np.asarray(p.alpha_lower, dtype=float)
-    a_up = np.asarray(p.alpha_upper, dtype=float)
-    err = np.asarray(err, dtype=float)
-    k = 1.0 - CLIP_FRACTION
-    e = np.clip(err / rho, -k * a_lo, k * a_up)
-    z = 0.5 * np.log((a_lo + e) / (a_up - e))
-    M = (a_lo + a_up) / (2.0 * rho * (a_lo + e) * (a_up - e))
-    N = M * (e * rho) * rho_dot / rho
-    return z, M, N, rho
+    return terms_of(np.asarray(err, dtype=float), float(t), *_arrays(p))
 
 
 class PrescribedPerformance(LeafSystem):
@@ -137,28 +156,15 @@ class PrescribedPerformance(LeafSystem):
                           ("drift", np.zeros(n)), ("bound", rho0), ("error", np.zeros(n))):
             self._g[key] = self.DeclareDiscreteState(BasicVector(np.asarray(init, float)))
             self.DeclareStateOutputPort(key, self._g[key])
-        p = self.params
-        self._ri = np.asarray(p.rho_inf_rad, dtype=float)
-        self._dr = np.asarray(p.rho0_rad, dtype=float) - self._ri
-        self._ml = -np.asarray(p.decay_rate_per_s, dtype=float)
-        self._lo = np.asarray(p.alpha_lower, dtype=float)
-        self._up = np.asarray(p.alpha_upper, dtype=float)
-        self._sum = self._lo + self._up
-        self._elo, self._eup = -(1.0 - CLIP_FRACTION) * self._lo, (1.0 - CLIP_FRACTION) * self._up
+        self._arrays = _arrays(self.params)
         g = self._g
         self._g_z, self._g_M, self._g_N = g["transformed_error"], g["gain"], g["drift"]
         self._g_rho, self._g_err = g["bound"], g["error"]
         self.DeclarePeriodicDiscreteUpdateEvent(period_s, 0.0, self._update)
 
     def _update(self, context, ds):
-        # transformation_terms() inlined on precomputed arrays (50 Hz, small vectors)
         err = self._y.Eval(context) - self._yd.Eval(context)
-        ex = np.exp(self._ml * context.get_time())
-        rho = self._dr * ex + self._ri
-        e = np.minimum(np.maximum(err / rho, self._elo), self._eup)
-        lo_e, up_e = self._lo + e, self._up - e
-        M = self._sum / (2.0 * rho * lo_e * up_e)
-        for g, v in ((self._g_z, 0.5 * np.log(lo_e / up_e)), (self._g_M, M),
-                     (self._g_N, M * e * self._ml * self._dr * ex), (self._g_rho, rho),
+        z, M, N, rho = terms_of(err, context.get_time(), *self._arrays)
+        for g, v in ((self._g_z, z), (self._g_M, M), (self._g_N, N), (self._g_rho, rho),
                      (self._g_err, err)):
             ds.get_mutable_value(g)[:] = v
