@@ -114,9 +114,9 @@ def coefficient_derivatives(trim: TrimResult, params: m.F16Params, step: float =
         "Cmde": dd(lambda s: coef(du={1: s, 2: s}), CM),
         "Cndr": dd(lambda s: coef(du={5: s}), CN),
         "Cma": dd(lambda s: coef(dx={1: s}), CM),
-        "Cmq": dd(lambda s: coef(dx={7: s}), CM) * 2 * V / m._CBAR,
-        "Clp": dd(lambda s: coef(dx={6: s}), CL) * 2 * V / m._B,
-        "Cnr": dd(lambda s: coef(dx={8: s}), CN) * 2 * V / m._B,
+        "Cmq": dd(lambda s: coef(dx={7: s}), CM) * 2 * V / d.CBAR_M,
+        "Clp": dd(lambda s: coef(dx={6: s}), CL) * 2 * V / d.B_M,
+        "Cnr": dd(lambda s: coef(dx={8: s}), CN) * 2 * V / d.B_M,
         "Clb": dd(lambda s: coef(dx={2: s}), CL),
         "Cnb": dd(lambda s: coef(dx={2: s}), CN),
     }
@@ -132,7 +132,7 @@ def nn1_terms(dv: dict) -> list:
     [I_xx/(S b C_lda), I_yy/(S cbar C_mde), I_zz/(S b C_ndr), -C_ma/C_mde,
      -C_mq cbar/(2 C_mde), -C_lp b/(2 C_lda), -C_nr b/(2 C_ndr), -C_lb/C_lda, -C_nb/C_ndr].
     """
-    S, b, c = m._S, m._B, m._CBAR
+    S, b, c = d.S_M2, d.B_M, d.CBAR_M
     return [d.IXX / (S * b * dv["Clda"]), d.IYY / (S * c * dv["Cmde"]),
             d.IZZ / (S * b * dv["Cndr"]), -dv["Cma"] / dv["Cmde"],
             -dv["Cmq"] * c / (2 * dv["Cmde"]), -dv["Clp"] * b / (2 * dv["Clda"]),

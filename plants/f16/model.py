@@ -44,8 +44,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from neuroadapt.plants.f16 import data as d
+from neuroadapt.compiled import njit
 from neuroadapt.params import check_nonnegative, check_positive, check_range, fmt
+from neuroadapt.plants.f16 import atmosphere as atm
+from neuroadapt.plants.f16 import data as d
 
 # ---------------------------------------------------------------------------
 # Indices
@@ -60,8 +62,16 @@ CONTROL_UNITS = ("-", "rad", "rad", "rad", "rad", "rad")
 N_STATE = 13
 N_CONTROL = 6
 
+#: Layout of the array ``evaluate_array`` returns (``evaluate`` splits it up):
+#: x_dot (13), then the air data and the quantities behind them.
+OUT_XDOT = slice(0, 13)
+OUT_VA, OUT_ALPHA_A, OUT_BETA_A, OUT_QBAR, OUT_MACH, OUT_NZ = range(13, 19)
+OUT_CBN = slice(19, 28)          # C_bn row by row (body-from-NED direction cosines)
+OUT_UVW = slice(28, 31)          # body-axis inertial velocity u, v, w [m/s]
+OUT_COEF = slice(31, 37)         # CX, CY, CZ, Cl, Cm, Cn (totals, after ground effect)
+N_OUT = 37
+
 _R2D = 180.0 / math.pi
-_D2R = math.pi / 180.0
 
 
 @dataclass
@@ -117,72 +127,112 @@ class F16Params:
         check_positive("engine_tau_s", self.engine_tau_s)
         check_nonnegative("engine_momentum", self.engine_momentum)
 
-    @property
-    def _c(self) -> tuple:
-        """The inner loop's per-parameter constants, recomputed when a field they
-        depend on changes (the model reads them at every evaluation)."""
-        key = (self.diff_elevator_roll_fraction, self.oswald_efficiency)
-        cached = self.__dict__.get("_c_cache")
+    def vector(self) -> np.ndarray:
+        """The parameters as the compiled model reads them (``_PARAMETERS`` order), kept
+        on the object and rebuilt when a field changes."""
+        key = (self.xcg, self.ground_effect, self.ground_altitude_m,
+               self.ground_effect_lift_gain, self.oswald_efficiency,
+               self.diff_elevator_roll_fraction, self.engine_tau_s, self.engine_momentum)
+        cached = self.__dict__.get("_vector_cache")
         if cached is None or cached[0] != key:
-            cached = (key, _constants(self))
-            self.__dict__["_c_cache"] = cached
+            cached = (key, _parameter_vector(self))
+            self.__dict__["_vector_cache"] = cached
         return cached[1]
 
 
-def _constants(p: F16Params) -> tuple:
-    """Per-parameter constants of the inner loop (S&L F16 subroutine names)."""
-    axx, ayy, azz, axz = d.IXX, d.IYY, d.IZZ, d.IXZ
-    xpq = axz * (axx - ayy + azz)
-    gam = axx * azz - axz * axz
-    xqr = azz * (azz - ayy) + axz * axz
-    zpq = (axx - ayy) * axx + axz * axz
-    ypr = azz - axx
-    # differential-elevator rolling moment per rad of (el_left - el_right)
-    cl_diff = p.diff_elevator_roll_fraction * 0.5 * (-d.CZ_EL_PER_DEG) * _R2D
-    sigma_b = _mccormick(1.0)
-    ar = d.B_M ** 2 / d.S_M2
-    return (xpq, gam, xqr, zpq, ypr, cl_diff, sigma_b,
-            1.0 / (math.pi * ar * p.oswald_efficiency))
+def differential_elevator_roll(p: F16Params) -> float:
+    """Rolling-moment coefficient per rad of (el_left - el_right): k |dCZ/d el| / 2
+    (docs/f16.md, "Split surfaces")."""
+    return p.diff_elevator_roll_fraction * 0.5 * (-d.CZ_EL_PER_DEG) * _R2D
 
 
-def _mccormick(h_over_b: float) -> float:
+def induced_drag_factor(p: F16Params) -> float:
+    """1 / (pi AR e): the induced-drag coefficient per CL^2 (AR = b^2 / S)."""
+    return 1.0 / (math.pi * (d.B_M ** 2 / d.S_M2) * p.oswald_efficiency)
+
+
+def _parameter_vector(p: F16Params) -> np.ndarray:
+    """``_PARAMETERS``: xcg, ground effect on (1/0), ground altitude m, lift gain,
+    Cl per rad of differential elevator, 1/(pi AR e), engine tau s, HX kg m^2/s."""
+    return np.array([p.xcg, 1.0 if p.ground_effect else 0.0, p.ground_altitude_m,
+                     p.ground_effect_lift_gain, differential_elevator_roll(p),
+                     induced_drag_factor(p), p.engine_tau_s, p.engine_momentum], float)
+
+
+@njit
+def mccormick(h_over_b):
     """Induced-drag factor in ground effect (McCormick 1979): (16h/b)^2/(1+(16h/b)^2)."""
     s = (16.0 * h_over_b) ** 2
     return s / (1.0 + s)
 
 
 # ---------------------------------------------------------------------------
-# Table lookups: uniform-grid linear interpolation with linear extrapolation
+# The data, as the compiled functions' arguments (numba freezes module globals at
+# compile time and keys its disk cache on this file alone, so every number of
+# data.py reaches the compiled code as an argument).  Tables that share their
+# breakpoints are stacked; each function unpacks what it reads by name.
+# ---------------------------------------------------------------------------
+#: (first breakpoint, spacing) of the uniform grids: alpha, el, |beta|, beta [deg],
+#: altitude [ft], Mach.
+GRIDS = np.array([[d.ALPHA_DEG[0], d.ALPHA_DEG[1] - d.ALPHA_DEG[0]],
+                  [d.EL_DEG[0], d.EL_DEG[1] - d.EL_DEG[0]],
+                  [d.BETA_ABS_DEG[0], d.BETA_ABS_DEG[1] - d.BETA_ABS_DEG[0]],
+                  [d.BETA_DEG[0], d.BETA_DEG[1] - d.BETA_DEG[0]],
+                  [d.ALT_FT[0], d.ALT_FT[1] - d.ALT_FT[0]],
+                  [d.MACH[0], d.MACH[1] - d.MACH[0]]])
+#: Tables of alpha alone (10, 12): CZ0, then DAMP's CXq, CYr, CYp, CZq, Clr, Clp, Cmq, Cnr, Cnp.
+ALPHA_TABLES = np.ascontiguousarray(np.vstack([d.CZ0, d.DAMP.T]), float)
+#: Tables of (alpha, el) (2, 12, 5): CX, CM.
+ALPHA_EL_TABLES = np.ascontiguousarray(np.stack([d.CX, d.CM]), float)
+#: Tables of (alpha, |beta|) (2, 12, 7): CL, CN (odd in beta).
+ALPHA_ABS_BETA_TABLES = np.ascontiguousarray(np.stack([d.CL, d.CN]), float)
+#: Tables of (alpha, beta) (4, 12, 7): DLDA, DLDR, DNDA, DNDR.
+ALPHA_BETA_TABLES = np.ascontiguousarray(np.stack([d.DLDA, d.DLDR, d.DNDA, d.DNDR]), float)
+#: Engine tables of (altitude ft, Mach) (3, 6, 6) [lbf]: idle, military, maximum.
+THRUST_TABLES = np.ascontiguousarray(
+    np.stack([d.THRUST_IDLE_LBF, d.THRUST_MIL_LBF, d.THRUST_MAX_LBF]), float)
+#: CY and CZ functions and control normalisations: dCY/dbeta per deg, CY aileron,
+#: CY rudder, AIL norm deg, RDR norm deg, dCZ/del per deg, CZ beta scale deg, XCGR.
+AERO_CONSTANTS = np.array([d.CY_BETA_PER_DEG, d.CY_AIL, d.CY_RDR, d.AIL_NORM_DEG,
+                           d.RDR_NORM_DEG, d.CZ_EL_PER_DEG, d.CZ_BETA_DEG_SCALE, d.XCG_REF])
+
+
+def _inertia_terms(ixx, iyy, izz, ixz) -> list:
+    """S&L F16 subroutine's XPQ, GAM, XQR, ZPQ, YPR."""
+    return [ixz * (ixx - iyy + izz), ixx * izz - ixz * ixz, izz * (izz - iyy) + ixz * ixz,
+            (ixx - iyy) * ixx + ixz * ixz, izz - ixx]
+
+
+#: Airframe (SI): mass kg, g m/s^2, S m^2, b m, cbar m, Ixx, Iyy, Izz, Ixz kg m^2,
+#: then XPQ, GAM, XQR, ZPQ, YPR of the moment equations, then the McCormick factor
+#: at h = b (where ground effect starts).
+AIRFRAME = np.array([d.MASS_KG, d.G_MPS2, d.S_M2, d.B_M, d.CBAR_M, d.IXX, d.IYY, d.IZZ,
+                     d.IXZ] + _inertia_terms(d.IXX, d.IYY, d.IZZ, d.IXZ)
+                    + [mccormick(1.0)])
+#: Engine: TGEAR break, low slope, high slope, high offset; m per ft; N per lbf.
+ENGINE_CONSTANTS = np.array([d.TGEAR_BREAK, d.TGEAR_LOW_SLOPE, d.TGEAR_HIGH_SLOPE,
+                             d.TGEAR_HIGH_OFFSET, d.FT, d.LBF])
+#: Everything above, in the order ``derivative_array`` unpacks it.
+DATA = (GRIDS, ALPHA_TABLES, ALPHA_EL_TABLES, ALPHA_ABS_BETA_TABLES, ALPHA_BETA_TABLES,
+        THRUST_TABLES, AERO_CONSTANTS, AIRFRAME, ENGINE_CONSTANTS, atm.CONSTANTS)
+
+
+# ---------------------------------------------------------------------------
+# The table lookup: uniform-grid linear interpolation with linear extrapolation
 # from the end intervals, which is what the book's index arithmetic
 # (K = INT(S), clamped, L = K + SIGN(1.1, DA)) computes.
 # ---------------------------------------------------------------------------
-def _tl(table) -> list:
-    return np.asarray(table, dtype=float).tolist()
+@njit
+def grid_coordinate(value, grid):
+    """Position of ``value`` on the uniform grid ``grid`` = (first breakpoint, spacing),
+    in breakpoint units: 0 at the first node, 1 at the second, ..."""
+    return (value - grid[0]) / grid[1]
 
 
-_DAMP = _tl(d.DAMP.T)          # 9 lists of 12
-_CX, _CM = _tl(d.CX), _tl(d.CM)
-_CZ0 = _tl(d.CZ0)
-_CL, _CN = _tl(d.CL), _tl(d.CN)
-_DLDA, _DLDR, _DNDA, _DNDR = _tl(d.DLDA), _tl(d.DLDR), _tl(d.DNDA), _tl(d.DNDR)
-_TIDL, _TMIL, _TMAX = _tl(d.THRUST_IDLE_LBF), _tl(d.THRUST_MIL_LBF), _tl(d.THRUST_MAX_LBF)
-
-
-def _ia(alpha_deg: float):
-    """Alpha index and fraction on -10:5:45 deg."""
-    s = (alpha_deg + 10.0) / 5.0
-    i = math.floor(s + 1e-12)       # a node within rounding error is the node itself
-    if s - i < 1e-12:
-        s = float(i)
-    if i < 0:
-        i = 0
-    elif i > 10:
-        i = 10
-    return i, s - i
-
-
-def _i1(s: float, n: int):
-    """Index and fraction of a normalised coordinate s on 0..n-1."""
+@njit
+def _interval(s, n):
+    """(i, f): the interval i of the n-node grid coordinate s, clamped to the end
+    intervals, and f = s - i (beyond the ends f < 0 or f > 1: linear extrapolation)."""
     i = math.floor(s + 1e-12)       # a node within rounding error is the node itself
     if s - i < 1e-12:
         s = float(i)
@@ -193,114 +243,275 @@ def _i1(s: float, n: int):
     return i, s - i
 
 
-def _lin(t, i, f):
-    # (1-f) a + f b: exact at both nodes (f = 0 and f = 1)
-    return (1.0 - f) * t[i] + f * t[i + 1]
+@njit
+def _blend(a, b, f):
+    """(1 - f) a + f b: exact at both nodes (f = 0 and f = 1)."""
+    return (1.0 - f) * a + f * b
 
 
-def _bil(t, i, fi, j, fj):
-    r0 = t[i]
-    r1 = t[i + 1]
-    gi = 1.0 - fi
-    v0 = gi * r0[j] + fi * r1[j]
-    v1 = gi * r0[j + 1] + fi * r1[j + 1]
-    return (1.0 - fj) * v0 + fj * v1
+@njit
+def table1(t, s):
+    """Table ``t`` (1-D) at grid coordinate ``s``."""
+    i, f = _interval(s, t.shape[0])
+    return _blend(t[i], t[i + 1], f)
 
 
-def lookup(name: str, *args: float) -> float:
-    """One S&L table by name, breakpoints in the book's units (deg, ft, Mach).
-
-    ``lookup("CX", alpha_deg, el_deg)``, ``lookup("CZ0", alpha_deg)``,
-    ``lookup("CL", alpha_deg, beta_deg)`` (odd in beta, as the book),
-    ``lookup("DLDA", alpha_deg, beta_deg)``, ``lookup("DAMP", alpha_deg, k)``
-    (k = 0..8, order of ``data.DAMP_NAMES``),
-    ``lookup("THRUST_MIL", alt_ft, mach)``.
-    """
-    if name == "DAMP":
-        i, f = _ia(args[0])
-        return _lin(_DAMP[int(args[1])], i, f)
-    if name == "CZ0":
-        i, f = _ia(args[0])
-        return _lin(_CZ0, i, f)
-    if name in ("CX", "CM"):
-        i, f = _ia(args[0])
-        j, g = _i1((args[1] + 24.0) / 12.0, 5)
-        return _bil(_CX if name == "CX" else _CM, i, f, j, g)
-    if name in ("CL", "CN"):
-        i, f = _ia(args[0])
-        b = args[1]
-        j, g = _i1(abs(b) / 5.0, 7)
-        v = _bil(_CL if name == "CL" else _CN, i, f, j, g)
-        return v if b >= 0.0 else -v
-    if name in ("DLDA", "DLDR", "DNDA", "DNDR"):
-        i, f = _ia(args[0])
-        j, g = _i1((args[1] + 30.0) / 10.0, 7)
-        return _bil({"DLDA": _DLDA, "DLDR": _DLDR, "DNDA": _DNDA, "DNDR": _DNDR}[name],
-                    i, f, j, g)
-    if name in ("THRUST_IDLE", "THRUST_MIL", "THRUST_MAX"):
-        i, f = _i1(args[0] / 10000.0, 6)
-        j, g = _i1(args[1] / 0.2, 6)
-        t = {"THRUST_IDLE": _TIDL, "THRUST_MIL": _TMIL, "THRUST_MAX": _TMAX}[name]
-        return _bil(t, i, f, j, g)
-    raise KeyError(name)
+@njit
+def table2(t, s, r):
+    """Table ``t`` (2-D) at grid coordinates ``s`` (axis 0) and ``r`` (axis 1): linear
+    along axis 0 at the two bracketing columns, then along axis 1."""
+    i, f = _interval(s, t.shape[0])
+    j, g = _interval(r, t.shape[1])
+    return _blend(_blend(t[i, j], t[i + 1, j], f), _blend(t[i, j + 1], t[i + 1, j + 1], f), g)
 
 
-def tgear(throttle: float) -> float:
+# ---------------------------------------------------------------------------
+# The laws (S&L Appendix A), each once
+# ---------------------------------------------------------------------------
+@njit
+def power_level(throttle, engine):
     """Power-level command [percent] from throttle (S&L TGEAR)."""
-    if throttle <= d.TGEAR_BREAK:
-        return d.TGEAR_LOW_SLOPE * throttle
-    return d.TGEAR_HIGH_SLOPE * throttle + d.TGEAR_HIGH_OFFSET
+    brk, low, high, offset = engine[0], engine[1], engine[2], engine[3]
+    if throttle <= brk:
+        return low * throttle
+    return high * throttle + offset
 
 
-def table_thrust_lbf(power: float, alt_ft: float, mach: float) -> float:
+@njit
+def thrust_lbf(power, alt_ft, mach, grids, thrust_tables):
     """S&L THRUST(POW, ALT, RMACH) [lbf]: idle/mil/max tables blended by power level."""
-    i, f = _i1(alt_ft / 10000.0, 6)
-    j, g = _i1(mach / 0.2, 6)
-    tmil = _bil(_TMIL, i, f, j, g)
+    idle, mil, full = thrust_tables
+    s = grid_coordinate(alt_ft, grids[4])
+    r = grid_coordinate(mach, grids[5])
+    tmil = table2(mil, s, r)
     if power < 50.0:
-        tidl = _bil(_TIDL, i, f, j, g)
+        tidl = table2(idle, s, r)
         return tidl + (tmil - tidl) * power * 0.02
-    tmax = _bil(_TMAX, i, f, j, g)
+    tmax = table2(full, s, r)
     return tmil + (tmax - tmil) * (power - 50.0) * 0.02
 
 
-_LBF = d.LBF
-_FT = d.FT
-
-
-def thrust_command(throttle: float, altitude_m: float, mach: float) -> float:
+@njit
+def engine_thrust(throttle, altitude_m, mach, grids, thrust_tables, engine):
     """Thrust the engine lag converges to [N]: S&L THRUST(TGEAR(throttle), h, M)."""
-    return table_thrust_lbf(tgear(throttle), altitude_m / _FT, mach) * _LBF
+    ft, lbf = engine[4], engine[5]
+    return thrust_lbf(power_level(throttle, engine), altitude_m / ft, mach, grids,
+                      thrust_tables) * lbf
 
 
-# ---------------------------------------------------------------------------
-# The model
-# ---------------------------------------------------------------------------
-from neuroadapt.plants.f16 import atmosphere as _atm  # noqa: E402
+@njit
+def aero_coefficients(a_deg, b_deg, el_deg, ail_deg, rdr_deg, p, q, r, vt, xcg,
+                      grids, alpha_t, alpha_el_t, alpha_abs_beta_t, alpha_beta_t, aero, airframe):
+    """Body-axis coefficients (CX, CY, CZ, Cl, Cm, Cn) of the S&L F16 subroutine: the
+    static tables CX, CY, CZ, CL + DLDA + DLDR, CM, CN + DNDA + DNDR, then the DAMP
+    rate terms and the c.g. moment transfer.  Angles and surfaces in degrees, rates
+    rad/s, VT m/s."""
+    cy_beta, cy_ail, cy_rdr, ail_norm, rdr_norm, cz_el, cz_beta, xcgr = aero
+    b, cbar = airframe[3], airframe[4]
+    cz0_t, cxq_t, cyr_t, cyp_t, czq_t, clr_t, clp_t, cmq_t, cnr_t, cnp_t = alpha_t
+    cx_t, cm_t = alpha_el_t
+    cl_t, cn_t = alpha_abs_beta_t
+    dlda_t, dldr_t, dnda_t, dndr_t = alpha_beta_t
+    sa = grid_coordinate(a_deg, grids[0])
+    se = grid_coordinate(el_deg, grids[1])
+    sb_abs = grid_coordinate(abs(b_deg), grids[2])
+    sb = grid_coordinate(b_deg, grids[3])
+    dail = ail_deg / ail_norm
+    drdr = rdr_deg / rdr_norm
+    sign_beta = 1.0 if b_deg >= 0.0 else -1.0
+    # static coefficients
+    cxt = table2(cx_t, sa, se)
+    cyt = cy_beta * b_deg + cy_ail * dail + cy_rdr * drdr
+    czt = table1(cz0_t, sa) * (1.0 - (b_deg / cz_beta) ** 2) + cz_el * el_deg
+    clt = (sign_beta * table2(cl_t, sa, sb_abs) + table2(dlda_t, sa, sb) * dail
+           + table2(dldr_t, sa, sb) * drdr)
+    cmt = table2(cm_t, sa, se)
+    cnt = (sign_beta * table2(cn_t, sa, sb_abs) + table2(dnda_t, sa, sb) * dail
+           + table2(dndr_t, sa, sb) * drdr)
+    # damping derivatives: CQ = CBAR Q / (2 VT), B2V = B / (2 VT)
+    tvt = 0.5 / vt
+    b2v = b * tvt
+    cq = cbar * q * tvt
+    cxt += cq * table1(cxq_t, sa)
+    cyt += b2v * (table1(cyr_t, sa) * r + table1(cyp_t, sa) * p)
+    czt += cq * table1(czq_t, sa)
+    clt += b2v * (table1(clr_t, sa) * r + table1(clp_t, sa) * p)
+    dx = xcgr - xcg
+    cmt += cq * table1(cmq_t, sa) + czt * dx
+    cnt += b2v * (table1(cnr_t, sa) * r + table1(cnp_t, sa) * p) - cyt * dx * cbar / b
+    return cxt, cyt, czt, clt, cmt, cnt
 
-_adc = _atm.adc
 
-_MASS = d.MASS_KG
-_G = d.G_MPS2
-_S, _B, _CBAR = d.S_M2, d.B_M, d.CBAR_M
-_IXX, _IYY, _IZZ, _IXZ = d.IXX, d.IYY, d.IZZ, d.IXZ
-_XCGR = d.XCG_REF
-_CZ_EL = d.CZ_EL_PER_DEG
-_CZB = d.CZ_BETA_DEG_SCALE
+@njit
+def ground_effect(cx, cz, cos_a, sin_a, hagl, gain, induced, airframe):
+    """(CX, CZ) below one span (docs/f16.md, "Ground effect"): the wind-axes lift
+    CL = -CZ cos(a) + CX sin(a) grows by gain (1 - h/b)^2 CL, the induced drag
+    CL^2 / (pi AR e) shrinks by McCormick's factor; no pitching-moment change."""
+    b, sigma_b = airframe[3], airframe[14]
+    if hagl >= b:
+        return cx, cz
+    hb = hagl / b if hagl > 0.0 else 0.0
+    cl_w = -cz * cos_a + cx * sin_a
+    dcl = gain * (1.0 - hb) ** 2 * cl_w
+    dcd = -(sigma_b - mccormick(hb)) * cl_w * cl_w * induced
+    return cx + (dcl * sin_a - dcd * cos_a), cz + (-dcl * cos_a - dcd * sin_a)
 
-# Fused rows for ``evaluate``: the same numbers as the tables above, grouped so that
-# one index fetches every table that shares the breakpoints.
-_CXM = [[(a, b) for a, b in zip(ra, rb)] for ra, rb in zip(_CX, _CM)]
-_CLN = [[(a, b) for a, b in zip(ra, rb)] for ra, rb in zip(_CL, _CN)]
-_LAT = [[t for t in zip(*rows)] for rows in zip(_DLDA, _DLDR, _DNDA, _DNDR)]
-_AROW = [(z,) + tuple(dr) for z, dr in zip(_CZ0, np.asarray(d.DAMP, float).tolist())]
-_THR = [[t for t in zip(*rows)] for rows in zip(_TIDL, _TMIL, _TMAX)]
-_TG_BREAK, _TG_LOW = d.TGEAR_BREAK, d.TGEAR_LOW_SLOPE
-_TG_HIGH, _TG_OFF = d.TGEAR_HIGH_SLOPE, d.TGEAR_HIGH_OFFSET
 
-_ADC_TFAC, _ADC_RHO, _ADC_EXP = _atm._TFAC_PER_M, _atm._RHO_SI, d.ADC_RHO_EXP
-_ADC_A, _ADC_STRAT = _atm._A_SI, _atm._STRAT_M
-_ADC_T0, _ADC_TSTRAT = d.ADC_T0_R, d.ADC_T_STRAT_R
+def _bind(grids, alpha_t, alpha_el_t, alpha_abs_beta_t, alpha_beta_t, thrust_t, aero,
+          airframe, engine, atmos):
+    """``evaluate_array`` and ``thrust_at`` over the data ``DATA``, bound as the compiled
+    functions' closure: numba then freezes the arrays into the compiled code (no per-call
+    cost of passing them) and hashes them into its disk-cache key, so changed data
+    recompiles."""
+
+    @njit
+    def evaluate_array(x, u, wind_ned, prm):
+        """State derivative and the air data behind it, as one array (``OUT_*`` layout).
+
+        x (13), u (6), wind_ned (3): float arrays (module docstring); ``prm`` is
+        ``F16Params.vector()``.  The S&L F16 subroutine (Appendix A) in SI: body
+        velocity, air data, coefficient build-up, force equations in (VT, alpha, beta),
+        Euler kinematics, moment equations with HX, navigation, engine.
+        """
+        return _evaluate(x, u, wind_ned, prm, grids, alpha_t, alpha_el_t, alpha_abs_beta_t,
+                         alpha_beta_t, thrust_t, aero, airframe, engine, atmos)
+
+    @njit
+    def thrust_at(throttle, altitude_m, mach):
+        """``engine_thrust`` with the engine data [N]."""
+        return engine_thrust(throttle, altitude_m, mach, grids, thrust_t, engine)
+
+    return evaluate_array, thrust_at
+
+
+@njit
+def _evaluate(x, u, wind_ned, prm, grids, alpha_t, alpha_el_t, alpha_abs_beta_t, alpha_beta_t,
+              thrust_t, aero, airframe, engine, atmos):
+    """``evaluate_array`` with the data as arguments (``DATA`` order)."""
+    mass, g, S, b, cbar = airframe[0], airframe[1], airframe[2], airframe[3], airframe[4]
+    ixx, iyy, izz, ixz = airframe[5], airframe[6], airframe[7], airframe[8]
+    xpq, gam, xqr, zpq, ypr = airframe[9], airframe[10], airframe[11], airframe[12], airframe[13]
+    xcg, ge_on, h_ground, ge_gain, cl_diff, induced, tau, hx = prm
+    vt, alpha, beta, phi, theta, psi = x[0], x[1], x[2], x[3], x[4], x[5]
+    p, q, r, h, thrust = x[6], x[7], x[8], x[11], x[12]
+    thtl, el_l, el_r, ail_l, ail_r, rdr = u
+    wn, we, wd = wind_ned
+    out = np.empty(N_OUT)
+
+    # body-axis inertial velocity (S&L F16: U, V, W)
+    ca, sa = math.cos(alpha), math.sin(alpha)
+    cb, sb = math.cos(beta), math.sin(beta)
+    uu = vt * ca * cb
+    vv = vt * sb
+    ww = vt * sa * cb
+
+    # direction cosines body <- NED (rows: body x, y, z)
+    cph, sph = math.cos(phi), math.sin(phi)
+    cth, sth = math.cos(theta), math.sin(theta)
+    cps, sps = math.cos(psi), math.sin(psi)
+    s1 = cth * cps
+    s2 = cth * sps
+    t1 = sph * cps
+    t2 = cph * sth
+    t3 = sph * sps
+    s3 = t1 * sth - cph * sps
+    s4 = t3 * sth + cph * cps
+    s5 = sph * cth
+    s6 = t2 * cps + t3
+    s7 = t2 * sps - t1
+    s8 = cph * cth
+
+    # air-relative velocity v_air_body = v_body - C_bn wind_ned (docs/f16.md, "Wind");
+    # in zero wind the aerodynamic angles are the state's
+    if wn == 0.0 and we == 0.0 and wd == 0.0:
+        vta, alfa, bta = vt, alpha, beta
+        caa, saa = ca, sa
+    else:
+        ua = uu - (s1 * wn + s2 * we - sth * wd)
+        va = vv - (s3 * wn + s4 * we + s5 * wd)
+        wa = ww - (s6 * wn + s7 * we + s8 * wd)
+        vta = math.sqrt(ua * ua + va * va + wa * wa)
+        alfa = math.atan2(wa, ua)
+        bta = math.asin(va / vta)
+        den = math.hypot(ua, wa)
+        caa, saa = ua / den, wa / den
+
+    _rho, mach, qbar, _ps = atm.air_data(h, vta, atmos)
+
+    # aerodynamic coefficients; split surfaces (docs/f16.md): el = (el_l + el_r) / 2,
+    # ail = (ail_r - ail_l) / 2, Cl += k |dCZ/del| / 2 (el_l - el_r)
+    cxt, cyt, czt, clt, cmt, cnt = aero_coefficients(
+        alfa * _R2D, bta * _R2D, 0.5 * (el_l + el_r) * _R2D, 0.5 * (ail_r - ail_l) * _R2D,
+        rdr * _R2D, p, q, r, vta, xcg,
+        grids, alpha_t, alpha_el_t, alpha_abs_beta_t, alpha_beta_t, aero, airframe)
+    clt += cl_diff * (el_l - el_r)
+    if ge_on != 0.0:
+        cxt, czt = ground_effect(cxt, czt, caa, saa, h - h_ground, ge_gain, induced, airframe)
+
+    # force equations (S&L F16), inertial velocity, gravity in body axes
+    qs = qbar * S
+    rm = 1.0 / mass
+    ax = qs * cxt * rm
+    ay = qs * cyt * rm
+    az = qs * czt * rm
+    gcth = g * cth
+    udot = r * vv - q * ww - g * sth + ax + thrust * rm
+    vdot = p * ww - r * uu + gcth * sph + ay
+    wdot = q * uu - p * vv + gcth * cph + az
+    dum = uu * uu + ww * ww
+    vtdot = (uu * udot + vv * vdot + ww * wdot) / vt
+    out[0] = vtdot
+    out[1] = (uu * wdot - ww * udot) / dum                 # alpha_dot
+    out[2] = (vt * vdot - vv * vtdot) * cb / dum          # beta_dot
+
+    # kinematics (Euler 3-2-1)
+    psidot = (q * sph + r * cph) / cth
+    out[3] = p + sth * psidot
+    out[4] = q * cph - r * sph
+    out[5] = psidot
+
+    # moment equations (S&L F16, with the engine angular momentum HX)
+    roll = qs * b * clt
+    pitch = qs * cbar * cmt
+    yaw = qs * b * cnt
+    pq = p * q
+    qr = q * r
+    qhx = q * hx
+    out[6] = (xpq * pq - xqr * qr + izz * roll + ixz * (yaw + qhx)) / gam
+    out[7] = (ypr * p * r - ixz * (p * p - r * r) + pitch - r * hx) / iyy
+    out[8] = (zpq * pq - xpq * qr + ixz * roll + ixx * (yaw + qhx)) / gam
+
+    # navigation (inertial velocity)
+    out[9] = uu * s1 + vv * s3 + ww * s6
+    out[10] = uu * s2 + vv * s4 + ww * s7
+    out[11] = uu * sth - vv * s5 - ww * s8
+
+    # engine: first-order lag to the S&L table thrust at the throttle
+    out[12] = (engine_thrust(thtl, h, mach, grids, thrust_t, engine) - thrust) / tau
+
+    out[OUT_VA] = vta
+    out[OUT_ALPHA_A] = alfa
+    out[OUT_BETA_A] = bta
+    out[OUT_QBAR] = qbar
+    out[OUT_MACH] = mach
+    out[OUT_NZ] = -az / g
+    out[19], out[20], out[21] = s1, s2, -sth
+    out[22], out[23], out[24] = s3, s4, s5
+    out[25], out[26], out[27] = s6, s7, s8
+    out[28], out[29], out[30] = uu, vv, ww
+    out[31], out[32], out[33] = cxt, cyt, czt
+    out[34], out[35], out[36] = clt, cmt, cnt
+    return out
+
+
+evaluate_array, _thrust_at = _bind(*DATA)
+
+
+def _array(v, n: int, name: str) -> np.ndarray:
+    a = np.asarray(v, dtype=np.float64)
+    if a.shape != (n,):
+        raise ValueError(f"{name}: must have {n} entries (got shape {a.shape})")
+    return a
 
 
 def evaluate(x, u, wind_ned, params: F16Params):
@@ -322,249 +533,13 @@ def evaluate(x, u, wind_ned, params: F16Params):
         Time derivative of ``x`` (S&L F16 subroutine, Appendix A, in SI).
     extras : tuple
         (airspeed m/s, alpha_air rad, beta_air rad, qbar Pa, mach, n_z [-],
-        C_bn rows (tuple of 9: body-from-NED direction cosines), u, v, w inertial m/s)
+        C_bn rows (tuple of 9: body-from-NED direction cosines), (u, v, w) inertial m/s,
+        (CX, CY, CZ, Cl, Cm, Cn))
     """
-    # One pass, written for speed: every table lookup of the helpers above
-    # (``_ia``, ``_i1``, ``_lin``, ``_bil``), ``tgear``, ``table_thrust_lbf`` and
-    # ``atmosphere.adc`` is inlined with the same operations in the same order, so the
-    # numbers are those of the straightforward code bit for bit
-    # (tests/plants/test_f16_speed.py keeps that code as the reference and compares
-    # with ==).  Tables that share breakpoints are read through fused rows.
-    (vt, alpha, beta, phi, theta, psi, p, q, r, _n, _e, h, thrust) = x
-    thtl, el_l, el_r, ail_l, ail_r, rdr = u
-    wn, we, wd = wind_ned
-    c = params._c
-
-    # --- body axis inertial velocity (S&L F16: U, V, W)
-    ca, sa = math.cos(alpha), math.sin(alpha)
-    cb, sb = math.cos(beta), math.sin(beta)
-    uu = vt * ca * cb
-    vv = vt * sb
-    ww = vt * sa * cb
-
-    cph, sph = math.cos(phi), math.sin(phi)
-    cth, sth = math.cos(theta), math.sin(theta)
-    cps, sps = math.cos(psi), math.sin(psi)
-    # direction cosines body <- NED (rows: body x, y, z)
-    s1 = cth * cps
-    s2 = cth * sps
-    t1 = sph * cps
-    t2 = cph * sth
-    t3 = sph * sps
-    s3 = t1 * sth - cph * sps
-    s4 = t3 * sth + cph * cps
-    s5 = sph * cth
-    s6 = t2 * cps + t3
-    s7 = t2 * sps - t1
-    s8 = cph * cth
-
-    # --- air-relative velocity
-    if wn == 0.0 and we == 0.0 and wd == 0.0:
-        ua, va, wa = uu, vv, ww
-        vta, alfa, bta = vt, alpha, beta
-        caa, saa = ca, sa
-    else:
-        ua = uu - (s1 * wn + s2 * we - sth * wd)
-        va = vv - (s3 * wn + s4 * we + s5 * wd)
-        wa = ww - (s6 * wn + s7 * we + s8 * wd)
-        vta = math.sqrt(ua * ua + va * va + wa * wa)
-        alfa = math.atan2(wa, ua)
-        bta = math.asin(va / vta)
-        den = math.hypot(ua, wa)
-        caa, saa = ua / den, wa / den
-
-    # --- air data (atmosphere.adc)
-    tfac = 1.0 - _ADC_TFAC * h
-    rho = _ADC_RHO * tfac ** _ADC_EXP
-    mach = vta / (_ADC_A * math.sqrt(_ADC_TSTRAT if h >= _ADC_STRAT else _ADC_T0 * tfac))
-    qbar = 0.5 * rho * vta * vta
-
-    # --- aerodynamic coefficients (S&L F16 + CX..DNDR, DAMP), degrees inside
-    a_deg = alfa * _R2D
-    b_deg = bta * _R2D
-    el_deg = 0.5 * (el_l + el_r) * _R2D
-    ail_deg = 0.5 * (ail_r - ail_l) * _R2D
-    rdr_deg = rdr * _R2D
-
-    # indices and fractions (_ia, _i1)
-    sx = (a_deg + 10.0) / 5.0
-    ia = math.floor(sx + 1e-12)
-    if sx - ia < 1e-12:
-        sx = float(ia)
-    if ia < 0:
-        ia = 0
-    elif ia > 10:
-        ia = 10
-    fa = sx - ia
-    sx = (el_deg + 24.0) / 12.0
-    je = math.floor(sx + 1e-12)
-    if sx - je < 1e-12:
-        sx = float(je)
-    if je < 0:
-        je = 0
-    elif je > 3:
-        je = 3
-    ge = sx - je
-    sx = abs(b_deg) / 5.0
-    jb = math.floor(sx + 1e-12)
-    if sx - jb < 1e-12:
-        sx = float(jb)
-    if jb < 0:
-        jb = 0
-    elif jb > 5:
-        jb = 5
-    gb = sx - jb
-    sx = (b_deg + 30.0) / 10.0
-    jd = math.floor(sx + 1e-12)
-    if sx - jd < 1e-12:
-        sx = float(jd)
-    if jd < 0:
-        jd = 0
-    elif jd > 5:
-        jd = 5
-    gd = sx - jd
-    ga = 1.0 - fa
-
-    # CX, CM (alpha, el): _bil
-    r0, r1 = _CXM[ia], _CXM[ia + 1]
-    (x00, m00), (x01, m01) = r0[je], r0[je + 1]
-    (x10, m10), (x11, m11) = r1[je], r1[je + 1]
-    g1 = 1.0 - ge
-    cxt = g1 * (ga * x00 + fa * x10) + ge * (ga * x01 + fa * x11)
-    cmt = g1 * (ga * m00 + fa * m10) + ge * (ga * m01 + fa * m11)
-    # CL, CN (alpha, |beta|), odd in beta
-    r0, r1 = _CLN[ia], _CLN[ia + 1]
-    (l00, n00), (l01, n01) = r0[jb], r0[jb + 1]
-    (l10, n10), (l11, n11) = r1[jb], r1[jb + 1]
-    g1 = 1.0 - gb
-    clb = g1 * (ga * l00 + fa * l10) + gb * (ga * l01 + fa * l11)
-    cnb = g1 * (ga * n00 + fa * n10) + gb * (ga * n01 + fa * n11)
-    # DLDA, DLDR, DNDA, DNDR (alpha, beta)
-    r0, r1 = _LAT[ia], _LAT[ia + 1]
-    (la00, lr00, na00, nr00), (la01, lr01, na01, nr01) = r0[jd], r0[jd + 1]
-    (la10, lr10, na10, nr10), (la11, lr11, na11, nr11) = r1[jd], r1[jd + 1]
-    g1 = 1.0 - gd
-    dlda = g1 * (ga * la00 + fa * la10) + gd * (ga * la01 + fa * la11)
-    dldr = g1 * (ga * lr00 + fa * lr10) + gd * (ga * lr01 + fa * lr11)
-    dnda = g1 * (ga * na00 + fa * na10) + gd * (ga * na01 + fa * na11)
-    dndr = g1 * (ga * nr00 + fa * nr10) + gd * (ga * nr01 + fa * nr11)
-    # CZ0 and the damping derivatives (alpha): _lin
-    (z0, dxq0, dyr0, dyp0, dzq0, dlr0, dlp0, dmq0, dnr0, dnp0) = _AROW[ia]
-    (z1, dxq1, dyr1, dyp1, dzq1, dlr1, dlp1, dmq1, dnr1, dnp1) = _AROW[ia + 1]
-
-    cyt = -0.02 * b_deg + 0.021 * (ail_deg / 20.0) + 0.086 * (rdr_deg / 30.0)
-    czt = (ga * z0 + fa * z1) * (1.0 - (b_deg / _CZB) ** 2) + _CZ_EL * el_deg
-    dail = ail_deg / 20.0
-    drdr = rdr_deg / 30.0
-    sgn = 1.0 if b_deg >= 0.0 else -1.0
-    clt = sgn * clb + dlda * dail + dldr * drdr
-    cnt = sgn * cnb + dnda * dail + dndr * drdr
-
-    tvt = 0.5 / vta
-    b2v = _B * tvt
-    cq = _CBAR * q * tvt
-    cxt += cq * (ga * dxq0 + fa * dxq1)
-    cyt += b2v * ((ga * dyr0 + fa * dyr1) * r + (ga * dyp0 + fa * dyp1) * p)
-    czt += cq * (ga * dzq0 + fa * dzq1)
-    clt += b2v * ((ga * dlr0 + fa * dlr1) * r + (ga * dlp0 + fa * dlp1) * p)
-    dx = _XCGR - params.xcg
-    cmt += cq * (ga * dmq0 + fa * dmq1) + czt * dx
-    cnt += b2v * ((ga * dnr0 + fa * dnr1) * r + (ga * dnp0 + fa * dnp1) * p) - cyt * dx * _CBAR / _B
-
-    # --- split-surface extension: differential elevator rolling moment
-    clt += c[5] * (el_l - el_r)
-
-    # --- ground effect (below one span; no pitching-moment change)
-    if params.ground_effect:
-        hagl = h - params.ground_altitude_m
-        if hagl < _B:
-            hb = hagl / _B if hagl > 0.0 else 0.0
-            cl_w = -czt * caa + cxt * saa
-            dcl = params.ground_effect_lift_gain * (1.0 - hb) ** 2 * cl_w
-            dcd = -(c[6] - _mccormick(hb)) * cl_w * cl_w * c[7]
-            cxt += dcl * saa - dcd * caa
-            czt += -dcl * caa - dcd * saa
-
-    # --- force equations (S&L F16), inertial velocity, gravity in body axes
-    qs = qbar * _S
-    rm = 1.0 / _MASS
-    ax = qs * cxt * rm
-    ay = qs * cyt * rm
-    az = qs * czt * rm
-    gcth = _G * cth
-    udot = r * vv - q * ww - _G * sth + ax + thrust * rm
-    vdot = p * ww - r * uu + gcth * sph + ay
-    wdot = q * uu - p * vv + gcth * cph + az
-    dum = uu * uu + ww * ww
-    vtdot = (uu * udot + vv * vdot + ww * wdot) / vt
-    alphadot = (uu * wdot - ww * udot) / dum
-    betadot = (vt * vdot - vv * vtdot) * cb / dum
-
-    # --- kinematics
-    qsph = q * sph
-    psidot = (qsph + r * cph) / cth
-    phidot = p + sth * psidot
-    thetadot = q * cph - r * sph
-
-    # --- moments (S&L F16, with engine angular momentum HX)
-    roll = qs * _B * clt
-    pitch = qs * _CBAR * cmt
-    yaw = qs * _B * cnt
-    hx = params.engine_momentum
-    pq = p * q
-    qr = q * r
-    qhx = q * hx
-    xpq, gam, xqr, zpq, ypr = c[0], c[1], c[2], c[3], c[4]
-    pdot = (xpq * pq - xqr * qr + _IZZ * roll + _IXZ * (yaw + qhx)) / gam
-    qdot = (ypr * p * r - _IXZ * (p * p - r * r) + pitch - r * hx) / _IYY
-    rdot = (zpq * pq - xpq * qr + _IXZ * roll + _IXX * (yaw + qhx)) / gam
-
-    # --- navigation (inertial velocity)
-    ndot = uu * s1 + vv * s3 + ww * s6
-    edot = uu * s2 + vv * s4 + ww * s7
-    hdot = uu * sth - vv * s5 - ww * s8
-
-    # --- engine: first-order lag to the S&L table thrust at the throttle
-    # (tgear, then table_thrust_lbf at (h / FT, mach))
-    power = (_TG_LOW * thtl if thtl <= _TG_BREAK else _TG_HIGH * thtl + _TG_OFF)
-    sx = (h / _FT) / 10000.0
-    i = math.floor(sx + 1e-12)
-    if sx - i < 1e-12:
-        sx = float(i)
-    if i < 0:
-        i = 0
-    elif i > 4:
-        i = 4
-    f = sx - i
-    sx = mach / 0.2
-    j = math.floor(sx + 1e-12)
-    if sx - j < 1e-12:
-        sx = float(j)
-    if j < 0:
-        j = 0
-    elif j > 4:
-        j = 4
-    g = sx - j
-    r0, r1 = _THR[i], _THR[i + 1]
-    (i00, m00, x00), (i01, m01, x01) = r0[j], r0[j + 1]
-    (i10, m10, x10), (i11, m11, x11) = r1[j], r1[j + 1]
-    gf = 1.0 - f
-    g1 = 1.0 - g
-    tmil = g1 * (gf * m00 + f * m10) + g * (gf * m01 + f * m11)
-    if power < 50.0:
-        tidl = g1 * (gf * i00 + f * i10) + g * (gf * i01 + f * i11)
-        tcmd = (tidl + (tmil - tidl) * power * 0.02) * _LBF
-    else:
-        tmax = g1 * (gf * x00 + f * x10) + g * (gf * x01 + f * x11)
-        tcmd = (tmil + (tmax - tmil) * (power - 50.0) * 0.02) * _LBF
-    thrustdot = (tcmd - thrust) / params.engine_tau_s
-
-    xdot = [vtdot, alphadot, betadot, phidot, thetadot, psidot, pdot, qdot, rdot,
-            ndot, edot, hdot, thrustdot]
-    nz = -az / _G
-    extras = (vta, alfa, bta, qbar, mach, nz, (s1, s2, -sth, s3, s4, s5, s6, s7, s8),
-              (uu, vv, ww), (cxt, cyt, czt, clt, cmt, cnt))
-    return xdot, extras
+    o = evaluate_array(_array(x, N_STATE, "x"), _array(u, N_CONTROL, "u"),
+                       _array(wind_ned, 3, "wind_ned"), params.vector()).tolist()
+    return o[:13], (o[13], o[14], o[15], o[16], o[17], o[18], tuple(o[19:28]),
+                    tuple(o[28:31]), tuple(o[31:37]))
 
 
 def derivatives(x, u, wind_ned, params: F16Params) -> np.ndarray:
@@ -585,23 +560,74 @@ def derivatives(x, u, wind_ned, params: F16Params) -> np.ndarray:
     -------
     xdot : ndarray (13,)
     """
-    if isinstance(x, np.ndarray):
-        x = x.tolist()
-    if isinstance(u, np.ndarray):
-        u = u.tolist()
-    if isinstance(wind_ned, np.ndarray):
-        wind_ned = wind_ned.tolist()
-    return np.array(evaluate(x, u, wind_ned, params)[0])
+    return evaluate_array(_array(x, N_STATE, "x"), _array(u, N_CONTROL, "u"),
+                          _array(wind_ned, 3, "wind_ned"), params.vector())[OUT_XDOT]
 
 
 def coefficients(x, u, wind_ned, params: F16Params) -> tuple:
     """Total body-axis coefficients (CX, CY, CZ, Cl, Cm, Cn) at (x, u, wind) [-]."""
-    return evaluate(list(map(float, x)), list(map(float, u)),
-                    list(map(float, wind_ned)), params)[1][8]
+    return evaluate(x, u, wind_ned, params)[1][8]
 
 
-def wind_axes(x, wind_ned, extras) -> tuple:
-    """Aerodynamic (air-relative) wind-axes angles (mu, gamma, chi) [rad].
+# ---------------------------------------------------------------------------
+# The tables and the engine by name (book units), for checks and the trim
+# ---------------------------------------------------------------------------
+_BY_NAME = {  # name: (table, grid rows of its coordinates, odd in the second coordinate)
+    "CZ0": (ALPHA_TABLES[0], (0,), False),
+    "CX": (ALPHA_EL_TABLES[0], (0, 1), False), "CM": (ALPHA_EL_TABLES[1], (0, 1), False),
+    "CL": (ALPHA_ABS_BETA_TABLES[0], (0, 2), True),
+    "CN": (ALPHA_ABS_BETA_TABLES[1], (0, 2), True),
+    "DLDA": (ALPHA_BETA_TABLES[0], (0, 3), False), "DLDR": (ALPHA_BETA_TABLES[1], (0, 3), False),
+    "DNDA": (ALPHA_BETA_TABLES[2], (0, 3), False), "DNDR": (ALPHA_BETA_TABLES[3], (0, 3), False),
+    "THRUST_IDLE": (THRUST_TABLES[0], (4, 5), False),
+    "THRUST_MIL": (THRUST_TABLES[1], (4, 5), False),
+    "THRUST_MAX": (THRUST_TABLES[2], (4, 5), False),
+}
+
+
+def lookup(name: str, *args: float) -> float:
+    """One S&L table by name, breakpoints in the book's units (deg, ft, Mach).
+
+    ``lookup("CX", alpha_deg, el_deg)``, ``lookup("CZ0", alpha_deg)``,
+    ``lookup("CL", alpha_deg, beta_deg)`` (odd in beta, as the book),
+    ``lookup("DLDA", alpha_deg, beta_deg)``, ``lookup("DAMP", alpha_deg, k)``
+    (k = 0..8, order of ``data.DAMP_NAMES``),
+    ``lookup("THRUST_MIL", alt_ft, mach)``.
+    """
+    if name == "DAMP":
+        return table1(ALPHA_TABLES[1 + int(args[1])], grid_coordinate(float(args[0]), GRIDS[0]))
+    if name not in _BY_NAME:
+        raise KeyError(name)
+    t, axes, odd = _BY_NAME[name]
+    if len(args) != len(axes):
+        raise TypeError(f"lookup({name!r}, ...) takes {len(axes)} coordinates (got {len(args)})")
+    c = [float(a) for a in args]
+    if odd:
+        c[1] = abs(c[1])
+    s = [grid_coordinate(v, GRIDS[k]) for v, k in zip(c, axes)]
+    v = table1(t, s[0]) if len(s) == 1 else table2(t, s[0], s[1])
+    return -v if odd and float(args[1]) < 0.0 else v
+
+
+def tgear(throttle: float) -> float:
+    """Power-level command [percent] from throttle (S&L TGEAR)."""
+    return power_level(float(throttle), ENGINE_CONSTANTS)
+
+
+def table_thrust_lbf(power: float, alt_ft: float, mach: float) -> float:
+    """S&L THRUST(POW, ALT, RMACH) [lbf]: idle/mil/max tables blended by power level."""
+    return thrust_lbf(float(power), float(alt_ft), float(mach), GRIDS, THRUST_TABLES)
+
+
+def thrust_command(throttle: float, altitude_m: float, mach: float) -> float:
+    """Thrust the engine lag converges to [N]: S&L THRUST(TGEAR(throttle), h, M)."""
+    return _thrust_at(float(throttle), float(altitude_m), float(mach))
+
+
+@njit
+def wind_axes(x, wind_ned, out):
+    """Aerodynamic (air-relative) wind-axes angles (mu, gamma, chi) [rad] at the state
+    ``x``, the wind and the model evaluation ``out`` (``evaluate_array``).
 
     Wind-axes angles from the body attitude (S&L Sec. 2.4, wind-axes relations;
     Etkin & Reid) for the air-relative velocity with angles (alpha_a, beta_a) and
@@ -613,7 +639,7 @@ def wind_axes(x, wind_ned, extras) -> tuple:
 
     chi is the heading of the air-relative velocity in NED.
     """
-    vta, alfa, bta = extras[0], extras[1], extras[2]
+    alfa, bta = out[OUT_ALPHA_A], out[OUT_BETA_A]
     phi, theta = x[3], x[4]
     ca, sa = math.cos(alfa), math.sin(alfa)
     cb, sb = math.cos(bta), math.sin(bta)
@@ -625,10 +651,10 @@ def wind_axes(x, wind_ned, extras) -> tuple:
     cmcg = sth * sa + ca * cph * cth
     mu = math.atan2(smcg, cmcg)
     # air-relative velocity in NED = C_bn^T v_air_body
-    (s1, s2, ms, s3, s4, s5, s6, s7, s8) = extras[6]
-    uu, vv, ww = extras[7]
-    wn, we, wd = wind_ned
-    vn = s1 * uu + s3 * vv + s6 * ww - wn
-    ve = s2 * uu + s4 * vv + s7 * ww - we
+    s1, s2, s3, s4 = out[19], out[20], out[22], out[23]
+    s6, s7 = out[25], out[26]
+    uu, vv, ww = out[28], out[29], out[30]
+    vn = s1 * uu + s3 * vv + s6 * ww - wind_ned[0]
+    ve = s2 * uu + s4 * vv + s7 * ww - wind_ned[1]
     chi = math.atan2(ve, vn)
     return mu, gamma, chi

@@ -18,18 +18,16 @@ output ``flight_data`` (3)
     S&L AN).  Direct feedthrough from both inputs.
 
 The output ports ``wind_axes`` and ``flight_data`` read one model evaluation per
-context (state, controls, wind), kept in a cache entry.  The derivatives use that
+context (state, controls, wind; ``model.evaluate_array``, compiled), kept in a cache entry.  The derivatives use that
 evaluation when it is up to date and otherwise evaluate the model directly, without
 storing it: in a sampled loop the controllers read the outputs before their update
 and the integrator's stages come after it, with new controls and wind, so the two
 never share a context there, and the cache's bookkeeping would be pure cost.
-``state`` is Drake's own continuous-state output port (no Python callback).  The
-numbers are those of the straightforward plant bit for bit
-(tests/plants/test_f16_speed.py).
+``state`` is Drake's own continuous-state output port (no Python callback).
 
-The plant is double-only: the inner loop is plain-float Python for speed (about
-6 us per model evaluation on the quiet machine), so it is not scalar-convertible;
-linearise with ``plants/f16/linearize.py`` (central differences) instead of Drake's Linearize.
+The plant is double-only: the model is a float function compiled with numba
+(``neuroadapt.compiled``), so it is not scalar-convertible; linearise with
+``plants/f16/linearize.py`` (central differences) instead of Drake's Linearize.
 """
 from __future__ import annotations
 
@@ -39,7 +37,7 @@ from pydrake.systems.framework import (BasicVector, ContinuousStateIndex, LeafSy
                                        ValueProducer)
 
 from neuroadapt.plants.f16 import model as m
-from neuroadapt.params import check_size
+from neuroadapt.params import check_size, validated
 
 WIND_AXES_NAMES = ("mu", "gamma", "chi", "V", "alpha", "beta")
 WIND_AXES_UNITS = ("rad", "rad", "rad", "m/s", "rad", "rad")
@@ -59,13 +57,15 @@ class F16Plant(LeafSystem):
     Parameters
     ----------
     params : F16Params
+        Checked (``F16Params.check``; errors name the field) and copied.
     x0 : array (13,), optional
         Default initial state (e.g. a trim state); zeros with V = 100 m/s otherwise.
     """
 
     def __init__(self, params: m.F16Params | None = None, x0=None):
         super().__init__()
-        self.params = params if params is not None else m.F16Params()
+        self.params = validated(params if params is not None else m.F16Params())
+        self._prm = self.params.vector()
         if x0 is None:
             x0 = np.zeros(m.N_STATE)
             x0[0] = 100.0
@@ -76,7 +76,8 @@ class F16Plant(LeafSystem):
         self._w_port = self.DeclareVectorInputPort("wind_ned", 3)
         self._eval_cache = self.DeclareCacheEntry(
             "model_evaluation",
-            ValueProducer(allocate=AbstractValue.Make((None,)).Clone, calc=self._calc_model),
+            ValueProducer(allocate=AbstractValue.Make((None, None, None)).Clone,
+                          calc=self._calc_model),
             prerequisites_of_calc={self.xc_ticket(), self._u_port.ticket(),
                                    self._w_port.ticket()})
         ev = {self._eval_cache.ticket()}
@@ -86,42 +87,36 @@ class F16Plant(LeafSystem):
         self.DeclareVectorOutputPort("flight_data", 3, self._calc_flight_data,
                                      prerequisites_of_calc=ev)
 
-    # -- helpers
-    def _inputs(self, context):
-        x = context.get_continuous_state_vector().CopyToVector().tolist()
-        u = self._u_port.Eval(context).tolist()
-        w = self._w_port.Eval(context).tolist()
-        return x, u, w
-
     def set_state(self, context, x) -> None:
         """Write a 13-vector into this system's context."""
         check_size("x", x, m.N_STATE)
         context.get_mutable_continuous_state_vector().SetFromVector(np.asarray(x, float))
 
+    def _evaluate(self, context):
+        """(model.evaluate_array output, x, wind) at this context."""
+        x = context.get_continuous_state_vector().CopyToVector()
+        w = self._w_port.Eval(context)
+        return m.evaluate_array(x, self._u_port.Eval(context), w, self._prm), x, w
+
     # -- the one model evaluation per context
     def _calc_model(self, context, value):
-        x, u, w = self._inputs(context)
-        xdot, ex = m.evaluate(x, u, w, self.params)
-        value.set_value((xdot, ex, x, w))
+        value.set_value(self._evaluate(context))
 
     # -- dynamics
     def DoCalcTimeDerivatives(self, context, derivatives):
         cache = self._eval_cache
-        if cache.is_out_of_date(context):
-            xdot = m.evaluate(context.get_continuous_state_vector().CopyToVector().tolist(),
-                              self._u_port.Eval(context).tolist(),
-                              self._w_port.Eval(context).tolist(), self.params)[0]
-        else:
-            xdot = cache.Eval(context)[0]
-        derivatives.SetFromVector(xdot)
+        out = (self._evaluate(context) if cache.is_out_of_date(context)
+               else cache.Eval(context))[0]
+        derivatives.SetFromVector(out[m.OUT_XDOT])
 
     # -- outputs
     def _calc_wind_axes(self, context, output):
         # the aerodynamic angles do not depend on the controls
-        _xdot, ex, x, w = self._eval_cache.Eval(context)
-        mu, gamma, chi = m.wind_axes(x, w, ex)
-        output.SetFromVector([mu, gamma, chi, ex[0], ex[1], ex[2]])
+        out, x, w = self._eval_cache.Eval(context)
+        mu, gamma, chi = m.wind_axes(x, w, out)
+        output.SetFromVector([mu, gamma, chi, out[m.OUT_VA], out[m.OUT_ALPHA_A],
+                              out[m.OUT_BETA_A]])
 
     def _calc_flight_data(self, context, output):
-        ex = self._eval_cache.Eval(context)[1]
-        output.SetFromVector([ex[3], ex[4], ex[5]])
+        out = self._eval_cache.Eval(context)[0]
+        output.SetFromVector([out[m.OUT_QBAR], out[m.OUT_MACH], out[m.OUT_NZ]])

@@ -33,7 +33,9 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import least_squares
 
+from neuroadapt.plants.f16 import data as d
 from neuroadapt.plants.f16 import model as m
+from neuroadapt.plants.f16.atmosphere import adc
 
 _D2R = math.pi / 180.0
 _R2D = 180.0 / math.pi
@@ -105,7 +107,7 @@ def _phi_coord(alpha, beta, gamma, psidot, vt, g):
 
 def _assemble(z, vt, h, gamma, psidot, pullup, params):
     thtl, el, ail, rdr, alpha, beta = z[:6]
-    phi = _phi_coord(alpha, beta, gamma, psidot, vt, m._G)
+    phi = _phi_coord(alpha, beta, gamma, psidot, vt, d.G_MPS2)
     theta = _theta_roc(alpha, beta, phi, gamma)
     if pullup != 0.0:
         p, q, r = 0.0, pullup, 0.0
@@ -115,7 +117,7 @@ def _assemble(z, vt, h, gamma, psidot, pullup, params):
         r = psidot * math.cos(phi) * math.cos(theta)
     x = [vt, alpha, beta, phi, theta, 0.0, p, q, r, 0.0, 0.0, h, 0.0]
     u = [thtl, el, el, -ail, ail, rdr]
-    mach = m._adc(h, vt)[1]
+    mach = adc(h, vt)[1]
     x[12] = m.thrust_command(thtl, h, mach)
     return x, u
 
@@ -174,11 +176,11 @@ def trim(speed: float, altitude: float, params: m.F16Params, gamma: float = 0.0,
                f"turn_rate={turn_rate or 0.0:.4f} rad/s") + f", xcg={params.xcg}")
     psidot0 = float(turn_rate or 0.0)
     if bank is not None:
-        psidot0 = m._G * math.tan(bank) / speed
+        psidot0 = d.G_MPS2 * math.tan(bank) / speed
     # initial guess: lift = weight
-    rho, _mach, qbar, _ps = m._adc(altitude, speed)
+    rho, _mach, qbar, _ps = adc(altitude, speed)
     n = 1.0 / max(math.cos(bank), 0.2) if bank is not None else 1.0
-    cl = n * m._MASS * m._G / (qbar * m._S)
+    cl = n * d.MASS_KG * d.G_MPS2 / (qbar * d.S_M2)
     alpha0 = min(max((cl - 0.1) / 3.6, -0.1), 0.6)
     z0 = [0.3, -0.02, 0.0, 0.0, alpha0, 0.0]
     solve_bank = bank is not None
@@ -190,7 +192,7 @@ def trim(speed: float, altitude: float, params: m.F16Params, gamma: float = 0.0,
         eq = _equations(z, speed, altitude, gamma, psid, pullup_rate, params)[0]
         res = list(np.asarray(eq) * _SCALE)
         if solve_bank:
-            phi = _phi_coord(z[4], z[5], gamma, psid, speed, m._G)
+            phi = _phi_coord(z[4], z[5], gamma, psid, speed, d.G_MPS2)
             res.append(10.0 * (phi - bank))
         return res
 
@@ -212,7 +214,7 @@ def trim(speed: float, altitude: float, params: m.F16Params, gamma: float = 0.0,
     eq, x, u, xd = _equations(z, speed, altitude, gamma, psid, pullup_rate, params)
     residual = list(eq)
     if solve_bank:
-        residual.append(_phi_coord(z[4], z[5], gamma, psid, speed, m._G) - bank)
+        residual.append(_phi_coord(z[4], z[5], gamma, psid, speed, d.G_MPS2) - bank)
     residual = np.asarray(residual)
     if not np.max(np.abs(residual)) < tol:
         raise ValueError(f"trim did not converge at {cond}: max |residual| = "
@@ -306,7 +308,7 @@ def trim_fixed_surfaces(speed: float, altitude: float, params: m.F16Params, fixe
         x[4] = math.atan2(b, a)
         x[6:9] = 0.0
         u = np.concatenate([[thr], surf])
-        x[12] = m.thrust_command(thr, altitude, m._adc(altitude, speed)[1])
+        x[12] = m.thrust_command(thr, altitude, adc(altitude, speed)[1])
         return x, u
 
     def res(z):

@@ -67,7 +67,10 @@ class ControllerModel:
 
     def evaluate(self, x, u):
         """(xdot, extras) of the model at state ``x``, controls ``u`` and zero wind."""
-        return self.dynamics(list(map(float, x)), list(map(float, u)), [0.0, 0.0, 0.0])
+        return self.dynamics(x, u, _ZERO_WIND)
+
+
+_ZERO_WIND = (0.0, 0.0, 0.0)
 
 
 @dataclass
@@ -255,15 +258,20 @@ class NdiK3Stage(_NdiStage):
         v[1] = min(max(v[1], -P.gamma_rate_limit), P.gamma_rate_limit)
         return v
 
-    def k3_rates(self, xa, u, gamma, z):
-        """[chi_dot, gamma_dot, V_dot] of the wind-axes force equations at (mu, alpha, T) = z."""
-        mu, al, T = z
-        m, g, S = self.model.mass, self.model.g, self.model.S
+    def k3_forces(self, xa, u, al):
+        """(qbar, CX, CY, CZ) of the model at the air state ``xa`` with alpha = ``al``."""
         x = list(xa)
         x[1] = al
         ex = self.model.evaluate(x, u)[1]
-        V, be, qbar = x[0], x[2], ex[3]
-        cx, cy, cz = ex[8][0], ex[8][1], ex[8][2]
+        return ex[3], ex[8][0], ex[8][1], ex[8][2]
+
+    def k3_rates(self, xa, u, gamma, z, forces=None):
+        """[chi_dot, gamma_dot, V_dot] of the wind-axes force equations at (mu, alpha, T) = z;
+        ``forces`` (default ``k3_forces``) gives the model's (qbar, CX, CY, CZ) at alpha."""
+        mu, al, T = z
+        m, g, S = self.model.mass, self.model.g, self.model.S
+        qbar, cx, cy, cz = (forces or self.k3_forces)(xa, u, al)
+        V, be = xa[0], xa[2]
         fx, fy, fz = qbar * S * cx + T, qbar * S * cy, qbar * S * cz
         ca, sa, cb, sb = math.cos(al), math.sin(al), math.cos(be), math.sin(be)
         fxw = fx * ca * cb + fy * sb + fz * sa * cb
@@ -296,8 +304,18 @@ class NdiK3Stage(_NdiStage):
         xa = air_state(x, wa)
         u = [thr] + list(surf)
         gamma = kinematics(x)[5]
-        return newton(lambda z: self.k3_rates(xa, u, gamma, z), z0, v, P.newton_iterations,
-                      P.jacobian_step)
+        # the model depends on alpha alone among the unknowns: of the Jacobian's six
+        # evaluations only the two alpha steps need the model, the mu and T steps reuse
+        # the evaluation at the current alpha (same inputs, the same numbers)
+        seen = {}
+
+        def forces(xa_, u_, al):
+            if al not in seen:
+                seen[al] = self.k3_forces(xa_, u_, al)
+            return seen[al]
+
+        return newton(lambda z: self.k3_rates(xa, u, gamma, z, forces), z0, v,
+                      P.newton_iterations, P.jacobian_step)
 
     def publish(self, context, x, sol):
         P = self.params

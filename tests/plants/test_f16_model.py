@@ -49,7 +49,7 @@ def test_symmetric_split_equals_single_surface():
     for el, ail in [(D(-3), D(2)), (D(5), D(-4)), (D(-13), D(7))]:
         u = np.array([0.4, el, el, -ail, ail, D(1.5)])
         # S&L single-surface model: diff elevator term is zero when left = right
-        assert p._c[5] * (u[1] - u[2]) == 0.0
+        assert m.differential_elevator_roll(p) * (u[1] - u[2]) == 0.0
         xd = m.derivatives(x, u, np.zeros(3), p)
         # one elevator at 2 el with the other at 0 gives the same symmetric effect
         u2 = u.copy()
@@ -85,11 +85,11 @@ def test_differential_elevator_gives_roll_moment_only():
     c0 = m.coefficients(x, u0, np.zeros(3), p)
     cd = m.coefficients(x, ud, np.zeros(3), p)
     diff = np.subtract(cd, c0)
-    assert diff[3] == pytest.approx(p._c[5] * D(6), rel=1e-12)
+    assert diff[3] == pytest.approx(m.differential_elevator_roll(p) * D(6), rel=1e-12)
     assert diff[3] > 0             # left trailing edge down -> right wing down
     assert np.all(np.abs(diff[[0, 1, 2, 4, 5]]) < 1e-15)
     k = p.diff_elevator_roll_fraction * 0.5 * 0.19 / 25 * 180 / math.pi
-    assert p._c[5] == pytest.approx(k)
+    assert m.differential_elevator_roll(p) == pytest.approx(k)
     # xdot: only p_dot and r_dot (through Ixz) change
     xd0 = m.derivatives(x, u0, np.zeros(3), p)
     xdd = m.derivatives(x, ud, np.zeros(3), p)

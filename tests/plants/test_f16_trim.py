@@ -83,7 +83,7 @@ def test_approach_trims():
     assert turn.state[3] == pytest.approx(math.radians(40), abs=1e-9)
     # S&L coordination (beta ~ 0): tan(phi) ~ psi_dot V cos... / (g cos(alpha))
     assert turn.turn_rate == pytest.approx(
-        m._G * math.tan(math.radians(40)) * math.cos(turn.state[1]) / 83.0, rel=0.02)
+        d.G_MPS2 * math.tan(math.radians(40)) * math.cos(turn.state[1]) / 83.0, rel=0.02)
     for r, g in ((glide3, -3), (glide6, -6)):
         assert r.xdot[11] == pytest.approx(83.0 * math.sin(math.radians(g)), rel=1e-9)
     assert glide6.controls[0] < glide3.controls[0] < level.controls[0]
