@@ -39,8 +39,10 @@ Split-surface mapping (docs/f16.md, "Split surfaces")::
 panel's lift divided by the span b.
 """
 
+import hashlib
 import math
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -208,7 +210,7 @@ def _inertia_terms(ixx, iyy, izz, ixz) -> list:
 #: at h = b (where ground effect starts).
 AIRFRAME = np.array([d.MASS_KG, d.G_MPS2, d.S_M2, d.B_M, d.CBAR_M, d.IXX, d.IYY, d.IZZ,
                      d.IXZ] + _inertia_terms(d.IXX, d.IYY, d.IZZ, d.IXZ)
-                    + [mccormick(1.0)])
+                    + [getattr(mccormick, "py_func", mccormick)(1.0)])   # not compiled here
 #: Engine: TGEAR break, low slope, high slope, high offset; m per ft; N per lbf.
 ENGINE_CONSTANTS = np.array([d.TGEAR_BREAK, d.TGEAR_LOW_SLOPE, d.TGEAR_HIGH_SLOPE,
                              d.TGEAR_HIGH_OFFSET, d.FT, d.LBF])
@@ -357,8 +359,15 @@ def ground_effect(cx, cz, cos_a, sin_a, hagl, gain, induced, airframe):
     return cx + (dcl * sin_a - dcd * cos_a), cz + (-dcl * cos_a - dcd * sin_a)
 
 
+#: numba keys a cached function on its own source file; the compiled model also holds
+#: ``atmosphere.air_data``, so its closure carries a hash of atmosphere.py (an edit there
+#: then recompiles too).
+_ATMOSPHERE_KEY = np.frombuffer(hashlib.sha256(Path(atm.__file__).read_bytes()).digest(),
+                                dtype=np.uint8).copy()
+
+
 def _bind(grids, alpha_t, alpha_el_t, alpha_abs_beta_t, alpha_beta_t, thrust_t, aero,
-          airframe, engine, atmos):
+          airframe, engine, atmos, source_key=_ATMOSPHERE_KEY):
     """``evaluate_array`` and ``thrust_at`` over the data ``DATA``, bound as the compiled
     functions' closure: numba then freezes the arrays into the compiled code (no per-call
     cost of passing them) and hashes them into its disk-cache key, so changed data
@@ -373,15 +382,28 @@ def _bind(grids, alpha_t, alpha_el_t, alpha_abs_beta_t, alpha_beta_t, thrust_t, 
         velocity, air data, coefficient build-up, force equations in (VT, alpha, beta),
         Euler kinematics, moment equations with HX, navigation, engine.
         """
+        source_key[0]                       # in the closure: part of the cache key
         return _evaluate(x, u, wind_ned, prm, grids, alpha_t, alpha_el_t, alpha_abs_beta_t,
                          alpha_beta_t, thrust_t, aero, airframe, engine, atmos)
 
     @njit
+    def evaluate_stack(x, u, wind_ned, prm):
+        """``evaluate_array`` at each row of the stacks x (k, 13), u (k, 6), wind (k, 3)."""
+        source_key[0]
+        out = np.empty((x.shape[0], N_OUT))
+        for k in range(x.shape[0]):
+            out[k] = _evaluate(x[k], u[k], wind_ned[k], prm, grids, alpha_t, alpha_el_t,
+                               alpha_abs_beta_t, alpha_beta_t, thrust_t, aero, airframe,
+                               engine, atmos)
+        return out
+
+    @njit
     def thrust_at(throttle, altitude_m, mach):
         """``engine_thrust`` with the engine data [N]."""
+        source_key[0]
         return engine_thrust(throttle, altitude_m, mach, grids, thrust_t, engine)
 
-    return evaluate_array, thrust_at
+    return evaluate_array, evaluate_stack, thrust_at
 
 
 @njit
@@ -504,7 +526,7 @@ def _evaluate(x, u, wind_ned, prm, grids, alpha_t, alpha_el_t, alpha_abs_beta_t,
     return out
 
 
-evaluate_array, _thrust_at = _bind(*DATA)
+evaluate_array, evaluate_stack, _thrust_at = _bind(*DATA)
 
 
 def _array(v, n: int, name: str) -> np.ndarray:
@@ -514,16 +536,23 @@ def _array(v, n: int, name: str) -> np.ndarray:
     return a
 
 
+def _stack(v, k: int, n: int, name: str) -> np.ndarray:
+    a = np.ascontiguousarray(v, dtype=np.float64)
+    if a.shape != (k, n):
+        raise ValueError(f"{name}: must be a ({k}, {n}) stack (got shape {a.shape})")
+    return a
+
+
 def evaluate(x, u, wind_ned, params: F16Params):
     """State derivative and the air data behind it.
 
     Parameters
     ----------
-    x : sequence of 13 floats
+    x : sequence of 13 floats, or a (k, 13) stack of k states
         State (module docstring), SI.
-    u : sequence of 6 floats
+    u : sequence of 6 floats, or a (k, 6) stack
         Controls (module docstring), throttle [-] and surfaces [rad].
-    wind_ned : sequence of 3 floats
+    wind_ned : sequence of 3 floats, or a (k, 3) stack
         Wind velocity (air mass relative to the ground) in north-east-down axes [m/s].
     params : F16Params
 
@@ -535,7 +564,16 @@ def evaluate(x, u, wind_ned, params: F16Params):
         (airspeed m/s, alpha_air rad, beta_air rad, qbar Pa, mach, n_z [-],
         C_bn rows (tuple of 9: body-from-NED direction cosines), (u, v, w) inertial m/s,
         (CX, CY, CZ, Cl, Cm, Cn))
+
+    For stacks, ``xdot`` is a (k, 13) array and each entry of ``extras`` an array with
+    a leading axis k (k, k x 9, k x 3, k x 6): one compiled call for all k points.
     """
+    if np.ndim(x) == 2:
+        k = len(x)
+        o = evaluate_stack(_stack(x, k, N_STATE, "x"), _stack(u, k, N_CONTROL, "u"),
+                           _stack(wind_ned, k, 3, "wind_ned"), params.vector())
+        return o[:, OUT_XDOT], (o[:, 13], o[:, 14], o[:, 15], o[:, 16], o[:, 17], o[:, 18],
+                                o[:, OUT_CBN], o[:, OUT_UVW], o[:, OUT_COEF])
     o = evaluate_array(_array(x, N_STATE, "x"), _array(u, N_CONTROL, "u"),
                        _array(wind_ned, 3, "wind_ned"), params.vector()).tolist()
     return o[:13], (o[13], o[14], o[15], o[16], o[17], o[18], tuple(o[19:28]),
@@ -625,13 +663,16 @@ def thrust_command(throttle: float, altitude_m: float, mach: float) -> float:
 
 
 @njit
-def wind_axes(x, wind_ned, out):
-    """Aerodynamic (air-relative) wind-axes angles (mu, gamma, chi) [rad] at the state
-    ``x``, the wind and the model evaluation ``out`` (``evaluate_array``).
+def wind_axes(alpha_a, beta_a, phi, theta, c_bn, v_body, wind_ned):
+    """Aerodynamic (air-relative) wind-axes angles (mu, gamma, chi) [rad].
+
+    ``alpha_a``, ``beta_a``: angles of the air-relative velocity; ``phi``, ``theta``:
+    Euler angles; ``c_bn`` (9): body-from-NED direction cosines row by row and
+    ``v_body`` (3): inertial body-axis velocity (``evaluate_array``'s ``OUT_CBN``,
+    ``OUT_UVW``); ``wind_ned`` (3).
 
     Wind-axes angles from the body attitude (S&L Sec. 2.4, wind-axes relations;
-    Etkin & Reid) for the air-relative velocity with angles (alpha_a, beta_a) and
-    the Euler angles (phi, theta)::
+    Etkin & Reid)::
 
         sin g = ca cb sth - sb sph cth - sa cb cph cth
         sin m cos g = sth ca sb + sph cth cb - sa sb cph cth
@@ -639,10 +680,8 @@ def wind_axes(x, wind_ned, out):
 
     chi is the heading of the air-relative velocity in NED.
     """
-    alfa, bta = out[OUT_ALPHA_A], out[OUT_BETA_A]
-    phi, theta = x[3], x[4]
-    ca, sa = math.cos(alfa), math.sin(alfa)
-    cb, sb = math.cos(bta), math.sin(bta)
+    ca, sa = math.cos(alpha_a), math.sin(alpha_a)
+    cb, sb = math.cos(beta_a), math.sin(beta_a)
     cph, sph = math.cos(phi), math.sin(phi)
     cth, sth = math.cos(theta), math.sin(theta)
     sg = ca * cb * sth - sb * sph * cth - sa * cb * cph * cth
@@ -650,11 +689,9 @@ def wind_axes(x, wind_ned, out):
     smcg = sth * ca * sb + sph * cth * cb - sa * sb * cph * cth
     cmcg = sth * sa + ca * cph * cth
     mu = math.atan2(smcg, cmcg)
-    # air-relative velocity in NED = C_bn^T v_air_body
-    s1, s2, s3, s4 = out[19], out[20], out[22], out[23]
-    s6, s7 = out[25], out[26]
-    uu, vv, ww = out[28], out[29], out[30]
-    vn = s1 * uu + s3 * vv + s6 * ww - wind_ned[0]
-    ve = s2 * uu + s4 * vv + s7 * ww - wind_ned[1]
+    # air-relative velocity in NED = C_bn^T v_body - wind
+    uu, vv, ww = v_body[0], v_body[1], v_body[2]
+    vn = c_bn[0] * uu + c_bn[3] * vv + c_bn[6] * ww - wind_ned[0]
+    ve = c_bn[1] * uu + c_bn[4] * vv + c_bn[7] * ww - wind_ned[1]
     chi = math.atan2(ve, vn)
     return mu, gamma, chi

@@ -113,7 +113,8 @@ class F16Plant(LeafSystem):
     def _calc_wind_axes(self, context, output):
         # the aerodynamic angles do not depend on the controls
         out, x, w = self._eval_cache.Eval(context)
-        mu, gamma, chi = m.wind_axes(x, w, out)
+        mu, gamma, chi = m.wind_axes(out[m.OUT_ALPHA_A], out[m.OUT_BETA_A], x[3], x[4],
+                                     out[m.OUT_CBN], out[m.OUT_UVW], w)
         output.SetFromVector([mu, gamma, chi, out[m.OUT_VA], out[m.OUT_ALPHA_A],
                               out[m.OUT_BETA_A]])
 

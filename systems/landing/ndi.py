@@ -13,7 +13,9 @@ no plant.
 
 Each sample the inverse is solved by Newton's method from the previous solution
 (warm start), with one central-difference Jacobian per sample and up to
-``newton_iterations`` steps:
+``newton_iterations`` steps.  The model is evaluated on stacks of points (the
+Jacobian's 2n + 1 points in one call of the compiled model, then one point per chord
+step), and the stage laws below are compiled (``neuroadapt.compiled.njit``):
 
 * K3 (``NdiK3Stage``): unknowns (mu, alpha, T) with [chi_dot, gamma_dot, V_dot] = V3 from the
   wind-axes force equations (thrust T along body x, forces F_w in wind axes,
@@ -43,6 +45,7 @@ from typing import Callable
 import numpy as np
 from pydrake.systems.framework import BasicVector
 
+from neuroadapt.compiled import njit
 from neuroadapt.params import check_int, check_positive, check_range, check_size, validated
 from neuroadapt.systems.landing.allocation import allocation_matrix
 from neuroadapt.systems.landing.guidance import kinematics, wrap
@@ -55,6 +58,8 @@ class ControllerModel:
 
     dynamics : (x, u, wind_ned) -> (xdot, extras), the plant model's ``evaluate``
         (extras[3] = qbar, extras[8] = body-axis force coefficients (CX, CY, CZ));
+        given stacks x (k, 13), u (k, 6), wind (k, 3) it returns xdot (k, 13) and each
+        extra with a leading axis k;
     thrust : (throttle, h, mach) -> thrust command [N] (static engine map);
     mass [kg], g [m/s^2], S [m^2] : the airframe constants of the force equations.
     """
@@ -66,11 +71,9 @@ class ControllerModel:
     S: float
 
     def evaluate(self, x, u):
-        """(xdot, extras) of the model at state ``x``, controls ``u`` and zero wind."""
-        return self.dynamics(x, u, _ZERO_WIND)
-
-
-_ZERO_WIND = (0.0, 0.0, 0.0)
+        """(xdot, extras) of the model at the stacks of states ``x`` (k, 13) and controls
+        ``u`` (k, 6), zero wind."""
+        return self.dynamics(x, u, np.zeros((len(x), 3)))
 
 
 @dataclass
@@ -111,7 +114,8 @@ class LandingNdiParams:
         check_range("jacobian_step", self.jacobian_step, 1e-9, 1e-2)
 
 
-def bank_angle(alpha, beta, phi, theta) -> float:
+@njit
+def bank_angle(alpha, beta, phi, theta):
     """Velocity-vector bank mu of the (air-relative) velocity with angles (alpha, beta)
     and Euler angles (phi, theta) (S&L wind-axes relations, as ``model.wind_axes``)."""
     ca, sa, cb, sb = math.cos(alpha), math.sin(alpha), math.cos(beta), math.sin(beta)
@@ -120,25 +124,71 @@ def bank_angle(alpha, beta, phi, theta) -> float:
                       sth * sa + ca * cph * cth)
 
 
+@njit
+def bank_angle_steps(x, xd, e):
+    """mu(x + e x_dot) - mu(x - e x_dot) for each row of the stacks x, xd (unwrapped)."""
+    out = np.empty(x.shape[0])
+    for k in range(x.shape[0]):
+        a, b, f, t = x[k, 1], x[k, 2], x[k, 3], x[k, 4]
+        da, db, df, dt = xd[k, 1], xd[k, 2], xd[k, 3], xd[k, 4]
+        out[k] = (bank_angle(a + e * da, b + e * db, f + e * df, t + e * dt)
+                  - bank_angle(a - e * da, b - e * db, f - e * df, t - e * dt))
+    return out
+
+
+@njit
+def wind_axes_force_rates(z, V, beta, qbar, coef, gamma, m, g, S):
+    """[chi_dot, gamma_dot, V_dot] (module docstring, K3) for each row (mu, alpha, T) of
+    ``z``, with the model's qbar and body-axis coefficients (CX, CY, CZ) at that alpha."""
+    out = np.empty((z.shape[0], 3))
+    cg, sg = math.cos(gamma), math.sin(gamma)
+    cb, sb = math.cos(beta), math.sin(beta)
+    for k in range(z.shape[0]):
+        mu, al, T = z[k, 0], z[k, 1], z[k, 2]
+        qs = qbar[k] * S
+        fx, fy, fz = qs * coef[k, 0] + T, qs * coef[k, 1], qs * coef[k, 2]
+        ca, sa = math.cos(al), math.sin(al)
+        fxw = fx * ca * cb + fy * sb + fz * sa * cb
+        fyw = -fx * ca * sb + fy * cb - fz * sa * sb
+        fzw = -fx * sa + fz * ca
+        L, Y = -fzw, fyw
+        out[k, 0] = (L * math.sin(mu) + Y * math.cos(mu)) / (m * V * cg)
+        out[k, 1] = (L * math.cos(mu) - Y * math.sin(mu)) / (m * V) - g * cg / V
+        out[k, 2] = fxw / m - g * sg
+    return out
+
+
+def _rows(v, k: int) -> np.ndarray:
+    """A (k, len(v)) stack of copies of ``v``."""
+    out = np.empty((k, len(v)))
+    out[:] = v
+    return out
+
+
 def newton(f, z0, target, iterations, h, pinv=False):
-    """z with f(z) = target: one central-difference Jacobian at z0, then chord steps."""
+    """z with f(z) = target: one central-difference Jacobian at z0, then chord steps.
+
+    ``f`` maps a stack of points (k, n) to their values (k, m); the Jacobian's 2n + 1
+    points (z0, then z0 +- dz_i e_i for each i) are one call."""
     z = np.array(z0, float)
     n = z.size
-    f0 = np.asarray(f(z))
-    J = np.empty((f0.size, n))
+    steps = [h * max(1.0, abs(z[i])) for i in range(n)]
+    points = np.empty((2 * n + 1, n))
+    points[:] = z
     for i in range(n):
-        dz = h * max(1.0, abs(z[i]))
-        zp = z.copy()
-        zm = z.copy()
-        zp[i] += dz
-        zm[i] -= dz
-        J[:, i] = (np.asarray(f(zp)) - np.asarray(f(zm))) / (2 * dz)
+        points[1 + 2 * i, i] += steps[i]
+        points[2 + 2 * i, i] -= steps[i]
+    values = np.asarray(f(points))
+    f0 = values[0]
+    J = np.empty((values.shape[1], n))
+    for i in range(n):
+        J[:, i] = (values[1 + 2 * i] - values[2 + 2 * i]) / (2 * steps[i])
     Jinv = np.linalg.pinv(J) if pinv else np.linalg.inv(J)
     r = target - f0
     for k in range(iterations):
         z = z + Jinv @ r
         if k + 1 < iterations:
-            r = target - np.asarray(f(z))
+            r = target - np.asarray(f(z[None, :]))[0]
     return z
 
 
@@ -258,30 +308,19 @@ class NdiK3Stage(_NdiStage):
         v[1] = min(max(v[1], -P.gamma_rate_limit), P.gamma_rate_limit)
         return v
 
-    def k3_forces(self, xa, u, al):
-        """(qbar, CX, CY, CZ) of the model at the air state ``xa`` with alpha = ``al``."""
-        x = list(xa)
-        x[1] = al
-        ex = self.model.evaluate(x, u)[1]
-        return ex[3], ex[8][0], ex[8][1], ex[8][2]
+    def k3_rates_many(self, xa, u, gamma, z):
+        """[chi_dot, gamma_dot, V_dot] of the wind-axes force equations at each row
+        (mu, alpha, T) of ``z`` (the model's coefficients at that alpha)."""
+        z = np.asarray(z, float)
+        x = _rows(xa, len(z))
+        x[:, 1] = z[:, 1]
+        ex = self.model.evaluate(x, _rows(u, len(z)))[1]
+        return wind_axes_force_rates(z, float(xa[0]), float(xa[2]), ex[3], ex[8], gamma,
+                                     self.model.mass, self.model.g, self.model.S)
 
-    def k3_rates(self, xa, u, gamma, z, forces=None):
-        """[chi_dot, gamma_dot, V_dot] of the wind-axes force equations at (mu, alpha, T) = z;
-        ``forces`` (default ``k3_forces``) gives the model's (qbar, CX, CY, CZ) at alpha."""
-        mu, al, T = z
-        m, g, S = self.model.mass, self.model.g, self.model.S
-        qbar, cx, cy, cz = (forces or self.k3_forces)(xa, u, al)
-        V, be = xa[0], xa[2]
-        fx, fy, fz = qbar * S * cx + T, qbar * S * cy, qbar * S * cz
-        ca, sa, cb, sb = math.cos(al), math.sin(al), math.cos(be), math.sin(be)
-        fxw = fx * ca * cb + fy * sb + fz * sa * cb
-        fyw = -fx * ca * sb + fy * cb - fz * sa * sb
-        fzw = -fx * sa + fz * ca
-        L, Y = -fzw, fyw
-        cg = math.cos(gamma)
-        return [(L * math.sin(mu) + Y * math.cos(mu)) / (m * V * cg),
-                (L * math.cos(mu) - Y * math.sin(mu)) / (m * V) - g * cg / V,
-                fxw / m - g * math.sin(gamma)]
+    def k3_rates(self, xa, u, gamma, z):
+        """``k3_rates_many`` at one point z = (mu, alpha, T)."""
+        return self.k3_rates_many(xa, u, gamma, [z])[0].tolist()
 
     def throttle_for(self, T, h, mach) -> float:
         """Static inverse of THRUST(TGEAR(throttle)) by bisection on [0, 1]."""
@@ -304,17 +343,7 @@ class NdiK3Stage(_NdiStage):
         xa = air_state(x, wa)
         u = [thr] + list(surf)
         gamma = kinematics(x)[5]
-        # the model depends on alpha alone among the unknowns: of the Jacobian's six
-        # evaluations only the two alpha steps need the model, the mu and T steps reuse
-        # the evaluation at the current alpha (same inputs, the same numbers)
-        seen = {}
-
-        def forces(xa_, u_, al):
-            if al not in seen:
-                seen[al] = self.k3_forces(xa_, u_, al)
-            return seen[al]
-
-        return newton(lambda z: self.k3_rates(xa, u, gamma, z, forces), z0, v,
+        return newton(lambda z: self.k3_rates_many(xa, u, gamma, z), z0, v,
                       P.newton_iterations, P.jacobian_step)
 
     def publish(self, context, x, sol):
@@ -344,21 +373,30 @@ class NdiK2Stage(_NdiStage):
     def tracked(self, x, wa):
         return [wa[0], wa[4], wa[5]]
 
+    #: step of the directional difference of mu along x_dot [s]
+    bank_step = 1e-4
+
+    def k2_rates_many(self, xa, u, pqr):
+        """d/dt (mu_a, alpha_a, beta_a) of the model at each row of body rates ``pqr``;
+        mu_dot by a central difference of ``bank_angle`` along x_dot."""
+        pqr = np.asarray(pqr, float)
+        x = _rows(xa, len(pqr))
+        x[:, 6:9] = pqr
+        xd = self.model.evaluate(x, _rows(u, len(pqr)))[0]
+        e = self.bank_step
+        dmu = bank_angle_steps(x, xd, e)
+        return [[wrap(dm) / (2 * e), row[1], row[2]] for dm, row in zip(dmu.tolist(),
+                                                                         xd.tolist())]
+
     def k2_rates(self, xa, u, pqr):
-        """d/dt (mu_a, alpha_a, beta_a) of the model at body rates ``pqr``."""
-        x = list(xa)
-        x[6], x[7], x[8] = pqr
-        xd = self.model.evaluate(x, u)[0]
-        e = 1e-4
-        mu_p = bank_angle(x[1] + e * xd[1], x[2] + e * xd[2], x[3] + e * xd[3], x[4] + e * xd[4])
-        mu_m = bank_angle(x[1] - e * xd[1], x[2] - e * xd[2], x[3] - e * xd[3], x[4] - e * xd[4])
-        return [wrap(mu_p - mu_m) / (2 * e), xd[1], xd[2]]
+        """``k2_rates_many`` at one set of body rates."""
+        return self.k2_rates_many(xa, u, [pqr])[0]
 
     def solve(self, x, wa, v, surf, thr, z0):
         P = self.params
         xa = air_state(x, wa)
         u = [thr] + list(surf)
-        return newton(lambda w: self.k2_rates(xa, u, w), z0, v, P.newton_iterations,
+        return newton(lambda w: self.k2_rates_many(xa, u, w), z0, v, P.newton_iterations,
                       P.jacobian_step)
 
 
@@ -380,13 +418,20 @@ class NdiK1Stage(_NdiStage):
     def tracked(self, x, wa):
         return [x[6], x[7], x[8]]
 
+    def k1_rates_many(self, xa, thr, delta):
+        """(p_dot, q_dot, r_dot) of the model at each row of allocation inputs ``delta``."""
+        delta = np.asarray(delta, float)
+        u = np.empty((len(delta), 6))
+        u[:, 0] = thr
+        u[:, 1:] = delta @ self._A.T        # one +-1 per row of A: exact as A @ delta
+        return self.model.evaluate(_rows(xa, len(delta)), u)[0][:, 6:9]
+
     def k1_rates(self, xa, thr, delta):
-        """(p_dot, q_dot, r_dot) of the model with allocation input ``delta``."""
-        u = [thr] + (self._A @ delta).tolist()
-        return self.model.evaluate(xa, u)[0][6:9]
+        """``k1_rates_many`` at one allocation input."""
+        return self.k1_rates_many(xa, thr, [delta])[0].tolist()
 
     def solve(self, x, wa, v, surf, thr, z0):
         P = self.params
         xa = air_state(x, wa)
-        return newton(lambda d: self.k1_rates(xa, thr, d), z0, v, P.newton_iterations,
+        return newton(lambda d: self.k1_rates_many(xa, thr, d), z0, v, P.newton_iterations,
                       P.jacobian_step, pinv=self.n_out != 3)

@@ -31,6 +31,7 @@ Defaults: east +5 m/s below 470 m, -5 m/s below 190 m; down -3 m/s (updraft) bel
 (1: as listed, 0: no shear); x * 1.0 is x, so scale 1 gives the same bytes.
 """
 
+import functools
 import math
 from dataclasses import dataclass, field
 
@@ -106,6 +107,18 @@ class WindParams:
         check_range("shear_scale", self.shear_scale, 0.0, 5.0)
 
 
+@functools.lru_cache(maxsize=1024)
+def chart_sigma_ft_s(h_ft: float, w20_kt: float, poe: float) -> float:
+    """8785C Fig. 7 sigma_u [ft/s] at ``h_ft`` for the row ``poe`` (0: interpolated in
+    W20 between the rows of 15, 30 and 45 kt), before the light-turbulence scaling.
+    Kept per (h, W20, POE): the landing's 1000-2000 ft band reads it at 2000 ft only."""
+    if poe == 0.0:
+        rows = [float(np.interp(h_ft, POE_TABLE_FT, POE_SIGMA_FT_S[q]))
+                for q in (1.0e-2, 1.0e-3, 1.0e-5)]
+        return float(np.interp(w20_kt, (15.0, 30.0, 45.0), rows))
+    return float(np.interp(h_ft, POE_TABLE_FT, POE_SIGMA_FT_S[poe]))
+
+
 def turbulence_scales(h_m: float, p: TurbulenceParams) -> tuple:
     """(L_u m, sigma_u m/s) of MIL-F-8785C at height ``h_m`` above ground (docstring)."""
     h = max(h_m / FT, 10.0)
@@ -113,16 +126,10 @@ def turbulence_scales(h_m: float, p: TurbulenceParams) -> tuple:
     def low(hh):
         c = 0.177 + 0.000823 * hh
         return hh / c ** 1.2, sig_w_low / c ** 0.4
-    def chart(hh):
-        if p.poe == 0.0:
-            rows = [float(np.interp(hh, POE_TABLE_FT, POE_SIGMA_FT_S[q]))
-                    for q in (1.0e-2, 1.0e-3, 1.0e-5)]
-            return 1750.0, float(np.interp(p.w20_kt, (15.0, 30.0, 45.0), rows))
-        return 1750.0, float(np.interp(hh, POE_TABLE_FT, POE_SIGMA_FT_S[p.poe]))
     def high(hh):
-        L, s = chart(hh)
+        s = chart_sigma_ft_s(float(hh), float(p.w20_kt), float(p.poe))
         # below the light-turbulence row the chart sigma goes linearly to 0 with W20
-        return L, (s * p.w20_kt / 15.0 if p.w20_kt < 15.0 else s)
+        return 1750.0, (s * p.w20_kt / 15.0 if p.w20_kt < 15.0 else s)
     if h <= 1000.0:
         L, s = low(h)
     elif h >= 2000.0:

@@ -105,7 +105,8 @@ def test_k3_force_equations_match_plant(setup):
 def test_bank_angle_matches_plant_wind_axes(setup):
     cfg, tr, cm, x, wa, surf = setup
     ex = m.evaluate(x, [tr.controls[0]] + surf, [0, 0, 0], cfg.plant)[1]
-    mu = m.wind_axes(x, [0, 0, 0], ex)[0]
+    mu = m.wind_axes(ex[1], ex[2], x[3], x[4], np.array(ex[6]), np.array(ex[7]),
+                     np.zeros(3))[0]
     assert bank_angle(x[1], x[2], x[3], x[4]) == pytest.approx(mu, abs=1e-12)
 
 
