@@ -1,6 +1,6 @@
 """Linear models of the F-16 about a trim: full 13-state and short period.
 
-``derivatives`` is plain-float Python (fast, not AutoDiff-convertible), so the
+``derivatives`` is a compiled float function (fast, not AutoDiff-convertible), so the
 Jacobians are central differences of ``model.derivatives`` with per-variable
 steps ``h_i = rel_step * max(|x_i|, floor_i)``.  The short-period model is the
 (alpha, q) block of A and the (alpha, q) x (el_left, el_right) block of B,
