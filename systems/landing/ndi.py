@@ -216,6 +216,7 @@ class _NdiStage(LandingStage):
         self.model = model
         self._Gam = np.asarray(P.Gamma, float)
         self._kI = np.asarray(P.integral_gain, float)
+        self._Gam_list, self._kI_list = self._Gam.tolist(), self._kI.tolist()
         self._zmax = np.array([(lim / k) if k > 0 else 0.0
                                for lim, k in zip(P.integral_limit, P.integral_gain)])
         self._lo = np.asarray(P.command_min, float)
@@ -250,38 +251,39 @@ class _NdiStage(LandingStage):
         return cmd.copy(), out, cmd
 
     def _update(self, context, ds):
-        P = self.params
+        # plain floats for the 3-vectors (the same IEEE operations as numpy's, fewer calls)
         n = self.n_out
         x = self._state.Eval(context).tolist()
         wa = self._wa.Eval(context).tolist()
-        des = np.array(self._des.Eval(context))
+        des = self._des.Eval(context).tolist()
         surf = self._surf.Eval(context).tolist()
         thr = float(self._thr.Eval(context)[0])
-        mem = context.get_discrete_state(self._mem).get_value().copy()
+        mem = context.get_discrete_state(self._mem).get_value().tolist()
         sol_prev, des_prev, have, z = mem[:n], mem[n:n + 3], mem[n + 3], mem[n + 4:n + 7]
-        e = np.array(self.tracked(x, wa)) - des
+        e = [a - b for a, b in zip(self.tracked(x, wa), des)]
         if self.wrap_first:
             e[0] = wrap(e[0])
-        e_eff = e + self._kI * z
-        v = self.pseudo_control(-self._Gam * e_eff, des, des_prev, have)
+        e_eff = [ei + k * zi for ei, k, zi in zip(e, self._kI_list, z)]
+        v = self.pseudo_control([-g * ee for g, ee in zip(self._Gam_list, e_eff)], des,
+                                des_prev, have)
         try:
-            sol = self.solve(x, wa, v, surf, thr, sol_prev.copy())
+            sol = self.solve(x, wa, v, surf, thr, np.array(sol_prev))
             if not np.all(np.isfinite(sol)):
                 raise ValueError
         except (ValueError, ZeroDivisionError, np.linalg.LinAlgError):
             sol = np.array(sol_prev)
         sol, out, cmd = self.publish(context, x, sol)
         if self._kI.any():
+            e = np.array(e)
             de = self.period_s * e
             if n == 3:
                 hold = ((out > self._hi) & (-e > 0)) | ((out < self._lo) & (-e < 0))
                 de = np.where(hold, 0.0, de)
-            z = np.minimum(np.maximum(z + de, -self._zmax), self._zmax)
-        ds.get_mutable_vector(self._mem).SetFromVector(
-            np.concatenate([sol, des, [1.0], z]))
+            z = np.minimum(np.maximum(np.array(z) + de, -self._zmax), self._zmax).tolist()
+        ds.get_mutable_vector(self._mem).SetFromVector(list(sol) + des + [1.0] + z)
         ds.get_mutable_vector(self._cmd).SetFromVector(cmd)
         ds.get_mutable_vector(self._diag).SetFromVector(
-            np.concatenate([e_eff, v, out, np.zeros(n)]))
+            e_eff + list(v) + list(out) + [0.0] * n)
 
 
 class NdiK3Stage(_NdiStage):
@@ -301,10 +303,11 @@ class NdiK3Stage(_NdiStage):
 
     def pseudo_control(self, v, des, des_prev, have):
         P = self.params
+        v = list(v)
         if P.feedforward and have > 0:
-            dd = des - des_prev
+            dd = [a - b for a, b in zip(des, des_prev)]
             dd[0] = wrap(dd[0])
-            v = v + dd / self.period_s
+            v = [vi + di / self.period_s for vi, di in zip(v, dd)]
         v[1] = min(max(v[1], -P.gamma_rate_limit), P.gamma_rate_limit)
         return v
 
