@@ -133,3 +133,52 @@ def test_ports(setup):
         NdiK1Stage(LandingNdiParams(), cm, "msrc")
     for cls, stage in ((NdiK3Stage, 3), (NdiK2Stage, 2)):
         assert cls(LandingNdiParams(), cm).stage == stage
+
+
+def test_newton_solves_an_affine_map_in_one_step():
+    """Central differences are exact on an affine map, so one chord step lands on the
+    solution; the Jacobian's 2n + 1 points come in one stacked call."""
+    from neuroadapt.systems.landing.ndi import newton
+    A = np.array([[2.0, 0.5, 0.0], [0.0, 1.0, -1.0], [0.3, 0.0, 4.0]])
+    b = np.array([1.0, -2.0, 0.5])
+    calls = []
+
+    def f(z):
+        calls.append(len(z))
+        return np.asarray(z) @ A.T + b
+    target = np.array([0.2, 0.1, -0.3])
+    z = newton(f, [0.1, 0.2, 0.3], target, 1, 1e-5)
+    np.testing.assert_allclose(z, np.linalg.solve(A, target - b), rtol=1e-9)
+    assert calls == [7]
+
+
+@pytest.mark.parametrize("kind", ["nn1", "nn2", "nn3"])
+def test_stacked_rates_equal_the_single_point_rates(setup, kind):
+    """Each row of a stage's stacked rates is that stage's rates at the row's point."""
+    cfg, tr, cm, x, wa, surf = setup
+    s = _stage(kind, cm)
+    xa = s.air_state(x, wa)
+    u = [tr.controls[0]] + surf
+    pts = np.array([[0.01, 0.02, -0.01], [0.1, x[1], 12000.0], [-0.05, 0.2, 9000.0]])
+    if kind == "nn1":
+        many, one = s.k1_rates_many(xa, tr.controls[0], pts), \
+            [s.k1_rates(xa, tr.controls[0], p) for p in pts]
+    elif kind == "nn2":
+        many, one = s.k2_rates_many(xa, u, pts), [s.k2_rates(xa, u, p) for p in pts]
+    else:
+        many, one = s.k3_rates_many(xa, u, 0.01, pts), [s.k3_rates(xa, u, 0.01, p) for p in pts]
+    np.testing.assert_array_equal(np.asarray(many, float), np.asarray(one, float))
+
+
+def test_compiled_laws_equal_their_python_functions():
+    """bank_angle_steps and wind_axes_force_rates compiled (numba) and as plain Python."""
+    from neuroadapt.systems.landing import ndi
+    rng = np.random.default_rng(2)
+    x, xd = rng.uniform(-0.5, 0.5, (4, 13)), rng.uniform(-1, 1, (4, 13))
+    z = np.column_stack([rng.uniform(-1, 1, 4), rng.uniform(0, 0.3, 4), rng.uniform(0, 2e4, 4)])
+    qbar, coef = rng.uniform(3e3, 5e3, 4), rng.uniform(-1, 1, (4, 6))
+    for f, args in ((ndi.bank_angle_steps, (x, xd, 1e-4)),
+                    (ndi.wind_axes_force_rates, (z, 80.0, 0.01, qbar, coef, -0.05, 9000.0,
+                                                 9.8, 27.9))):
+        plain = getattr(f, "py_func", f)
+        np.testing.assert_allclose(f(*args), plain(*args), rtol=1e-14, atol=0)
