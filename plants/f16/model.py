@@ -130,7 +130,7 @@ class F16Params:
         check_nonnegative("engine_momentum", self.engine_momentum)
 
     def vector(self) -> np.ndarray:
-        """The parameters as the compiled model reads them (``_PARAMETERS`` order), kept
+        """The parameters as the compiled model reads them (``_parameter_vector``), kept
         on the object and rebuilt when a field changes."""
         key = (self.xcg, self.ground_effect, self.ground_altitude_m,
                self.ground_effect_lift_gain, self.oswald_efficiency,
@@ -154,7 +154,7 @@ def induced_drag_factor(p: F16Params) -> float:
 
 
 def _parameter_vector(p: F16Params) -> np.ndarray:
-    """``_PARAMETERS``: xcg, ground effect on (1/0), ground altitude m, lift gain,
+    """xcg, ground effect on (1/0), ground altitude m, lift gain,
     Cl per rad of differential elevator, 1/(pi AR e), engine tau s, HX kg m^2/s."""
     return np.array([p.xcg, 1.0 if p.ground_effect else 0.0, p.ground_altitude_m,
                      p.ground_effect_lift_gain, differential_elevator_roll(p),
@@ -169,10 +169,10 @@ def mccormick(h_over_b):
 
 
 # ---------------------------------------------------------------------------
-# The data, as the compiled functions' arguments (numba freezes module globals at
-# compile time and keys its disk cache on this file alone, so every number of
-# data.py reaches the compiled code as an argument).  Tables that share their
-# breakpoints are stacked; each function unpacks what it reads by name.
+# The data of data.py as arrays.  They reach the compiled code as arguments or as the
+# closure of ``_bind``, never as globals: numba freezes a global when it compiles and
+# keys its disk cache on this file alone.  Tables that share their breakpoints are
+# stacked; each function unpacks what it reads by name.
 # ---------------------------------------------------------------------------
 #: (first breakpoint, spacing) of the uniform grids: alpha, el, |beta|, beta [deg],
 #: altitude [ft], Mach.
@@ -214,7 +214,7 @@ AIRFRAME = np.array([d.MASS_KG, d.G_MPS2, d.S_M2, d.B_M, d.CBAR_M, d.IXX, d.IYY,
 #: Engine: TGEAR break, low slope, high slope, high offset; m per ft; N per lbf.
 ENGINE_CONSTANTS = np.array([d.TGEAR_BREAK, d.TGEAR_LOW_SLOPE, d.TGEAR_HIGH_SLOPE,
                              d.TGEAR_HIGH_OFFSET, d.FT, d.LBF])
-#: Everything above, in the order ``derivative_array`` unpacks it.
+#: Everything above, in the order ``_bind`` and ``_evaluate`` take it.
 DATA = (GRIDS, ALPHA_TABLES, ALPHA_EL_TABLES, ALPHA_ABS_BETA_TABLES, ALPHA_BETA_TABLES,
         THRUST_TABLES, AERO_CONSTANTS, AIRFRAME, ENGINE_CONSTANTS, atm.CONSTANTS)
 
