@@ -200,13 +200,50 @@ def stage_error(e, z, sigma_old, k_I, z_max, Lambda, command_min, command_max, d
     return e_eff, z_new
 
 
+@njit
+def stage_update(Z, z, cmd, diag, e, raw, v_index, v_gain, v_divisor, k_I, z_max, Gamma,
+                 Lambda, Omega, command_min, command_max, input_offset, input_scale_inv, dt,
+                 n_inputs, n_max, eps_max, eps_min, r, kappa_p, novelty_distance, min_width):
+    """One sample of a stage, in place on its discrete state: the networks ``Z``, the
+    integral ``z``, the published command ``cmd`` and ``diag`` (which holds the previous
+    sample's sigma on entry).  With e the stage's tracking error (6):
+
+        e_eff, z <- stage_error(e, z, ...)                          R4 and its anti-windup
+        v = -Gamma e_eff                                            (5)
+        x = raw + v_gain v / v_divisor at [v_index, v_index + 3)    the network input (R2)
+        x_net = (x - input_offset) / input_scale                    R2
+        update_many(Z, x_net, e_eff, ...)                           (8), (14)-(18), R1, R3
+        cmd = clamp(sigma, command_min, command_max)                R6
+        diag = [e_eff, v, sigma, neuron counts]
+    """
+    n_out = Omega.shape[0]
+    e_eff, z_new = stage_error(e, z, diag[6:6 + n_out], k_I, z_max, Lambda, command_min,
+                               command_max, dt)
+    z[:] = z_new
+    v = -Gamma * e_eff
+    x = raw.copy()
+    for i in range(3):
+        x[v_index + i] += v_gain[i] * v[i] / v_divisor
+    x_net = (x - input_offset) * input_scale_inv
+    grbf.update_many(Z, x_net, e_eff, True, eps_max, eps_min, r, Lambda, Omega, dt, n_inputs,
+                     n_max, kappa_p, novelty_distance, min_width)
+    size = Z.shape[0] // n_out
+    diag[:3] = e_eff
+    diag[3:6] = v
+    for j in range(n_out):
+        sigma = Z[(j + 1) * size - 1]
+        cmd[j] = min(max(sigma, command_min[j]), command_max[j])
+        diag[6 + j] = sigma
+        diag[6 + n_out + j] = Z[j * size]
+
+
 class _AbncStage(LandingStage):
     """One ABNC stage with its MISO networks (module docstring), at ``period_s``.
 
     Ports: those of every landing stage (``stage.LandingStage``); ``diagnostics``
     (6 + 2 n_out) = [e_eff (3), v (3), sigma (n_out) unclamped, neurons (n_out) -].
     A subclass per stage says what is tracked and what the networks read
-    (``measured``, ``network_input``).
+    (``measured``, ``v_index``, ``pseudo_control_scale``); ``stage_update`` is the law.
     """
 
     n_inputs = 0
@@ -239,42 +276,39 @@ class _AbncStage(LandingStage):
         diag0 = np.concatenate([np.zeros(6), np.asarray(P.output_bias, float), np.zeros(n_out)])
         self.declare_outputs(cmd0, diag0)
 
+        G, W = P.gains, P.growth
+        self._constants = (self.k_I, self.z_max, self.Gamma, self.Lambda, self.Omega,
+                           self.command_min, self.command_max, self.input_offset,
+                           self.input_scale_inv, self.period_s, self.n_inputs, W.n_max,
+                           G.eps_max, G.eps_min, W.r, W.kappa_p, W.novelty_distance,
+                           grbf.GrowingRbfParams.min_width)
+
     # -- what the stage tracks and what its networks read (one subclass per stage)
+    #: where the pseudo-control v sits in the network input (three entries)
+    v_index = 0
+
     def measured(self, context, x, wa):
-        """(tracked 3-vector, raw network input with zeros where v goes, index of v)."""
+        """(tracked 3-vector, network input without v (zeros where v goes)) as arrays."""
         raise NotImplementedError
 
-    def network_input(self, context, raw, iv, x, wa, v) -> list:
-        """The raw network input with the pseudo-control ``v`` in place."""
-        raw[iv:iv + 3] = v
-        return raw
+    def pseudo_control_scale(self, context, wa):
+        """(gain (3), divisor): v enters the network input as gain v / divisor."""
+        return _ONES3, 1.0
 
     def _update(self, context, ds):
         x = self._state.Eval(context).tolist()
         wa = self._wa.Eval(context).tolist()
-        tracked, raw, iv = self.measured(context, x, wa)
-        e = np.subtract(tracked, self._des.Eval(context))                    # (6)
+        tracked, raw = self.measured(context, x, wa)
+        e = tracked - self._des.Eval(context)                                # (6)
         if self.wrap_first:
             e[0] = wrap(e[0])
-        sigma_old = context.get_discrete_state(self._diag).get_value()[6:6 + self.n_out]
-        e_eff, z_new = stage_error(e, context.get_discrete_state(self._z).get_value(),
-                                   sigma_old, self.k_I, self.z_max, self.Lambda,
-                                   self.command_min, self.command_max, self.period_s)
-        v = -self.Gamma * e_eff                                               # (5)
-        raw = self.network_input(context, raw, iv, x, wa, v.tolist())
-        x_net = (np.array(raw) - self.input_offset) * self.input_scale_inv    # R2
-        Z = ds.get_mutable_value(self._nets)
-        G, W = self.params.gains, self.params.growth
-        grbf.update_many(Z, x_net, e_eff, True, G.eps_max, G.eps_min, W.r, self.Lambda,
-                         self.Omega, self.period_s, self.n_inputs, W.n_max, W.kappa_p,
-                         W.novelty_distance, grbf.GrowingRbfParams.min_width)   # (14)-(18)
-        S = self.layout.size
-        sigma = Z[S - 1::S]
-        ds.get_mutable_vector(self._z).SetFromVector(z_new)
-        ds.get_mutable_vector(self._cmd).SetFromVector(
-            np.clip(sigma, self.command_min, self.command_max))             # R6
-        ds.get_mutable_vector(self._diag).SetFromVector(
-            np.concatenate((e_eff, v, sigma, Z[0::S])))
+        gain, divisor = self.pseudo_control_scale(context, wa)
+        stage_update(ds.get_mutable_value(self._nets), ds.get_mutable_value(self._z),
+                     ds.get_mutable_value(self._cmd), ds.get_mutable_value(self._diag), e, raw,
+                     self.v_index, gain, divisor, *self._constants)
+
+
+_ONES3 = np.ones(3)
 
 
 class Nn3Stage(_AbncStage):
@@ -294,13 +328,15 @@ class Nn3Stage(_AbncStage):
         self.speed_signal = speed_signal
         super().__init__(params, period_s, name)
 
+    v_index = 4
+
     def measured(self, context, x, wa):
         surf = self._surf.Eval(context)
         _nd, _ed, _hd, _vg, chi, gam = kinematics(x)
         dd = (EQUIVALENT @ surf).tolist()
         V = wa[3] if self.speed_signal == "airspeed" else x[0]
         raw = [x[6], x[7], x[8], wa[5], 0.0, 0.0, 0.0, gam, V, x[11]] + dd
-        return [chi, gam, V], raw, 4
+        return np.array([chi, gam, V]), np.array(raw)
 
 
 class Nn2Stage(_AbncStage):
@@ -320,7 +356,7 @@ class Nn2Stage(_AbncStage):
         gam = kinematics(x)[5]
         dd = (EQUIVALENT @ surf).tolist()
         raw = [0.0, 0.0, 0.0, wa[0], wa[4], wa[5], gam, wa[3], x[11]] + dd + [thr[0]]
-        return [wa[0], wa[4], wa[5]], raw, 0
+        return np.array([wa[0], wa[4], wa[5]]), np.array(raw)
 
 
 class Nn1Stage(_AbncStage):
@@ -335,11 +371,16 @@ class Nn1Stage(_AbncStage):
     def __init__(self, params: LandingStageParams, period_s: float = 0.02,
                  name: str = "NN1_stage"):
         super().__init__(params, period_s, name)
+        self._v_terms = np.asarray(self.params.nn1_terms[:3], float)
 
     def measured(self, context, x, wa):
-        return [x[6], x[7], x[8]], None, 0
+        raw = nn1_features(x[6], x[7], x[8], wa[4], wa[5], self._qbar(context),
+                           max(wa[3], 1.0), (0.0, 0.0, 0.0), self.params.nn1_terms)
+        return np.array([x[6], x[7], x[8]]), np.array(raw)
 
-    def network_input(self, context, raw, iv, x, wa, v) -> list:
-        fd = self._fd.Eval(context)
-        return nn1_features(x[6], x[7], x[8], wa[4], wa[5], max(float(fd[0]), 1.0),
-                            max(wa[3], 1.0), v, self.params.nn1_terms)
+    def pseudo_control_scale(self, context, wa):
+        """v enters NN1's first three inputs as terms[i] v_i / qbar (``nn1_features``)."""
+        return self._v_terms, self._qbar(context)
+
+    def _qbar(self, context) -> float:
+        return max(float(self._fd.Eval(context)[0]), 1.0)
