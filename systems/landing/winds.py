@@ -40,6 +40,7 @@ from pydrake.systems.framework import BasicVector, LeafSystem
 
 from neuroadapt.params import (check_choice, check_positive, check_range,
                                            validated)
+from neuroadapt.systems.landing.guidance import kinematics
 
 FT = 0.3048
 KT = 0.514444
@@ -210,18 +211,12 @@ class LandingWind(LeafSystem):
         ug, _sig, _L, k = context.get_discrete_state(self._comp).get_value().tolist()
         times = context.get_discrete_state(self._times).get_value().tolist()
         t = context.get_time()
-        vt, al, be, ph, th, ps = x[:6]
         h = x[11] - self.h_ground
+        th, ps = x[4], x[5]
         cth, sth = math.cos(th), math.sin(th)
-        xb = (cth * math.cos(ps), cth * math.sin(ps), -sth)
+        xb = (cth * math.cos(ps), cth * math.sin(ps), -sth)       # body x axis in NED
         # airspeed from the inertial velocity and the last published wind
-        ca, sa, cb, sb = math.cos(al), math.sin(al), math.cos(be), math.sin(be)
-        cph, sph = math.cos(ph), math.sin(ph)
-        cps, sps = math.cos(ps), math.sin(ps)
-        u, v, ww = vt * ca * cb, vt * sb, vt * sa * cb
-        nd = u * xb[0] + v * (sph * cps * sth - cph * sps) + ww * (cph * sth * cps + sph * sps)
-        ed = u * xb[1] + v * (sph * sps * sth + cph * cps) + ww * (cph * sth * sps - sph * cps)
-        hd = u * sth - v * sph * cth - ww * cph * cth
+        nd, ed, hd = kinematics(x)[:3]
         va = math.sqrt((nd - w[0]) ** 2 + (ed - w[1]) ** 2 + (-hd - w[2]) ** 2)
         tp = self.params.turbulence
         if tp.enabled:
