@@ -148,22 +148,29 @@ def initial_state(config: Config) -> np.ndarray:
     return x0
 
 
-def build(config: Config, seed: int = 0) -> ClosedLoop:
+#: the keys of ``build(..., replace=)`` (and of ``ClosedLoop.systems``)
+REPLACEABLE = ('reference', 'controller', 'saturation', 'saturation_network', 'disturbance_network')
+
+
+def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> ClosedLoop:
     """The closed loop of Fig. 2 (``seed`` is unused: the loop is deterministic).
 
-    ``config`` has been validated by the scenario loader (a block validates its own copy)."""
+    ``config`` has been validated by the scenario loader (a block validates its own copy).
+    The networks exist when configured (not null).
+
+    ``builder``, ``replace`` (a key of ``REPLACEABLE``): ``neuroadapt.diagrams.loop``."""
     dt = config.controller.period_s
-    lb = LoopBuilder("crane_hji")
-    crane = lb.add(CranePlant(config.plant, config.friction), "crane")
+    lb = LoopBuilder("crane_hji", builder, replace, REPLACEABLE)
+    crane = lb.add(CranePlant(config.plant, config.friction), "crane", plant=True)
     rp, start = config.reference, list(config.initial_position_m)
     if isinstance(rp.profile, Step):     # a constant: a C++ source instead of a Python output
-        ref = lb.add(ConstantVectorSource(reference(rp, 0.0, start)), "reference")
+        ref = lb.add(ConstantVectorSource(reference(rp, 0.0, start)), "reference", key="reference")
     else:
-        ref = lb.add(CraneReference(rp, start), "reference")
+        ref = lb.add(CraneReference(rp, start), "reference", key="reference")
     sliding = lb.add(CraneSlidingVariable(config.controller.sliding), "sliding_variable")
     ctl = lb.add(HjiSlidingController(config.controller, CraneLagrangian(config.model)),
-                 "hji_controller")
-    sat = lb.add(ForceSaturation(config.saturation, N_A), "force_saturation")
+                 "hji_controller", key="controller")
+    sat = lb.add(ForceSaturation(config.saturation, N_A), "force_saturation", key="saturation")
     state = crane.GetOutputPort("state")
     lb.connect(state, sliding.GetInputPort("state"))
     lb.connect(ref.get_output_port(), sliding.GetInputPort("reference"))
@@ -178,13 +185,13 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     labels = {"saturation_network": "delta1_hat", "disturbance_network": "delta2_hat"}
     if config.saturation_network is not None:
         net1 = lb.add(AxisRbfNetwork(config.saturation_network, N_A, SATURATION_INPUTS, dt),
-                      "saturation_network")
+                      "saturation_network", key="saturation_network")
         lb.connect(ctl.GetOutputPort("command"), net1.GetInputPort("features"))
         lb.connect(sliding.GetOutputPort("sliding"), net1.GetInputPort("sliding"))
         estimates.append(("saturation_network", net1))
     if config.disturbance_network is not None:
         net2 = lb.add(AxisRbfNetwork(config.disturbance_network, N_A, DISTURBANCE_INPUTS, dt),
-                      "disturbance_network")
+                      "disturbance_network", key="disturbance_network")
         feat = lb.add(DisturbanceFeatures(config.controller.sliding), "disturbance_features")
         lb.connect(ref.get_output_port(), feat.GetInputPort("reference"))
         lb.connect(state, feat.GetInputPort("state"))

@@ -134,9 +134,15 @@ def _doublet(trim: tr.TrimResult, d: DoubletConfig) -> PiecewisePolynomial:
     return PiecewisePolynomial.ZeroOrderHold(times, np.array(vals).T)
 
 
-def build(config: Config, seed: int = 0) -> ClosedLoop:
+#: the keys of ``build(..., replace=)`` (and of ``ClosedLoop.systems``)
+REPLACEABLE = ('command',)
+
+
+def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> ClosedLoop:
     """Trimmed F-16, open loop, an elevator doublet (``seed`` unused); ``config`` as
-    loaded (and checked) by the scenario loader."""
+    loaded (and checked) by the scenario loader.  ``command`` is the controls source.
+
+    ``builder``, ``replace`` (a key of ``REPLACEABLE``): ``neuroadapt.diagrams.loop``."""
     p = config.plant
     try:
         trim = tr.trim_level(config.speed_mps, config.altitude_m, p)
@@ -144,9 +150,10 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         raise ValueError(f"config.speed_mps, altitude_m: no level trim of config.plant at "
                          f"{config.speed_mps:g} m/s, {config.altitude_m:g} m ({exc})") from None
 
-    lb = LoopBuilder("f16_open_loop")
-    plant = lb.add(F16Plant(p, trim.state), "f16")
-    cmd = lb.add(TrajectorySource(_doublet(trim, config.doublet)), "elevator_doublet")
+    lb = LoopBuilder("f16_open_loop", builder, replace, REPLACEABLE)
+    plant = lb.add(F16Plant(p, trim.state), "f16", plant=True)
+    cmd = lb.add(TrajectorySource(_doublet(trim, config.doublet)), "elevator_doublet",
+                 key="command")
     wind = lb.add(ConstantVectorSource(np.asarray(config.wind_ned_mps, float)), "wind")
     lb.connect(cmd.get_output_port(), plant.GetInputPort("controls"))
     lb.connect(wind.get_output_port(), plant.GetInputPort("wind_ned"))

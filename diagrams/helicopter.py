@@ -141,19 +141,26 @@ def rate_model(config: Config) -> RateModel:
     return RateModel(inertia_kg_m2=list(config.plant.inertia_kg_m2), A=A.tolist(), B=B.tolist())
 
 
-def build(config: Config, seed: int = 0) -> ClosedLoop:
+#: the keys of ``build(..., replace=)`` (and of ``ClosedLoop.systems``)
+REPLACEABLE = ('prescribed_performance', 'virtual_rate_stage', 'rate_stage', 'rbf_network', 'dob')
+
+
+def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> ClosedLoop:
     """The closed loop above (``seed`` is unused: the loop is deterministic).
 
-    ``config`` has been validated by the scenario loader (a block validates its own copy)."""
+    ``config`` has been validated by the scenario loader (a block validates its own copy).
+    ``rbf_network`` and ``dob`` exist when configured (not null).
+
+    ``builder``, ``replace`` (a key of ``REPLACEABLE``): ``neuroadapt.diagrams.loop``."""
     dt = config.period_s
     model = rate_model(config)
     name = {(True, True): "helicopter_ppc", (True, False): "helicopter_ppc_no_dob",
             (False, True): "helicopter_ppc_no_rbf",
             (False, False): "helicopter_backstepping"}[(config.nn is not None,
                                                          config.dob is not None)]
-    lb = LoopBuilder(name)
+    lb = LoopBuilder(name, builder, replace, REPLACEABLE)
 
-    plant = lb.add(HelicopterPlant(config.plant), "helicopter")
+    plant = lb.add(HelicopterPlant(config.plant), "helicopter", plant=True)
     tau = config.delay_tau_s
     delay = lb.add(HistoryDelay(HistoryDelayParams(
         size=3, delays_s=[tau, 3.0 * tau], sample_period_s=config.delay_sample_period_s)),
@@ -178,17 +185,20 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     ref_rate = sine.get_output_port(1)
 
     att, rates = plant.GetOutputPort("attitude"), plant.GetOutputPort("rates")
-    ppc = lb.add(PrescribedPerformance(config.performance_bound, dt), "prescribed_performance")
+    ppc = lb.add(PrescribedPerformance(config.performance_bound, dt), "prescribed_performance",
+                 key="prescribed_performance")
     lb.connect(att, ppc.GetInputPort("output"))
     lb.connect(ref.get_output_port(), ppc.GetInputPort("reference"))
 
-    s1 = lb.add(VirtualRateStage(config.virtual_rate, dt), "virtual_rate_stage")
+    s1 = lb.add(VirtualRateStage(config.virtual_rate, dt), "virtual_rate_stage",
+                key="virtual_rate_stage")
     lb.connect(att, s1.GetInputPort("attitude"))
     lb.connect(ref_rate, s1.GetInputPort("reference_rate"))
     for port in ("transformed_error", "gain", "drift"):
         lb.connect(ppc.GetOutputPort(port), s1.GetInputPort(port))
 
-    s2 = lb.add(RateStage(config.rate_stage, model, config.law, dt), "rate_stage")
+    s2 = lb.add(RateStage(config.rate_stage, model, config.law, dt), "rate_stage",
+                key="rate_stage")
     lb.connect(rates, s2.GetInputPort("rates"))
     lb.connect(att, s2.GetInputPort("attitude"))
     lb.connect(s1.GetOutputPort("virtual_rate"), s2.GetInputPort("virtual_rate"))
@@ -210,7 +220,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     cl = config.controller_log_period_s
     if config.nn is not None:
         nn = lb.add(AdaptiveRbfNetwork(config.nn, n_inputs=6, n_outputs=3,
-                                       output_gain=1.0 / config.eta, period_s=dt), "rbf_network")
+                                       output_gain=1.0 / config.eta, period_s=dt), "rbf_network",
+                    key="rbf_network")
         mux = lb.add(Multiplexer([3, 3]), "rbf_input", inputs=["attitude", "rates"],
                      outputs=["input"])
         lb.connect(att, mux.get_input_port(0))
@@ -227,7 +238,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
 
     unit = config.law.unit
     if config.dob is not None:
-        dob = lb.add(DisturbanceObserver(config.dob, config.eta, model, config.law, dt), "dob")
+        dob = lb.add(DisturbanceObserver(config.dob, config.eta, model, config.law, dt), "dob",
+                     key="dob")
         lb.connect(rates, dob.GetInputPort("rates"))
         lb.connect(s2.GetOutputPort("v_c"), dob.GetInputPort("v_c"))
         lb.connect(nn_out, dob.GetInputPort("nn_output"))

@@ -344,9 +344,16 @@ def controller_stages(config: Config, tr) -> tuple:
 
 
 # ---------------------------------------------------------------------------
-def build(config: Config, seed: int = 0) -> ClosedLoop:
+#: the keys of ``build(..., replace=)`` (and of ``ClosedLoop.systems``)
+REPLACEABLE = ('nn3', 'nn2', 'nn1', 'allocation')
+
+
+def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> ClosedLoop:
     """The landing loop of ``config`` (loaded and checked by the scenario loader; a
-    Config made in Python is checked by the blocks' constructors)."""
+    Config made in Python is checked by the blocks' constructors).  ``nn3``, ``nn2``,
+    ``nn1`` are the stages (ABNC or NDI), ``allocation`` the SSRC/MSRC matrix.
+
+    ``builder``, ``replace`` (a key of ``REPLACEABLE``): ``neuroadapt.diagrams.loop``."""
     tr = start_trim(config)
     path = LandingPath(config.trajectory)
     n0, e0, h0, chi0 = path.initial_position()
@@ -360,8 +367,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     dt = config.period_s
     ctl = controller_name(config)
 
-    lb = LoopBuilder(f"landing_{ctl}_{config.allocation}")
-    plant = lb.add(F16Plant(config.plant, x0=x0), "F16")
+    lb = LoopBuilder(f"landing_{ctl}_{config.allocation}", builder, replace, REPLACEABLE)
+    plant = lb.add(F16Plant(config.plant, x0=x0), "F16", plant=True)
     wind = lb.add(LandingWind(config.wind, seed=seed, period_s=dt,
                               ground_altitude_m=config.plant.ground_altitude_m), "wind")
     guidance = (LandingGuidancePlus if isinstance(config.trajectory.flare, SinkRateFlare)
@@ -370,9 +377,10 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     s3, s2, s1 = controller_stages(config, tr)
     names = ("NN3_stage", "NN2_stage", "NN1_stage") if ctl == "abnc" else \
         ("NDI_K3_stage", "NDI_K2_stage", "NDI_K1_stage")
-    nn3, nn2, nn1 = (lb.add(s, n) for s, n in zip((s3, s2, s1), names))
+    nn3, nn2, nn1 = (lb.add(s, n, key=k) for s, n, k in zip((s3, s2, s1), names,
+                                                            ("nn3", "nn2", "nn1")))
     alloc = lb.add(Allocation(config.allocation), f"{config.allocation.upper()}_allocation",
-                   inputs=["NN1 command"], outputs=["surface commands"])
+                   inputs=["NN1 command"], outputs=["surface commands"], key="allocation")
     act = lb.add(Actuator(config.actuator, len(SURFACES), name="actuators"), "actuators")
     fail = lb.add(SurfaceFailure(5, list(config.failures), name="surface_failures"),
                   "surface_failures")

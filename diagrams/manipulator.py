@@ -97,13 +97,19 @@ class Config:
                              f"{fmt(self.controller.period_s)} s (got {fmt(self.log_period_s)})")
 
 
-def build(config: Config, seed: int = 0) -> ClosedLoop:
-    """The closed loop of ``config.controller``; see the module docstring (``seed`` unused)."""
+#: the keys of ``build(..., replace=)`` (and of ``ClosedLoop.systems``)
+REPLACEABLE = ('command', 'disturbance', 'controller', 'sliding_variable', 'robust_sign_term')
+
+
+def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> ClosedLoop:
+    """The closed loop of ``config.controller``; see the module docstring (``seed`` unused).
+
+    ``builder``, ``replace`` (a key of ``REPLACEABLE``): ``neuroadapt.diagrams.loop``."""
     c = config
     name = controller_name(c)
-    lb = LoopBuilder(f"manipulator_{name}")
-    plant = lb.add(ManipulatorPlant(c.arm, geometry=c.replay is not None), "arm")
-    cmd = lb.add(CommandGenerator(c.reference), "command")
+    lb = LoopBuilder(f"manipulator_{name}", builder, replace, REPLACEABLE)
+    plant = lb.add(ManipulatorPlant(c.arm, geometry=c.replay is not None), "arm", plant=True)
+    cmd = lb.add(CommandGenerator(c.reference), "command", key="command")
     cmd_port = cmd.GetOutputPort("command")
     prefilter = None
     if c.reference.prefilter_rate_per_s > 0:
@@ -113,20 +119,20 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         ref_port = pre.GetOutputPort("reference")
     else:
         ref_port = cmd_port
-    dist = lb.add(DisturbanceGenerator(c.disturbance), "disturbance")
+    dist = lb.add(DisturbanceGenerator(c.disturbance), "disturbance", key="disturbance")
     if name == "elman":
-        ctrl = lb.add(ElmanController(c.controller), "elman_compensator")
+        ctrl, ctrl_name = ElmanController(c.controller), "elman_compensator"
         diag_labels = ELMAN_DIAG_LABELS
     elif name == "rbf":
-        ctrl = lb.add(AdaptiveRbfController(c.controller), "adaptive_rbf_controller")
+        ctrl, ctrl_name = AdaptiveRbfController(c.controller), "adaptive_rbf_controller"
         diag_labels = RBF_DIAG_LABELS
     else:
-        ctrl = lb.add(NominalModelController(c.controller, ArmModel(c.arm, c.model_scale)),
-                      "nominal_model_controller")
-        diag_labels = NOMINAL_DIAG_LABELS
+        ctrl = NominalModelController(c.controller, ArmModel(c.arm, c.model_scale))
+        ctrl_name, diag_labels = "nominal_model_controller", NOMINAL_DIAG_LABELS
+    ctrl = lb.add(ctrl, ctrl_name, key="controller")
     period = c.controller.period_s
-    sliding = lb.add(SlidingVariable(c.sliding), "sliding_variable")
-    robust = lb.add(RobustSignTerm(c.robust), "robust_sign_term")
+    sliding = lb.add(SlidingVariable(c.sliding), "sliding_variable", key="sliding_variable")
+    robust = lb.add(RobustSignTerm(c.robust), "robust_sign_term", key="robust_sign_term")
 
     state = plant.GetOutputPort("state")
     lb.connect(ref_port, sliding.GetInputPort("reference"))

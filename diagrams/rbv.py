@@ -133,13 +133,21 @@ def nn_input_gain() -> np.ndarray:
     return G
 
 
-def build(config: Config, seed: int = 0) -> ClosedLoop:
-    """The closed loop; ``seed`` offsets the network's V(0) seed (``shl.seed + seed``)."""
+#: the keys of ``build(..., replace=)`` (and of ``ClosedLoop.systems``)
+REPLACEABLE = ('fast_loop', 'rcs', 'network', 'robust_term')
+
+
+def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> ClosedLoop:
+    """The closed loop; ``seed`` offsets the network's V(0) seed (``shl.seed + seed``).
+    ``network`` and ``robust_term`` exist with ``!Nn`` (the robust term if configured).
+
+    ``builder``, ``replace`` (a key of ``REPLACEABLE``): ``neuroadapt.diagrams.loop``."""
     nn = isinstance(config.controller, Nn)
     robust = nn and config.controller.robust_term is not None
     dt = config.period_s
-    lb = LoopBuilder(("rbv_nn" if robust else "rbv_nn_no_robust") if nn else "rbv_ndi")
-    plant = lb.add(RbvPlant(config.plant), "rbv")
+    lb = LoopBuilder(("rbv_nn" if robust else "rbv_nn_no_robust") if nn else "rbv_ndi",
+                     builder, replace, REPLACEABLE)
+    plant = lb.add(RbvPlant(config.plant), "rbv", plant=True)
     model_params = dataclasses.replace(config.plant, perturbation=None)     # k = 1
     model = RbvNominalModel(model_params)
 
@@ -151,8 +159,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
     pre = lb.add(ndi.CommandPrefilter(config.prefilter, dt), "command_prefilter")
     slow = lb.add(ndi.SlowLoopNdi(config.slow_loop, model, dt), "slow_loop_ndi")
     rf = lb.add(ndi.RateCommandFilter(config.rate_filter, dt), "rate_command_filter")
-    fast = lb.add(ndi.FastLoopNdi(config.fast_loop, model, dt), "fast_loop_ndi")
-    rcs = lb.add(RcsActuator(config.rcs), "rcs_moment_generator")
+    fast = lb.add(ndi.FastLoopNdi(config.fast_loop, model, dt), "fast_loop_ndi", key="fast_loop")
+    rcs = lb.add(RcsActuator(config.rcs), "rcs_moment_generator", key="rcs")
 
     state = plant.GetOutputPort("state")
     lb.connect(cmd.get_output_port(), pre.GetInputPort("command"))
@@ -182,7 +190,7 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         lb.connect(state, mux.get_input_port(2))
         lb.connect(mux.get_output_port(), gain.get_input_port())
         lb.connect(gain.get_output_port(), split.get_input_port())
-        net = lb.add(ShlNetwork(shl_p, NN_OUTPUTS, dt), "shl_network")
+        net = lb.add(ShlNetwork(shl_p, NN_OUTPUTS, dt), "shl_network", key="network")
         lb.connect(split.get_output_port(0), net.GetInputPort("input"))
         lb.connect(split.get_output_port(1), net.GetInputPort("xi"))
         lb.connect(net.GetOutputPort("output"), fast.GetInputPort("v_ad"))
@@ -192,7 +200,8 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
         lb.log("v_ad", net.GetOutputPort("output"),
                ["v_ad_p [rad/s^2]", "v_ad_q [rad/s^2]", "v_ad_r [rad/s^2]"], lp)
         if robust:
-            rt = lb.add(RobustTerm(c.robust_term, NN_OUTPUTS, dt), "robust_term")
+            rt = lb.add(RobustTerm(c.robust_term, NN_OUTPUTS, dt), "robust_term",
+                        key="robust_term")
             lb.connect(split.get_output_port(1), rt.GetInputPort("xi"))
             lb.connect(net.GetOutputPort("s_star"), rt.GetInputPort("s_star"))
             lb.connect(rt.GetOutputPort("v_rb"), fast.GetInputPort("v_rb"))

@@ -155,15 +155,24 @@ def inversion_terms(plant: ShortPeriodParams):
     return A[0, 0], A[0, 1], bs[0], A[1, 0], A[1, 1], bs[1]
 
 
-def build(config: Config, seed: int = 0) -> ClosedLoop:
-    """The closed loop of Fig. 2 (``seed`` is unused: the loop is deterministic)."""
+#: the keys of ``build(..., replace=)`` (and of ``ClosedLoop.systems``)
+REPLACEABLE = ("command", "alpha_stage", "q_stage", "NN2", "NN1")
+
+
+def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> ClosedLoop:
+    """The closed loop of Fig. 2 (``seed`` is unused: the loop is deterministic).
+
+    ``builder``, ``replace`` (a key of ``REPLACEABLE``): ``neuroadapt.diagrams.loop``.
+    ``NN1``, ``NN2`` are the networks (with ``!Ndi`` the inverses), ``command`` the
+    alpha_d source."""
     abnc = isinstance(config.controller, Abnc)
     Za, Zq, Zde, Ma, Mq, Mde = inversion_terms(config.plant)
     dt = config.period_s
 
-    lb = LoopBuilder("short_period_abnc" if abnc else "short_period_ndi")
-    cmd = lb.add(FilteredPulseCommand(config.command), "alpha_command")
-    aircraft = lb.add(ShortPeriodPlant(config.plant), "aircraft")
+    lb = LoopBuilder("short_period_abnc" if abnc else "short_period_ndi", builder, replace,
+                     REPLACEABLE)
+    cmd = lb.add(FilteredPulseCommand(config.command), "alpha_command", key="command")
+    aircraft = lb.add(ShortPeriodPlant(config.plant), "aircraft", plant=True)
     split = lb.add(Demultiplexer(2, 1), "aircraft_state_split", inputs=["state"],
                    outputs=["alpha", "q"])
     lb.connect(aircraft.get_output_port(), split.get_input_port())
@@ -171,17 +180,21 @@ def build(config: Config, seed: int = 0) -> ClosedLoop:
 
     alpha_stage = lb.add(AbncStage(AbncStageParams(
         n_tracked=1, n_feedback=2, Gamma=[config.Gamma_alpha], v_scale=[1.0],
-        feedback_scale=[1.0, 1.0], integral_gain=config.integral_gain, period_s=dt)), "alpha_stage")
+        feedback_scale=[1.0, 1.0], integral_gain=config.integral_gain, period_s=dt)), "alpha_stage",
+        key="alpha_stage")
     q_stage = lb.add(AbncStage(AbncStageParams(
         n_tracked=1, n_feedback=2, Gamma=[config.Gamma_q], v_scale=[1.0 / Mde],
-        feedback_scale=[-Ma / Mde, -Mq / Mde], period_s=dt)), "q_stage")
+        feedback_scale=[-Ma / Mde, -Mq / Mde], period_s=dt)), "q_stage", key="q_stage")
 
     if abnc:
-        nn2 = lb.add(GrowingRbfNetwork(_network_params(config.controller.nn2, dt)), "NN2_alpha_to_q")
-        nn1 = lb.add(GrowingRbfNetwork(_network_params(config.controller.nn1, dt)), "NN1_q_to_elevator")
+        nn2 = lb.add(GrowingRbfNetwork(_network_params(config.controller.nn2, dt)), "NN2_alpha_to_q",
+                     key="NN2")
+        nn1 = lb.add(GrowingRbfNetwork(_network_params(config.controller.nn1, dt)),
+                     "NN1_q_to_elevator", key="NN1")
     else:
-        nn2 = lb.add(LinearInverse([[1.0 / Zq, -Za / Zq, -Zde / Zq]], dt), "NDI_alpha_to_q")
-        nn1 = lb.add(LinearInverse([[1.0, 1.0, 1.0]], dt), "NDI_q_to_elevator")
+        nn2 = lb.add(LinearInverse([[1.0 / Zq, -Za / Zq, -Zde / Zq]], dt), "NDI_alpha_to_q",
+                     key="NN2")
+        nn1 = lb.add(LinearInverse([[1.0, 1.0, 1.0]], dt), "NDI_q_to_elevator", key="NN1")
 
     # alpha stage: measured alpha, desired alpha_d, feedback (alpha, delta_e^Delta)
     fb2 = lb.add(Multiplexer([1, 1]), "alpha_stage_feedback", inputs=["alpha", "delta_e (delayed)"],

@@ -108,7 +108,11 @@ def base_metrics(scenario, data: RunData) -> dict:
 
 
 def run_metrics(scenario, data: RunData) -> dict:
-    """Base keys plus the family's metrics, JSON-safe."""
+    """The ``metrics.json`` of a run: the base keys (status, reason, seed, overrides,
+    sim_time_s, wall_time_s, real_time_factor) plus ``scenario.family.metrics(data,
+    config)``, JSON-safe (non-finite numbers become null).  ``data`` is a RunData of
+    ``scenario`` (``simulation.run_loop`` / ``simulate``); a RunData whose loggers miss
+    those of the family's own loop is an error of the family's metrics."""
     m = base_metrics(scenario, data)
     m.update(scenario.family.metrics(data, scenario.config))
     return json_safe(m)

@@ -93,9 +93,26 @@ def _first_bad_time(data: RunData) -> Optional[float]:
 
 
 def run_loop(scenario, closed_loop: ClosedLoop, progress: Optional[Progress] = None) -> RunData:
-    """Simulate an already built ``closed_loop`` of ``scenario``; see the module docstring."""
+    """Simulate ``closed_loop`` as the runner does and return its RunData, whatever its status.
+
+    scenario : a loaded scenario (``loading.load_scenario``): its ``spec`` gives the
+        duration, the integrator (Drake's SimulatorConfig) and ``check_interval_s``, its
+        family's ``after_run`` runs at the end.
+    closed_loop : built by the family's ``build`` (``simulation.build(scenario)``), or by
+        a caller into their own DiagramBuilder and finished with
+        ``closed_loop.with_diagram(diagram)``: the simulator runs that whole diagram, so the
+        caller's own systems (loggers, visualisers) run with it.  Its initial conditions
+        are set on a fresh context.
+    progress : optional ``f(t, duration, wall_s)`` called after each chunk.
+
+    The run advances in chunks of ``check_interval_s``; after each chunk come the checks of
+    the module docstring (finite state, monitors, stop conditions).  The RunData holds
+    every logger of ``closed_loop.loggers`` (by key, with their labels), ``status``
+    (``ok``, ``diverged``, ``interrupted``), ``reason`` and the wall time.  Pass it to
+    ``artifacts.run_metrics(scenario, data)`` for the metrics.
+    """
     spec = scenario.spec
-    sim = Simulator(closed_loop.diagram)
+    sim = Simulator(closed_loop.require_diagram())
     ApplySimulatorConfig(spec.integrator, sim)
     context = sim.get_mutable_context()
     if closed_loop.set_initial_conditions is not None:

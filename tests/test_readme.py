@@ -1,18 +1,50 @@
-"""The README's "Use it from Python" block runs as written."""
+"""The README's "Using it from Python" block runs as written, and does what it says."""
 import re
 from pathlib import Path
+
+import numpy as np
+from pydrake.systems.analysis import Simulator
+
+from neuroadapt.diagrams import short_period_abnc as sp
 
 README = Path(__file__).resolve().parents[1] / "README.md"
 
 
-def test_python_usage_block_runs(capsys):
+def _run_block(capsys):
     text = README.read_text()
-    section = text.split("## Use it from Python", 1)[1]
+    section = text.split("## Using it from Python", 1)[1]
     code = re.search(r"```python\n(.*?)```", section, re.S).group(1)
-    exec(compile(code, "README.md", "exec"), {})
-    out = capsys.readouterr().out.splitlines()
+    ns = {"__name__": "readme"}
+    exec(compile(code, "README.md", "exec"), ns)
+    return ns, capsys.readouterr().out.splitlines()
+
+
+def test_python_usage_block_runs(capsys):
+    ns, out = _run_block(capsys)
     assert out[0].startswith("ok 20.0")
-    assert out[1].startswith("['alpha [rad]', 'q [rad/s]']")
+    assert out[1] == f"{list(sp.REPLACEABLE)} ['state']"
+    assert out[2].startswith("['alpha [rad]', 'q [rad/s]']")
+
+    loop, sim = ns["loop"], ns["simulator"]
+    # the user's law flies in NN1's place, under the loop's name for it
+    nn1 = loop.systems["NN1"]
+    assert isinstance(nn1, ns["MyElevatorLaw"])
+    assert loop.diagram.GetSubsystemByName("NDI_q_to_elevator") is nn1
+    # the user's logger: every 5th sample of the loop's own state logger (0.1 s vs 0.02 s)
+    mine = ns["my_log"].FindLog(sim.get_context())
+    own = loop.loggers["aircraft"].FindLog(sim.get_context())
+    assert mine.num_samples() == 51
+    np.testing.assert_allclose(mine.sample_times(), own.sample_times()[::5], rtol=0, atol=1e-12)
+    # (0.1 k and 0.02 (5 k) differ in the last bit: the simulator stops at both times)
+    np.testing.assert_allclose(mine.data(), own.data()[:, ::5], rtol=1e-12, atol=1e-15)
+    # the sum of the scaled inputs is the loop's own NDI inverse ([[1, 1, 1]]): same run
+    ref = sp.build(sp.Config(controller=sp.Ndi()))
+    ref_sim = Simulator(ref.diagram)
+    ref.set_initial_conditions(ref_sim.get_mutable_context())
+    ref_sim.AdvanceTo(5.0)
+    np.testing.assert_allclose(own.data(),
+                               ref.loggers["aircraft"].FindLog(ref_sim.get_context()).data(),
+                               rtol=1e-12, atol=1e-15)
 
 
 def test_readme_links_stay_inside_the_repository():
