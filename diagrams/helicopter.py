@@ -46,7 +46,7 @@ from neuroadapt.systems.networks.adaptive_rbf import AdaptiveRbfNetwork, Adaptiv
 class ReferenceParams:
     """Theta_r,j(t) = amplitude_j sin(frequency_j t + phase_j) + offset_j [rad].
 
-    The paper's reference is unreadable; default (readings page):
+    The paper's reference is unreadable; default (docs/helicopter.md, reading 2):
     [0.3 sin t, 0.3 cos t - 0.3, 0.2 sin 0.5 t]."""
 
     amplitudes_rad: list[float] = field(default_factory=lambda: [0.3, 0.3, 0.2])

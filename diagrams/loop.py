@@ -4,7 +4,7 @@
 logging, the labels of the logged signals, the divergence monitors and the event
 markers are declared once, as data, in the place where the loop is wired:
 
-    lb = LoopBuilder("short_period_abnc")
+    lb = LoopBuilder("short_period_abnc", replaceable=("q_stage",))
     plant = lb.add(ShortPeriodPlant(p), "aircraft", plant=True)
     stage = lb.add(AbncStage(sp), "q_stage", key="q_stage")     # replaceable as "q_stage"
     lb.connect(plant.GetOutputPort("state"), stage.GetInputPort("measured"))

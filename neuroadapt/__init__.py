@@ -1,8 +1,8 @@
 """neuroadapt: Drake block diagrams of neural-network adaptive controllers.
 
 The distribution installs this one import root.  Its subpackages live in the
-repository's top-level folders (the design card's layout) and are mapped here by
-setuptools' ``package-dir``:
+repository's top-level folders (docs/architecture.md, "Layout") and are mapped
+here by setuptools' ``package-dir``:
 
 - ``neuroadapt.systems``   blocks (controller stages, networks, actuators, ...)
 - ``neuroadapt.plants``    plant LeafSystems and MultibodyPlant builders
