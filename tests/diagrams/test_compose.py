@@ -5,7 +5,7 @@ diagram with the same numbers as the loop built on its own; ``replace=`` puts th
 caller's system in place of a stage, with clear errors."""
 import numpy as np
 import pytest
-from pydrake.systems.analysis import Simulator
+from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 from pydrake.systems.framework import DiagramBuilder, LeafSystem
 from pydrake.systems.primitives import LogVectorOutput, MatrixGain
 
@@ -60,6 +60,15 @@ def test_build_into_a_callers_builder_runs_with_the_same_numbers(name, overrides
         np.testing.assert_array_equal(data.times[key], own.times[key], err_msg=key)
         np.testing.assert_array_equal(data.values[key], own.values[key], err_msg=key)
     assert data.values[state_log].shape[0] > 2
+    # the caller's logger records what the loop's own state logger records (a Drake run)
+    sim = Simulator(diagram)
+    ApplySimulatorConfig(sc.spec.integrator, sim)
+    loop.set_initial_conditions(sim.get_mutable_context())
+    sim.AdvanceTo(min(0.5, sc.spec.duration_s))
+    a = mine.FindLog(sim.get_context())
+    b = loop.loggers[state_log].FindLog(sim.get_context())
+    assert a.num_samples() == b.num_samples() > 2
+    np.testing.assert_array_equal(a.data(), b.data())
 
 
 @pytest.mark.parametrize("name, overrides, module, state_log, period_key", DESIGNS[:1],
