@@ -18,8 +18,11 @@ cache is warm and no compile lands in a timed run.
 
 What is timed: the Drake side's ``wall_time_s`` (the simulation loop of
 ``simulation.run_loop``, build excluded) and the plain side's own loop timer (its set-up,
-e.g. the F-16 trim, excluded).  Both are wall clock.  The subprocess's whole wall time
-(interpreter start, imports, build) is recorded too, as ``process_wall_s``.
+e.g. the F-16 trim, excluded).  Both are wall clock.  The Drake child runs its scenario
+twice and reports the second run: the first run of a process also loads the compiled
+functions from numba's cache at their first call (about 0.1 s for helicopter-ppc), which
+is recorded as ``first_wall_time_s``.  The subprocess's whole wall time (interpreter start,
+imports, builds, both runs) is recorded as ``process_wall_s``.
 
 ratio = RTF_Drake / RTF_plain, the real-time factors sim_time / wall; for the rows whose
 plain script is the same scenario this is plain wall / Drake wall.  The landing rows
@@ -52,13 +55,15 @@ PAIRS = (
 
 
 def child_drake(name: str, overrides) -> None:
-    """Run one scenario in this (fresh) process and print one JSON line."""
+    """Run one scenario twice in this (fresh) process and print one JSON line: the second
+    run's figures, and the first run's wall time (which also loads the numba cache)."""
     from neuroadapt import compiled
     from neuroadapt.scenarios import runner
-    res = runner.run(name, overrides, progress=None, with_analysis=False)
-    m = res.metrics
+    first = runner.run(name, overrides, progress=None, with_analysis=False).metrics
+    m = runner.run(name, overrides, progress=None, with_analysis=False).metrics
     print(json.dumps({"status": m["status"], "sim_time_s": m["sim_time_s"],
-                      "wall_time_s": m["wall_time_s"], "numba": bool(compiled.ENABLED)}))
+                      "wall_time_s": m["wall_time_s"], "first_wall_time_s": first["wall_time_s"],
+                      "numba": bool(compiled.ENABLED)}))
 
 
 def _run(cmd) -> dict:
