@@ -63,7 +63,7 @@ def child_drake(name: str, overrides) -> None:
     m = runner.run(name, overrides, progress=None, with_analysis=False).metrics
     print(json.dumps({"status": m["status"], "sim_time_s": m["sim_time_s"],
                       "wall_time_s": m["wall_time_s"], "first_wall_time_s": first["wall_time_s"],
-                      "numba": bool(compiled.ENABLED)}))
+                      "numba": bool(compiled.ENABLED), "metrics": m}, default=str))
 
 
 def _run(cmd) -> dict:
