@@ -29,6 +29,10 @@ plain script is the same scenario this is plain wall / Drake wall.  The landing 
 compare runs of different simulated length (touchdown ends each run), hence the real-time
 factors.  The load average (1 min) is read before and after each pair.
 
+The plain landing script runs the F-16 model code of git revision ``--plain-f16-from``
+(default 1b68048, where issue 20 measured its ratios), not this tree's, so that the
+reference stays fixed while the project's model changes (landing_ndi_loop.py, f16_package).
+
     flock /tmp/neuroadapt-sim.lock .venv/bin/python benchmarks/side_by_side.py --repeat 3 \\
         --out results/benchmarks/side_by_side.jsonl
 """
@@ -44,6 +48,10 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 PLAIN = ROOT / "benchmarks" / "plain"
+#: the F-16 model code of the plain landing script: the revision at which issue 20 measured
+#: its ratios (hand-inlined plain Python, about 13 us per evaluation; from issue 20's readable
+#: rewrite on, the same model uncompiled costs about 8 times that)
+PINNED_F16 = "1b68048"
 PAIRS = (
     ("short-period", "short_period_loop.py"),
     ("helicopter-ppc", "helicopter_loop.py"),
@@ -88,8 +96,11 @@ def run_drake(name: str, overrides=()) -> dict:
     return _run(cmd)
 
 
-def run_plain(script: str) -> dict:
-    return _run([sys.executable, str(PLAIN / script)])
+def run_plain(script: str, f16_from: str) -> dict:
+    cmd = [sys.executable, str(PLAIN / script)]
+    if script == "landing_ndi_loop.py" and f16_from != "tree":
+        cmd += ["--f16-from", f16_from]
+    return _run(cmd)
 
 
 def load1() -> float:
@@ -112,6 +123,9 @@ def main() -> None:
     ap.add_argument("--repeat", type=int, default=3, help="pairs per row (default 3)")
     ap.add_argument("--out", type=Path, help="append JSON lines here")
     ap.add_argument("--no-warmup", action="store_true", help="skip the 1 s warm-up runs")
+    ap.add_argument("--plain-f16-from", default=PINNED_F16, metavar="REV",
+                    help=f"git revision of the F-16 model code the plain landing script runs "
+                         f"(default {PINNED_F16}, where issue 20 measured; 'tree': this tree's)")
     ap.add_argument("--child-drake", help=argparse.SUPPRESS)
     ap.add_argument("--set", action="append", default=[], help=argparse.SUPPRESS)
     a = ap.parse_args()
@@ -129,7 +143,7 @@ def main() -> None:
     started = datetime.datetime.now(datetime.timezone.utc).isoformat(timespec="seconds")
     head = {"kind": "header", "started_utc": started, "commit": git_commit(),
             "cpus": os.cpu_count(), "repeat": a.repeat, "load1_before": load1(),
-            "python": sys.version.split()[0]}
+            "python": sys.version.split()[0], "plain_f16_from": a.plain_f16_from}
     lines = [head]
     print(f"side by side, commit {head['commit']}, {a.repeat} repeat(s), load {head['load1_before']}",
           file=sys.stderr)
@@ -141,9 +155,9 @@ def main() -> None:
         for name, script in pairs:
             l0 = load1()
             if rep % 2 == 0:
-                d, p = run_drake(name), run_plain(script)
+                d, p = run_drake(name), run_plain(script, a.plain_f16_from)
             else:
-                p, d = run_plain(script), run_drake(name)
+                p, d = run_plain(script, a.plain_f16_from), run_drake(name)
             row = {"kind": "pair", "repeat": rep, "scenario": name, "plain_script": script,
                    "drake": d, "plain": p, "rtf_drake": rtf(d), "rtf_plain": rtf(p),
                    "ratio": rtf(d) / rtf(p), "load1_before": l0, "load1_after": load1()}

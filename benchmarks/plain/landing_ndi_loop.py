@@ -8,12 +8,15 @@ The issue's ratios for the ABNC landing scenarios are taken against this same sc
 What comes from the project, and what is written here:
 
 * the F-16 model equations are the project's: ``plants/f16/model.py`` ``evaluate`` (the
-  state derivative and its air data), ``thrust_command`` (static engine map) and
-  ``wind_axes``, with numba switched off (``NEUROADAPT_NO_NUMBA=1``, set below before the
+  state derivative and its air data) and ``thrust_command`` (static engine map), with
+  numba switched off (``NEUROADAPT_NO_NUMBA=1``, set below before the
   import) so that the reference runs the plain-Python model.  The start trim
   (``plants/f16/trim.py``) is also the project's; it is computed before the timer starts.
   Caveat: if the project's plain-Python model itself gets faster or slower, so does this
-  reference; the ratio then compares loops, not model codes.
+  reference.  ``--f16-from REV`` pins it: the model files of ``plants/f16`` at git revision
+  REV, exported to a temporary folder and imported from there (e.g. ``1b68048``, the
+  revision at which issue 20 measured its ratios; from issue 20's readable rewrite on, the
+  plain-Python evaluation costs several times the hand-inlined one).
 * written here, plainly: the six-segment path, the command generator and the outer
   inverse K4 (guidance), the Dryden body-x turbulence and the shear steps (winds), the
   three NDI stages K3, K2, K1 (Newton with one central-difference Jacobian and chord
@@ -42,11 +45,40 @@ import time
 
 os.environ["NEUROADAPT_NO_NUMBA"] = "1"       # the plain-Python F-16 model (module docstring)
 
+import importlib  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+import tempfile  # noqa: E402
+from pathlib import Path  # noqa: E402
+
 import numpy as np  # noqa: E402
 
-from neuroadapt.plants.f16 import data as f16d  # noqa: E402
-from neuroadapt.plants.f16 import model as f16m  # noqa: E402
-from neuroadapt.plants.f16 import trim as f16trim  # noqa: E402
+
+def f16_package(rev=None):
+    """(data, model, trim) modules of the F-16: this tree's ``neuroadapt.plants.f16``, or with
+    ``rev`` the files of ``plants/f16`` at that git revision, exported to a temporary folder
+    and imported as the package ``f16_at_rev`` (nothing is copied into the repository).
+    ``--f16-from REV`` pins the reference's model code, so that the reference does not
+    change speed when this tree's model code does."""
+    if rev is None:
+        from neuroadapt.plants.f16 import data, model, trim
+        return data, model, trim
+    root = Path(__file__).resolve().parents[2]
+    tmp = Path(tempfile.mkdtemp(prefix="f16_at_rev_"))
+    files = subprocess.run(["git", "ls-tree", "--name-only", rev, "plants/f16/"], cwd=root,
+                           capture_output=True, text=True, check=True).stdout.split()
+    (tmp / "f16_at_rev").mkdir()
+    for f in files:
+        text = subprocess.run(["git", "show", f"{rev}:{f}"], cwd=root, capture_output=True,
+                              text=True, check=True).stdout
+        (tmp / "f16_at_rev" / Path(f).name).write_text(
+            text.replace("neuroadapt.plants.f16", "f16_at_rev"))
+    sys.path.insert(0, str(tmp))
+    return tuple(importlib.import_module(f"f16_at_rev.{m}") for m in ("data", "model", "trim"))
+
+
+_REV = next((sys.argv[i + 1] for i, a in enumerate(sys.argv[:-1]) if a == "--f16-from"), None)
+f16d, f16m, f16trim = f16_package(_REV)
 
 D2R = math.pi / 180.0
 DT = 0.02
@@ -297,8 +329,9 @@ class NdiStage:
 
 
 def air_state(x, wa):
+    """The state with (V, alpha, beta) replaced by the air-relative (V_a, alpha_a, beta_a)."""
     xa = np.array(x, float)
-    xa[:3] = wa[3:6]
+    xa[:3] = wa[1:4]
     return xa
 
 
@@ -308,7 +341,7 @@ class K3(NdiStage):
 
     def tracked(self, x, wa):
         _vg, chi_k, gam_k, _ = flight_path(x)
-        return np.array([chi_k, gam_k, wa[3]])
+        return np.array([chi_k, gam_k, wa[1]])
 
     def pseudo_control(self, v, des):
         if self.have:
@@ -365,7 +398,7 @@ class K2(NdiStage):
     """(mu_a, alpha_a, beta_a) -> body rates (p, q, r)."""
 
     def tracked(self, x, wa):
-        return np.array([wa[0], wa[4], wa[5]])
+        return np.array([wa[0], wa[2], wa[3]])
 
     def solve(self, x, wa, v, surf, thr, z0):
         xa = air_state(x, wa)
@@ -454,8 +487,8 @@ def simulate(seed=0, t_end=T_END):
         x = s[:13]
         thr, surf = k3.command[2], SSRC @ k1.command      # what was applied over the last step
         ex = model(x, np.concatenate([[thr], s[13:]]), wind.ned)[1]
-        mu, gam, chi = f16m.wind_axes(x.tolist(), wind.ned.tolist(), ex)
-        wa = np.array([mu, gam, chi, ex[0], ex[1], ex[2]])
+        # air data: [mu_a, V_a, alpha_a, beta_a] (the bank of the air-relative velocity)
+        wa = np.array([bank_angle(ex[1], ex[2], x[3], x[4]), ex[0], ex[1], ex[2]])
         fd = np.array([ex[3], ex[4], ex[5]])
         # the log at t_k, before the updates (Drake publishes first)
         log.append(np.concatenate([[t], x, guid.path, [wind.u_g]]))
@@ -511,12 +544,14 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seed", type=int, default=0, help="turbulence seed (the scenario's 0)")
     ap.add_argument("--duration", type=float, default=T_END, help="longest simulated time [s]")
+    ap.add_argument("--f16-from", metavar="REV", help="the F-16 model code of this git "
+                    "revision (default: this tree's); see f16_package")
     a = ap.parse_args()
     log, status, stop, wall = simulate(a.seed, a.duration)
     sim_t = float(log[-1, 0])
     print(json.dumps({"script": "landing_ndi_loop", "scenario": "landing-ndi-nominal",
                       "status": status, "stop": stop, "sim_time_s": sim_t, "wall_time_s": wall,
-                      "real_time_factor": sim_t / wall,
+                      "real_time_factor": sim_t / wall, "f16_from": a.f16_from or "this tree",
                       "model_eval_us": model_eval_us(setup(a.seed)[0]),
                       "metrics": metrics(log)}))
 
