@@ -531,9 +531,10 @@ def metrics(log):
         def lerp(a):
             return float(a[i] + f * (a[i + 1] - a[i]))
 
-        sink = [velocity_ned(x[j])[2] for j in (i, i + 1)]
+        down0, down1 = (velocity_ned(x[j])[2] for j in (i, i + 1))
         out["touchdown"] = {"t_s": lerp(t), "x_m": lerp(x[:, 9]), "y_m": lerp(x[:, 10]),
-                            "V_ground_mps": lerp(x[:, 0]), "sink_rate_mps": lerp(np.array(sink)),
+                            "V_ground_mps": lerp(x[:, 0]),
+                            "sink_rate_mps": float(down0 + f * (down1 - down0)),
                             "phi_deg": lerp(x[:, 3]) / D2R}
     else:
         out["touchdown"] = None
