@@ -9,9 +9,15 @@ here by setuptools' ``package-dir``:
 - ``neuroadapt.diagrams``  closed loops, ``build(config) -> ClosedLoop``
 - ``neuroadapt.scenarios`` scenario schemas, runner, metrics, plots, CLI
 """
-from importlib.metadata import PackageNotFoundError, version as _version
 
-try:
-    __version__ = _version("neuroadapt")
-except PackageNotFoundError:  # running from a source tree that is not installed
-    __version__ = "0+unknown"
+
+def __getattr__(name):
+    # ``__version__`` is looked up when asked for: importlib.metadata costs some 60 ms, and
+    # every command imports this package first (a Ctrl-C in that time would be a traceback)
+    if name == "__version__":
+        from importlib.metadata import PackageNotFoundError, version
+        try:
+            return version("neuroadapt")
+        except PackageNotFoundError:  # running from a source tree that is not installed
+            return "0+unknown"
+    raise AttributeError(f"module 'neuroadapt' has no attribute {name!r}")

@@ -9,25 +9,32 @@
   neuroadapt campaign NAME [--workers N] sweeps and Monte Carlo over a scenario (docs/campaigns.md)
 
 Exit codes: 0 ok, 1 internal error (a bug in neuroadapt: the traceback is printed),
-2 bad input (scenario, key, value, option, output folder), 3 the run diverged,
-130 interrupted.
+2 bad input (scenario, key, value, option, output folder; also a full disk on stdout),
+3 the run diverged, 130 interrupted (Ctrl-C), 143 terminated (SIGTERM).
 """
 import argparse
-import json
+import errno
 import os
+import signal
 import sys
 import time
-import traceback
 import warnings
 from pathlib import Path
 
 import neuroadapt
-from neuroadapt.scenarios import artifacts, legend, runner, simulation
-from neuroadapt.scenarios.loading import ScenarioError, list_scenarios, load_scenario
-from neuroadapt.params import fmt
 
-#: the errors that are the user's input (exit 2, one line); any other exception is a bug
-INPUT_ERRORS = (ScenarioError, artifacts.OutputError)
+# The simulation modules (drake, numpy, ...) are imported inside main(), after the signal
+# handlers are set: a Ctrl-C while they load is "interrupted", not a traceback.
+
+
+def input_errors() -> tuple:
+    """The errors that are the user's input (exit 2, one line); any other exception is a
+    bug.  Bad input is recognised by its type: ``ParameterError`` (the parameter checks),
+    ``ScenarioError`` (the loader), ``OutputError`` (the output folder)."""
+    from neuroadapt.params import ParameterError
+    from neuroadapt.scenarios.artifacts import OutputError
+    from neuroadapt.scenarios.loading import ScenarioError
+    return (ScenarioError, OutputError, ParameterError)
 
 
 def _default_out(name: str) -> Path:
@@ -40,11 +47,13 @@ def out_dir(option: "str | None", default: Path) -> Path:
     if option is None:
         return default
     if not option.strip():
+        from neuroadapt.scenarios.loading import ScenarioError
         raise ScenarioError(f"--out: the folder name is empty (leave --out out for {default})")
     return Path(option)
 
 
 def _cmd_list(args) -> int:
+    from neuroadapt.scenarios.loading import list_scenarios
     rows = list_scenarios()
     w = max((len(r[0]) for r in rows), default=10)
     wf = max((len(r[1]) for r in rows), default=10)
@@ -55,6 +64,7 @@ def _cmd_list(args) -> int:
 
 
 def _cmd_show(args) -> int:
+    from neuroadapt.scenarios.loading import load_scenario
     print(load_scenario(args.name, args.set or []).to_yaml(), end="")
     return 0
 
@@ -67,12 +77,15 @@ class _Progress:
 
     def __call__(self, t: float, T: float, wall: float) -> None:
         now = time.perf_counter()
-        if now - self.last < self.every_s:
+        if self.every_s is None or now - self.last < self.every_s:
             return
         self.last = now
         eta = wall * (T - t) / t if t > 0 else float("nan")
-        print(f"  {self.name}: t = {t:7.1f} / {T:g} s ({100 * t / T:3.0f} %), {wall:5.1f} s wall, "
-              f"about {eta:4.0f} s left", file=sys.stderr, flush=True)
+        try:
+            print(f"  {self.name}: t = {t:7.1f} / {T:g} s ({100 * t / T:3.0f} %), {wall:5.1f} s "
+                  f"wall, about {eta:4.0f} s left", file=sys.stderr, flush=True)
+        except OSError:            # stderr full or closed: the run goes on without progress
+            self.every_s = None
 
 
 #: keys of every run's metrics that the summary line states itself (or leaves to the files)
@@ -81,12 +94,16 @@ _BASE_KEYS = ("scenario", "status", "reason", "seed", "overrides", "sim_time_s",
 _HEADLINES = 8      # at most this many metric lines in the summary
 
 
-_value = artifacts.value_text        # the same wording as report.md
+def _value(v) -> str:
+    from neuroadapt.scenarios.artifacts import value_text   # the same wording as report.md
+    return value_text(v)
 
 
 def summary(result, out: Path) -> list[str]:
     """What ``run`` prints: status, the top-level metrics (value and unit, the reason of
     a null), the groups left to report.md, and where the files are."""
+    from neuroadapt.params import fmt
+    from neuroadapt.scenarios import legend
     m = result.metrics
     name = result.scenario.name
     lines = [f"{name}: {m['status']}" + (f" ({m['reason']})" if m.get("reason") else "")
@@ -127,6 +144,9 @@ def summary(result, out: Path) -> list[str]:
 
 
 def _cmd_run(args) -> int:
+    import json
+
+    from neuroadapt.scenarios import runner
     out = out_dir(args.out, _default_out(args.name))
     progress = None if args.quiet or args.json else _Progress(Path(args.name).stem)
     result = runner.run(args.name, args.set or [], out, progress=progress)
@@ -142,6 +162,8 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_diagram(args) -> int:
+    from neuroadapt.scenarios import artifacts, simulation
+    from neuroadapt.scenarios.loading import ScenarioError, load_scenario
     if args.depth < 1:
         raise ScenarioError(f"--depth: must be >= 1 (got {args.depth}; 1 draws the loop's "
                             f"blocks, 2 also the diagrams inside them)")
@@ -208,31 +230,192 @@ def _show_warning(message, *args, **kwargs) -> None:
     print(f"neuroadapt: warning: {message}", file=sys.stderr, flush=True)
 
 
-def main(argv=None) -> int:
-    args = parser().parse_args(argv)
+#: the exit code of each signal that stops a command (128 + its number, as a shell says)
+EXIT_CODES = {signal.SIGINT: 130, signal.SIGTERM: 143}
+
+
+def _say(text: str) -> None:
+    """One line on stderr, if stderr can take it."""
     try:
-        with warnings.catch_warnings():
-            warnings.simplefilter("always", UserWarning)
-            warnings.showwarning = _show_warning
-            return args.func(args)
-    except INPUT_ERRORS as exc:
-        print(f"neuroadapt: error: {exc}", file=sys.stderr)
-        return 2
-    except BrokenPipeError:
-        # the reader of our output went away (``| head -1``): stop quietly
+        print(text, file=sys.stderr, flush=True)
+    except (OSError, ValueError):
+        pass
+
+
+class _Signals:
+    """SIGINT (Ctrl-C) and SIGTERM, from the start of ``main`` to its end.
+
+    - While the program starts (imports, argument parsing) there is nothing to save: a
+      signal ends it at once with "interrupted" (a ``KeyboardInterrupt`` inside the import
+      of a compiled module would come out as an ImportError).
+    - While the command runs, both raise ``KeyboardInterrupt`` (SIGTERM's says
+      ``"SIGTERM"``): a run writes its artifacts, a campaign the rows it has.
+    - After it (the interpreter's own clean-up), a signal ends the process at once.
+
+    ``received`` is the first signal that came.  Called from a test (``main(argv)``),
+    the raising handler is used throughout and Python's are restored at the end; only
+    the main thread can set handlers.
+    """
+
+    def __init__(self, program: bool):
+        import threading
+        self.program = program
+        self.received = None
+        self.saved = {}
+        self.active = threading.current_thread() is threading.main_thread()
+
+    def _note(self, signum) -> None:
+        if self.received is None:
+            self.received = signum
+
+    def _exit_now(self, signum, frame):
+        self._note(signum)
+        _say("neuroadapt: " + self.words())
+        os._exit(self.code())
+
+    def _raise(self, signum, frame):
+        self._note(signum)
+        raise KeyboardInterrupt("" if signum == signal.SIGINT else signal.Signals(signum).name)
+
+    def _set(self, handler) -> None:
+        if self.active:
+            for sig in EXIT_CODES:
+                old = signal.signal(sig, handler)
+                self.saved.setdefault(sig, old)
+
+    def starting(self) -> "_Signals":
+        self._set(self._exit_now if self.program else self._raise)
+        return self
+
+    def running(self) -> None:
+        self._set(self._raise)
+
+    def ended(self) -> None:
+        if self.program:
+            self._set(lambda signum, frame: os._exit(EXIT_CODES.get(signum, 130)))
+        elif self.active:
+            for sig, old in self.saved.items():
+                signal.signal(sig, old)
+
+    def code(self) -> int:
+        return EXIT_CODES.get(self.received, 130)
+
+    def words(self) -> str:
+        if self.received in (None, signal.SIGINT):
+            return "interrupted"
+        return f"terminated ({signal.Signals(self.received).name})"
+
+
+class _GuardedStdout:
+    """``sys.stdout`` as it is, except that a failed write or flush is marked as ours
+    (``_neuroadapt_stdout``), so a full disk on stdout is told from a bug."""
+
+    def __init__(self, stream):
+        self._stream = stream
+
+    def write(self, text):
+        try:
+            return self._stream.write(text)
+        except OSError as exc:
+            exc._neuroadapt_stdout = True
+            raise
+
+    def flush(self):
+        try:
+            return self._stream.flush()
+        except OSError as exc:
+            exc._neuroadapt_stdout = True
+            raise
+
+    def __getattr__(self, name):
+        return getattr(self._stream, name)
+
+
+#: errors of the disk, not of neuroadapt: exit 2 with the file and the reason
+_DISK_ERRORS = (errno.ENOSPC, errno.EDQUOT, errno.EROFS, errno.EIO)
+
+
+def _quiet_stdout() -> None:
+    """Point stdout at /dev/null: what could not be written is dropped, not retried at exit."""
+    try:
         devnull = os.open(os.devnull, os.O_WRONLY)
         os.dup2(devnull, sys.stdout.fileno())
-        return 0
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+def main(argv=None) -> int:
+    """The command line; returns the exit code (module docstring)."""
+    for stream in (sys.stdout, sys.stderr):   # a non-UTF-8 path is printed with escapes
+        try:
+            stream.reconfigure(errors="backslashreplace")
+        except (AttributeError, ValueError):
+            pass
+    signals = _Signals(program=argv is None).starting()
+    stdout, sys.stdout = sys.stdout, _GuardedStdout(sys.stdout)
+    try:
+        return _main(argv, signals)
+    finally:
+        if isinstance(sys.stdout, _GuardedStdout):
+            sys.stdout = stdout
+        signals.ended()
+
+
+def _main(argv, signals: _Signals) -> int:
+    try:
+        try:
+            # the modules every command needs, loaded while a signal still ends the start
+            from neuroadapt.scenarios import artifacts, runner, simulation  # noqa: F401
+            args = parser().parse_args(argv)
+            signals.running()
+            with warnings.catch_warnings():
+                warnings.simplefilter("always", UserWarning)
+                warnings.showwarning = _show_warning
+                code = args.func(args)
+            sys.stdout.flush()           # a full disk on stdout is reported here
+            return signals.code() if code == 130 and signals.received is not None else code
+        except (KeyboardInterrupt, SystemExit):
+            raise
+        except Exception as exc:
+            if signals.received is not None:      # a consequence of the signal, not a bug
+                raise KeyboardInterrupt from exc
+            if isinstance(exc, input_errors()):
+                _say(f"neuroadapt: error: {exc}")
+                return 2
+            raise
     except KeyboardInterrupt:
-        print("neuroadapt: interrupted", file=sys.stderr)
-        return 130
-    except Exception as exc:             # a bug, not the input: keep the traceback
-        traceback.print_exc()
-        first = str(exc).splitlines()[0] if str(exc) else ""
-        print(f"neuroadapt: internal error: {type(exc).__name__}" + (f": {first}" if first else "")
-              + " (a bug in neuroadapt, not in the input; the traceback above says where)",
-              file=sys.stderr)
-        return 1
+        _say("neuroadapt: " + signals.words())
+        return signals.code()
+    except BrokenPipeError:
+        # the reader of our output went away (``| head -1``): stop quietly; every file of
+        # the command is written before its summary is printed
+        _quiet_stdout()
+        return 0
+    except OSError as exc:
+        if getattr(exc, "_neuroadapt_stdout", False):
+            _quiet_stdout()
+            _say(f"neuroadapt: error: cannot write to standard output ({exc.strerror or exc}); "
+                 f"the files of the command are written before its summary is printed")
+            return 2
+        if exc.errno in _DISK_ERRORS:
+            _say(f"neuroadapt: error: cannot write {exc.filename or 'an output file'} "
+                 f"({exc.strerror})")
+            return 2
+        return _internal(exc)
+    except Exception as exc:     # a bug, not the input: keep the traceback
+        return _internal(exc)
+
+
+def _internal(exc: BaseException) -> int:
+    import traceback
+    try:
+        traceback.print_exception(type(exc), exc, exc.__traceback__)
+    except (OSError, ValueError):
+        pass
+    first = str(exc).splitlines()[0] if str(exc) else ""
+    _say(f"neuroadapt: internal error: {type(exc).__name__}" + (f": {first}" if first else "")
+         + " (a bug in neuroadapt, not in the input; the traceback above says where)")
+    return 1
 
 
 if __name__ == "__main__":

@@ -6,8 +6,10 @@ The convention (docs/architecture.md): a block's parameters are a plain, mutable
     def check(self) -> None
 
 which checks its own fields with the helpers below.  Each helper raises
-``ValueError`` whose message starts with the field name and states the allowed
-range, e.g. ``"tau_s: must be > 0 (got -0.05)"``.  ``validate(obj, path)`` walks a
+``ParameterError`` (a ``ValueError``) whose message starts with the field name and states
+the allowed range, e.g. ``"tau_s: must be > 0 (got -0.05)"``.  A ``check()`` may also raise
+a plain ``ValueError``; ``validate`` turns it into a ``ParameterError`` with the path.  The
+type is how a caller (the scenario loader, the CLI) knows bad input from a bug.  ``validate(obj, path)`` walks a
 tree of such dataclasses (nested dataclasses, lists of them), calls every
 ``check`` and prefixes the message with the path (``config.actuator.tau_s: ...``).
 A block calls ``validated(params)`` in its constructor: a checked deep copy, so a
@@ -53,8 +55,13 @@ def fmt(value) -> str:
     return str(value)
 
 
+class ParameterError(ValueError):
+    """A parameter value that its class refuses; the message names the field (and, from
+    ``validate``, its full path).  A ``ValueError``, so ``except ValueError`` still catches it."""
+
+
 def _fail(field: str, rule: str, value) -> None:
-    raise ValueError(f"{field}: must be {rule} (got {fmt(value)})")
+    raise ParameterError(f"{field}: must be {rule} (got {fmt(value)})")
 
 
 def _join(path: str, name: str) -> str:
@@ -93,7 +100,7 @@ def _numbers(value):
 
 
 def check_by_name(name: str, value) -> None:
-    """The generic checks of ``SUFFIX_RULES`` on one field (ValueError naming it)."""
+    """The generic checks of ``SUFFIX_RULES`` on one field (ParameterError naming it)."""
     nums = _numbers(value)
     if nums is None:
         return
@@ -109,11 +116,11 @@ def check_by_name(name: str, value) -> None:
 def validate(obj: Any, path: str = "") -> None:
     """Run the generic checks and ``check()`` on ``obj`` and every dataclass nested in it.
 
-    Raises ``ValueError`` with the full path of the offending field
-    (``config.nn1.Lambda: must be ...``).  Nested objects are checked first, then the
-    class's own ``check()`` (the specific rule), then the generic checks by field name
-(``SUFFIX_RULES``),
-    so the message names the deepest field that is wrong.
+    Raises ``ParameterError`` with the full path of the offending field
+    (``config.nn1.Lambda: must be ...``), also for a plain ``ValueError`` of a ``check()``.
+    Nested objects are checked first, then the class's own ``check()`` (the specific rule),
+    then the generic checks by field name (``SUFFIX_RULES``), so the message names the
+    deepest field that is wrong.
     """
     if dataclasses.is_dataclass(obj) and not isinstance(obj, type):
         for f in dataclasses.fields(obj):
@@ -128,7 +135,7 @@ def validate(obj: Any, path: str = "") -> None:
                 check_by_name(f.name, getattr(obj, f.name))
         except ValueError as exc:
             msg = str(exc)
-            raise ValueError(_join(path, msg) if path else msg) from None
+            raise ParameterError(_join(path, msg) if path else msg) from None
     elif isinstance(obj, (list, tuple)):
         for i, value in enumerate(obj):
             if dataclasses.is_dataclass(value):
@@ -148,7 +155,7 @@ def validated(params: Any, path: str | None = None):
 
 
 def _array(field: str, value, rule: str = "numbers") -> np.ndarray:
-    """``value`` as a float array, or a ValueError naming ``field``."""
+    """``value`` as a float array, or a ParameterError naming ``field``."""
     try:
         return np.asarray(value, dtype=float)
     except (TypeError, ValueError):

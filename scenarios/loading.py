@@ -21,7 +21,10 @@ scenario and checked the same way.
 """
 import dataclasses
 import difflib
+import errno
 import math
+import os
+import stat
 import typing
 from dataclasses import dataclass, field
 from functools import lru_cache
@@ -43,6 +46,24 @@ SCENARIO_DIR = Path(__file__).resolve().parent
 #: docs/benchmarks.md), some 5 hours of computing.  A longer value is a typo
 #: (``duration_s=1e12`` would take centuries).
 MAX_DURATION_S = 1.0e5
+
+
+#: The largest scenario or campaign file read [bytes].  The shipped files are under 2 KB;
+#: 256 KiB is more than a hundred times that, and PyYAML (pure Python, about 1 MB/s)
+#: reads it in well under a second.  A larger file is refused before it is parsed.
+MAX_FILE_BYTES = 256 * 1024
+
+#: The deepest nesting of mappings and lists in a YAML file or ``--set`` value.  The
+#: shipped files nest 7 deep; the loader, the checks and Drake's reader recurse once per
+#: level, so a 5000-deep list would exhaust Python's stack.
+MAX_YAML_DEPTH = 32
+
+#: The most steps a run may take: ``duration_s`` over the shortest step of the run
+#: (every ``*_period_s`` of the config, ``integrator.max_step_size``, ``check_interval_s``).
+#: The shipped scenarios take at most 2.5e4 (short-period: 500 s at 20 ms); 1e7 steps at
+#: the landing's cost (about 0.65 ms a step, docs/benchmarks.md) is about two hours of
+#: computing.  A ``period_s=1e-9`` would take 1e10 steps or more: a run that never ends.
+MAX_STEPS = 1.0e7
 
 
 class ScenarioError(ValueError):
@@ -101,14 +122,60 @@ def list_scenarios() -> list[tuple[str, str, str]]:
     return rows
 
 
+def _file_kind(st_mode: int) -> str:
+    for test, what in ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a FIFO (named pipe)"),
+                       (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                       (stat.S_ISSOCK, "a socket")):
+        if test(st_mode):
+            return what
+    return "not a regular file"
+
+
+def check_regular_file(path: Path, what: str) -> None:
+    """A ScenarioError unless ``path`` is a regular file (after symlinks): a missing file,
+    a symlink loop, a FIFO or a device are each called what they are.  Nothing is opened
+    (opening a FIFO would wait for a writer)."""
+    try:
+        st = os.stat(path)
+    except FileNotFoundError:
+        if os.path.islink(path):
+            raise ScenarioError(f"{shown_path(path)}: a symbolic link to a file that does not "
+                                f"exist") from None
+        raise ScenarioError(f"{shown_path(path)}: no such {what} file") from None
+    except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            raise ScenarioError(f"{shown_path(path)}: a loop of symbolic links (not a {what} "
+                                f"file)") from None
+        raise ScenarioError(f"{shown_path(path)}: cannot read ({exc.strerror})") from None
+    if not stat.S_ISREG(st.st_mode):
+        raise ScenarioError(f"{shown_path(path)}: exists but is {_file_kind(st.st_mode)}, not a "
+                            f"regular {what} file")
+
+
+def shown_path(path) -> str:
+    """A path as text that can be printed and written: bytes that are not UTF-8 (kept by
+    Python as surrogates) shown as ``\\xff`` escapes."""
+    text = str(path)
+    try:
+        text.encode("utf-8")
+        return text
+    except UnicodeEncodeError:
+        return os.fsencode(text).decode("utf-8", "backslashreplace")
+
+
 def find_yaml(name_or_path: str, folder: Path, what: str, listing: str) -> Path:
     """A YAML file given by path, or by name in ``folder``; an unknown name is a
-    ScenarioError with the closest name and ``listing`` (where to see them all)."""
+    ScenarioError with the closest name and ``listing`` (where to see them all).
+
+    A name that is not valid UTF-8 is refused here, before anything is simulated: the
+    name is written into the artifacts (scenario.yaml, report.md, metrics.json)."""
+    if shown_path(name_or_path) != str(name_or_path):
+        raise ScenarioError(f"{shown_path(name_or_path)}: the file name is not valid UTF-8 "
+                            f"(it is written into the artifacts); rename the file")
     p = Path(name_or_path)
     if p.suffix in (".yaml", ".yml"):
-        if p.is_file():
-            return p
-        raise ScenarioError(f"{name_or_path}: no such {what} file")
+        check_regular_file(p, what)
+        return p
     cand = folder / f"{name_or_path}.yaml"
     if cand.is_file():
         return cand
@@ -122,12 +189,51 @@ def scenario_path(name_or_path: str) -> Path:
     return find_yaml(name_or_path, SCENARIO_DIR, "scenario", "'neuroadapt list' shows them all")
 
 
+def _parser_loader():
+    """PyYAML's C parser where it is built (fast), else the Python one: the same events."""
+    import yaml  # PyYAML: Drake's own YAML dependency
+
+    return getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def check_yaml_shape(text: str, where: str) -> None:
+    """Refuse anchors and aliases, and nesting deeper than ``MAX_YAML_DEPTH``, in one pass
+    over the parser's events (no node is built, so neither costs more than the text's
+    length).  Aliases are refused outright: a 500-byte file of nested aliases ("billion
+    laughs") names some 9^9 values, and no shipped file needs them.  A syntax error is
+    left to the loader, which words it."""
+    import yaml
+
+    # libyaml's scanner reads ahead and stops at 1000 levels with a syntax error of its
+    # own; PyYAML's Python parser (iterative, no limit) then gives the events in order
+    for loader in dict.fromkeys((_parser_loader(), yaml.SafeLoader)):
+        depth = 0
+        try:
+            for ev in yaml.parse(text, Loader=loader):
+                line = ev.start_mark.line + 1 if ev.start_mark is not None else "?"
+                if isinstance(ev, yaml.AliasEvent) or getattr(ev, "anchor", None):
+                    raise ScenarioError(f"{where}: line {line}: YAML anchors and aliases (&name, "
+                                        f"*name) are not accepted; write the values out")
+                if isinstance(ev, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                    depth += 1
+                    if depth > MAX_YAML_DEPTH:
+                        raise ScenarioError(f"{where}: line {line}: nested more than "
+                                            f"{MAX_YAML_DEPTH} levels deep (the limit of a "
+                                            f"scenario file)")
+                elif isinstance(ev, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                    depth -= 1
+            return
+        except yaml.YAMLError:
+            continue
+
+
 def _duplicate_keys(text: str, where: str) -> None:
-    """Drake's loader keeps the last of two equal keys silently; refuse them."""
+    """Drake's loader keeps the last of two equal keys silently; refuse them.  Each node
+    is visited once (``check_yaml_shape`` has refused aliases, so the nodes form a tree)."""
     import yaml  # PyYAML: Drake's own YAML dependency; only its node composer is used
 
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=_parser_loader())
     except yaml.YAMLError:
         return                      # the syntax error is reported by the loader below
     stack = [(root, "")]
@@ -147,32 +253,58 @@ def _duplicate_keys(text: str, where: str) -> None:
             stack.extend((v, f"{path}[{i}]") for i, v in enumerate(node.value))
 
 
-def read_yaml(path: Path) -> dict:
-    """The raw mapping of a scenario (or campaign) file; an unreadable, empty or non-UTF-8
-    file, a syntax error or a duplicate key is a ScenarioError naming the file."""
-    name = Path(path).name
+def read_text(path: Path) -> str:
+    """The text of a scenario (or campaign) file: a regular file (``check_regular_file``)
+    of at most ``MAX_FILE_BYTES``, in UTF-8; else a ScenarioError naming the file."""
+    path = Path(path)
+    name = shown_path(path.name)
+    check_regular_file(path, "YAML")
     try:
-        text = Path(path).read_bytes().decode("utf-8")
+        with open(path, "rb") as f:
+            data = f.read(MAX_FILE_BYTES + 1)
     except OSError as exc:
-        raise ScenarioError(f"{path}: cannot read ({exc.strerror})") from None
+        raise ScenarioError(f"{shown_path(path)}: cannot read ({exc.strerror})") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise ScenarioError(f"{name}: larger than {MAX_FILE_BYTES // 1024} KiB (the limit of a "
+                            f"scenario file; the shipped ones are under 2 KB)")
+    try:
+        return data.decode("utf-8")
     except UnicodeDecodeError as exc:
-        line = Path(path).read_bytes()[:exc.start].count(b"\n") + 1
+        line = data[:exc.start].count(b"\n") + 1
         raise ScenarioError(f"{name}: not UTF-8 text (byte 0x{exc.object[exc.start]:02x} on line "
                             f"{line}); save the file as UTF-8") from None
-    if not text.strip():
-        raise ScenarioError(f"{name}: the file is empty (expected a YAML mapping of keys)")
-    _duplicate_keys(text, name)
+
+
+def parse_yaml(text: str, where: str):
+    """YAML text checked (shape, duplicate keys) and read with Drake's loader; a syntax
+    error is a ScenarioError naming ``where``."""
+    check_yaml_shape(text, where)
+    _duplicate_keys(text, where)
     try:
-        raw = yaml_load(data=text)
+        return yaml_load(data=text)
     except Exception as exc:       # PyYAML's ParserError / ScannerError
         lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
-        where = next((ln for ln in lines if ln.startswith("in ")), "")
-        raise ScenarioError(f"{Path(path).name}: not valid YAML: {lines[0] if lines else exc}"
-                            + (f" ({where.split(',', 1)[-1].strip()})" if where else "")) from None
+        at = next((ln for ln in lines if ln.startswith("in ")), "")
+        raise ScenarioError(f"{where}: not valid YAML: {lines[0] if lines else exc}"
+                            + (f" ({at.split(',', 1)[-1].strip()})" if at else "")) from None
+
+
+def read_yaml(path: Path) -> dict:
+    """The raw mapping of a scenario (or campaign) file; a file that is not a readable
+    regular file, too large, empty or not UTF-8, a syntax error, an alias, too deep a
+    nesting or a duplicate key is a ScenarioError naming the file."""
+    return yaml_mapping(read_text(path), shown_path(Path(path).name))
+
+
+def yaml_mapping(text: str, name: str) -> dict:
+    """``parse_yaml`` of a file's text, which must hold a mapping of keys."""
+    if not text.strip():
+        raise ScenarioError(f"{name}: the file is empty (expected a YAML mapping of keys)")
+    raw = parse_yaml(text, name)
     if raw is None:
         raise ScenarioError(f"{name}: the file holds no keys (only comments)")
     if not isinstance(raw, dict):
-        raise ScenarioError(f"{Path(path).name}: expected a mapping of scenario keys")
+        raise ScenarioError(f"{name}: expected a mapping of scenario keys")
     return raw
 
 
@@ -316,6 +448,7 @@ def _parse_value(text: str, tp, key: str):
         raise ScenarioError(f"{key}: expected true or false, got {text!r}")
     if tp is str:
         return text
+    check_yaml_shape(f"v: {text}\n", key)
     try:
         return yaml_load(data=f"v: {text}\n")["v"]
     except Exception:
@@ -481,6 +614,30 @@ def check_spec(spec) -> None:
         if period > spec.duration_s:
             raise ScenarioError(f"{key}: {fmt(period)} s is longer than the run "
                                 f"(duration_s = {fmt(spec.duration_s)} s)")
+    check_steps(spec, periods)
+
+
+def step_count(spec, periods: Optional[list] = None) -> tuple[float, str, float]:
+    """(steps, key, step): the fewest steps the run can take, ``duration_s`` over its
+    shortest step ``key`` (a ``*_period_s`` of the config, ``integrator.max_step_size`` or
+    ``check_interval_s``), and that step [s]."""
+    if periods is None:
+        periods = []
+        _collect_periods(spec.config, "config", periods)
+    steps = list(periods) + [("integrator.max_step_size", float(spec.integrator.max_step_size)),
+                             ("check_interval_s", float(spec.check_interval_s))]
+    key, step = min(steps, key=lambda kv: kv[1])
+    return spec.duration_s / step, key, step
+
+
+def check_steps(spec, periods: Optional[list] = None) -> None:
+    """At most ``MAX_STEPS`` steps a run (a ScenarioError naming both keys): a positive
+    period can still be too short to ever finish (``period_s=1e-9``)."""
+    n, key, step = step_count(spec, periods)
+    if n > MAX_STEPS:
+        raise ScenarioError(f"{key}: {fmt(step)} s with duration_s = {fmt(spec.duration_s)} s is "
+                            f"{n:.3g} steps, more than the {MAX_STEPS:.0e} a run may take; "
+                            f"lengthen {key} or shorten duration_s")
 
 
 def load_scenario(name_or_path: str, overrides: Sequence[str] = ()) -> Scenario:

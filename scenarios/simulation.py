@@ -9,7 +9,8 @@ The run advances in chunks of ``check_interval_s``.  After each chunk it checks
 that the continuous state is finite, the loop's envelope monitors (a violation
 stops the run as ``diverged``) and its stop conditions (a touchdown stops it with
 status ``ok``).  A simulator that gives up (integrator failure, NaN in a block) is
-a divergence too, with its time.  Ctrl-C stops the run as ``interrupted``.  In
+a divergence too, with its time.  Ctrl-C (or SIGTERM, which the CLI turns into the
+same ``KeyboardInterrupt``) stops the run as ``interrupted``.  In
 every case the logs up to that point are collected.
 """
 import time
@@ -20,21 +21,17 @@ from pydrake.systems.analysis import ApplySimulatorConfig, Simulator
 
 from neuroadapt.diagrams.loop import ClosedLoop
 from neuroadapt.scenarios.family import RunData
-from neuroadapt.params import fmt
+from neuroadapt.params import ParameterError, fmt
 
 Progress = Callable[[float, float, float], None]   # (t, duration, wall seconds so far)
 
 
 def _is_parameter_error(exc: ValueError) -> bool:
-    """A ValueError of the parameter checks: raised from ``neuroadapt.params`` (a block's
-    ``validated()`` copy) or naming a ``config`` path; anything else is a bug."""
-    import traceback
-    from pathlib import Path
-
-    frames = traceback.extract_tb(exc.__traceback__)
-    return str(exc).startswith("config") or (
-        bool(frames) and Path(frames[-1].filename).name == "params.py"
-        and Path(frames[-1].filename).parent.name == "neuroadapt")
+    """Bad input, recognised by its type: a ``ParameterError`` of the parameter checks (a
+    block's ``validated()`` copy).  A plain ValueError whose message starts with a
+    ``config.`` path is a diagram's own check between fields (it names the keys, e.g. no
+    level trim at ``config.trajectory.speed_mps``); anything else is a bug."""
+    return isinstance(exc, ParameterError) or str(exc).startswith("config.")
 
 
 def build(scenario) -> ClosedLoop:
@@ -112,6 +109,8 @@ def run_loop(scenario, closed_loop: ClosedLoop, progress: Optional[Progress] = N
     ``artifacts.run_metrics(scenario, data)`` for the metrics.
     """
     spec = scenario.spec
+from neuroadapt.scenarios.loading import check_steps
+    check_steps(spec)          # a spec edited after loading cannot make an endless run either
     sim = Simulator(closed_loop.require_diagram())
     ApplySimulatorConfig(spec.integrator, sim)
     context = sim.get_mutable_context()
@@ -144,8 +143,9 @@ def run_loop(scenario, closed_loop: ClosedLoop, progress: Optional[Progress] = N
                     break
                 if progress is not None:
                     progress(t, T, time.perf_counter() - wall0)
-        except KeyboardInterrupt:
-            status, reason, how = "interrupted", "interrupted by the user", "time"
+        except KeyboardInterrupt as exc:      # Ctrl-C, or SIGTERM (the CLI raises it so)
+            status, how = "interrupted", "time"
+            reason = f"stopped by {exc}" if str(exc) else "interrupted by the user"
         except RuntimeError as exc:     # integrator gave up, NaN in a block, ...
             status, how = "diverged", "simulator"
             reason = f"simulator stopped: {str(exc).splitlines()[0]}"
