@@ -22,6 +22,7 @@ from neuroadapt.campaigns import expand as ex
 from neuroadapt.campaigns import execute, plots, results
 from neuroadapt.campaigns.spec import list_campaigns, load_campaign
 from neuroadapt.scenarios.artifacts import prepare_out_dir
+from neuroadapt.scenarios.folder_lock import FolderLock
 from neuroadapt.scenarios.loading import ScenarioError
 
 plural = results.plural
@@ -33,8 +34,12 @@ class CampaignRun:
     table: list
     info: dict
     files: list = field(default_factory=list)
-    interrupted: bool = False
+    interrupted: "bool | str" = False      # True (Ctrl-C) or the signal's name (SIGTERM)
     name: str = ""
+
+    @property
+    def journal_skipped(self) -> int:
+        return int(self.info.get("journal_skipped") or 0)
 
 
 def default_workers() -> int:
@@ -83,13 +88,29 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
     # connect before the output folder, the journal and the progress bar: a scheduler
     # that cannot be reached (or Dask not installed) is one line and leaves nothing behind
     engine = execute.connect(scheduler, workers) if scheduler else None
+    lock = None
     try:
         out = prepare_out_dir(Path(out) if out else Path("out") / "campaigns" / campaign.name)
+        # one writer per folder: a second campaign (or run) there is refused before the
+        # journal is opened (without --resume, opening it empties it)
+        lock = FolderLock(out, f"campaign {campaign.name}").acquire()
         journal = execute.Journal(out / "journal.jsonl", resume=resume)
     except BaseException:
+        if lock is not None:
+            lock.release()
         if engine is not None:
             engine.close()
         raise
+    try:
+        return _run_and_write(campaign, todo, out, journal, engine, workers=workers,
+                              scheduler=scheduler, samples=samples, total=total, n_draws=n_draws,
+                              quiet=quiet, progress_stream=progress_stream, fn=fn, pool=pool)
+    finally:
+        lock.release()
+
+
+def _run_and_write(campaign, todo, out: Path, journal, engine, *, workers, scheduler, samples,
+                   total, n_draws, quiet, progress_stream, fn, pool) -> CampaignRun:
     dicts = [s.to_dict() for s in todo]
     skipped = sum(journal.finished(d) is not None for d in dicts)
     prog = None if quiet else execute.Progress(campaign.name, len(todo), skipped=skipped,
@@ -100,8 +121,8 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
         records = execute.execute(dicts, journal, workers=workers, scheduler=scheduler,
                                   progress=prog, fn=fn, preload=_families(todo), pool=pool,
                                   client=engine)
-    except KeyboardInterrupt:
-        interrupted = True
+    except KeyboardInterrupt as exc:     # Ctrl-C, or SIGTERM (the CLI raises it so)
+        interrupted = str(exc) or True
         records = {d["index"]: journal.finished(d) for d in dicts if journal.finished(d) is not None}
     finally:
         journal.close()
@@ -111,14 +132,17 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
             "workers": workers, "samples_total": total, "draws": n_draws,
             "controllers": len(ex.controllers(campaign)),
             "samples_requested": samples, "resumed": skipped,
+            "journal_skipped": journal.skipped,
             "elapsed_s": round(time.perf_counter() - t0, 2), "interrupted": interrupted}
+    # every file whole or not at all (results.write_atomic): a kill while they are written
+    # leaves the previous file or the new one
     table = results.rows(campaign, todo, records)
     files = [results.write_csv(table, out / "results.csv"),
              results.write_json(campaign, todo, records, out / "results.json", info)]
     results.write_scenarios(todo, records, out / "scenarios")
     figs = plots.all_plots(campaign, table, out)
     text = results.summary(campaign, todo, table, info, figs, out)
-    (out / "summary.md").write_text(text)
+    results.write_atomic(out / "summary.md", text)
     files += figs + [out / "summary.md"]
     return CampaignRun(out, table, info, files, interrupted, campaign.name)
 
@@ -143,9 +167,15 @@ def _cmd_campaign(args) -> int:
         print(f"  {c}: {ok}/{n} successful")
     print(f"summary: {run.out / 'summary.md'}")
     print(f"table: {run.out / 'results.csv'}, {run.out / 'results.json'}; plots and scenarios/: {run.out}/")
+    if run.journal_skipped:
+        print(f"neuroadapt: note: {plural(run.journal_skipped, 'journal line')} skipped (not "
+              f"UTF-8, not JSON or not a valid record)", file=sys.stderr)
     if run.interrupted:
-        print("neuroadapt: interrupted; run again with --resume to finish", file=sys.stderr)
-        return 130
+        what = (f"terminated ({run.interrupted})" if isinstance(run.interrupted, str)
+                else "interrupted")
+        print(f"neuroadapt: {what}; {plural(len(t), 'sample')} written to results.csv; run "
+              f"again with --resume to finish", file=sys.stderr)
+        return 130                      # the CLI makes it 143 after a SIGTERM
     return 0
 
 

@@ -9,7 +9,14 @@ The journal (``journal.jsonl`` in the output folder) gets one JSON line per
 finished sample, flushed and fsynced as it arrives, so a campaign killed at any
 point loses at most the samples in flight.  ``--resume`` reads it and skips the
 samples whose record is there with the same definition (scenario + overrides).
-A run interrupted by Ctrl-C is not journalled (it did not finish).
+A run interrupted by Ctrl-C or SIGTERM is not journalled (it did not finish).  Each
+journal line is read on its own: a line that is not UTF-8, not JSON or not a valid
+record is skipped and counted.
+
+The pool's processes end with the campaign, however it ends: on Ctrl-C, SIGTERM or an
+error the workers are stopped (``stop_pool``); on SIGKILL of the campaign the forkserver
+gets a parent-death signal (``prctl(PR_SET_PDEATHSIG)``, Linux) and each worker both one
+and a thread that watches the campaign's pid (``_guard_parent``).
 
 Engines.  ``local``: ``concurrent.futures.ProcessPoolExecutor`` whose workers are
 forked from a forkserver that imported the simulation modules and the
@@ -32,10 +39,78 @@ from typing import Callable, Iterable, Optional, Sequence
 _THREAD_VARS = ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS")
 
 
-def _worker_init() -> None:
-    """One BLAS thread per worker process: the workers are the parallelism."""
+#: the environment variable that gives a pool's processes the campaign's pid
+PARENT_VAR = "NEUROADAPT_CAMPAIGN_PID"
+
+
+def _set_parent_death_signal() -> bool:
+    """Linux: the kernel sends this process SIGKILL when its parent dies
+    (``prctl(PR_SET_PDEATHSIG)``); False where that is not available."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        import ctypes
+        libc = ctypes.CDLL(None, use_errno=True)
+        PR_SET_PDEATHSIG = 1
+        import signal
+        return libc.prctl(PR_SET_PDEATHSIG, int(signal.SIGKILL), 0, 0, 0) == 0
+    except (OSError, AttributeError):
+        return False
+
+
+def _watch(pid: int, every_s: float = 0.5) -> None:
+    """A daemon thread that ends this process when process ``pid`` (the campaign) ends:
+    through a pidfd where Linux has one (woken at once), else by polling."""
+    import threading
+
+    def exit_now():
+        os._exit(1)
+
+    def run():
+        try:
+            fd = os.pidfd_open(pid)
+        except (AttributeError, OSError):
+            fd = None
+        if fd is not None:
+            import select
+            select.select([fd], [], [])
+            exit_now()
+        while True:
+            try:
+                os.kill(pid, 0)
+            except ProcessLookupError:
+                exit_now()
+            except PermissionError:
+                pass
+            if os.getppid() == 1:
+                exit_now()
+            time.sleep(every_s)
+
+    threading.Thread(target=run, name="neuroadapt-parent-watch", daemon=True).start()
+
+
+def _guard_parent(campaign_pid: Optional[int]) -> None:
+    """A pool process ends when the campaign does, however it ends (SIGKILL included):
+    a parent-death signal for its own parent, and a watch on the campaign's pid (the
+    workers' parent is the forkserver, not the campaign)."""
+    _set_parent_death_signal()
+    if campaign_pid is not None and campaign_pid != os.getpid():
+        try:
+            os.kill(campaign_pid, 0)
+        except ProcessLookupError:      # the campaign has already gone
+            os._exit(1)
+        except PermissionError:
+            pass
+        _watch(campaign_pid)
+
+
+def _worker_init(campaign_pid: Optional[int] = None) -> None:
+    """One BLAS thread per worker process (the workers are the parallelism); a pool
+    worker also ends with the campaign (``_guard_parent``)."""
     for v in _THREAD_VARS:
         os.environ.setdefault(v, "1")
+    if campaign_pid is not None:
+        _guard_parent(campaign_pid)
 
 
 def run_sample(sample: dict) -> dict:
@@ -72,46 +147,105 @@ def run_sample(sample: dict) -> dict:
 
 
 # ---------------------------------------------------------------- journal
+#: the statuses a journal record may have
+STATUSES = ("ok", "diverged", "error")
+_NUMBER_OR_NONE = ("wall_time_s", "sample_time_s", "cpu_time_s")
+
+
+def valid_record(rec) -> bool:
+    """Whether a decoded journal line is a record this campaign wrote: a mapping with an
+    ``index`` (a whole number >= 0), a ``key`` (text), a known ``status``, ``metrics`` (a
+    mapping), and text or null / number or null in the other fields."""
+    if not isinstance(rec, dict):
+        return False
+    idx = rec.get("index")
+    if isinstance(idx, bool) or not isinstance(idx, int) or idx < 0:
+        return False
+    if not isinstance(rec.get("key"), str) or rec.get("status") not in STATUSES:
+        return False
+    if not isinstance(rec.get("metrics", {}), dict):
+        return False
+    for k in ("reason", "scenario_yaml"):
+        if rec.get(k) is not None and not isinstance(rec.get(k), str):
+            return False
+    for k in _NUMBER_OR_NONE:
+        v = rec.get(k)
+        if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float))):
+            return False
+    return True
+
+
 class Journal:
-    """Append-only JSON lines, one per finished sample; fsynced after each."""
+    """Append-only JSON lines, one per finished sample; fsynced after each.
+
+    Read line by line: a line that is not UTF-8, not JSON, or not a valid record
+    (``valid_record``) is skipped and counted (``skipped``); the last record of an index
+    counts.  A journal that cannot be read or written is an ``OutputError`` naming it."""
 
     def __init__(self, path: Path, resume: bool):
+        from neuroadapt.scenarios.artifacts import OutputError
+
         self.path = Path(path)
         self.done: dict[int, dict] = {}
-        if resume and self.path.exists():
-            for line in self.path.read_text().splitlines():
-                line = line.strip()
-                if not line:
+        self.skipped = 0
+        if resume and os.path.lexists(self.path):
+            try:
+                data = self.path.read_bytes()
+            except OSError as exc:
+                raise OutputError(f"{self.path}: cannot read the journal ({exc.strerror})") from None
+            for raw in data.split(b"\n"):
+                if not raw.strip():
                     continue
                 try:
-                    rec = json.loads(line)
-                except json.JSONDecodeError:     # a line cut by a kill
-                    continue
-                if isinstance(rec, dict) and "index" in rec:
-                    self.done[int(rec["index"])] = rec
-        mode = "a" if resume else "w"
-        self._f = open(self.path, mode)
-        if resume and self.path.stat().st_size > 0:
-            # make sure a line cut by a kill does not swallow the next record
-            with open(self.path, "rb") as f:
-                f.seek(-1, os.SEEK_END)
-                if f.read(1) != b"\n":
-                    self._f.write("\n")
+                    rec = json.loads(raw.decode("utf-8"))
+                except (UnicodeDecodeError, ValueError, RecursionError):
+                    rec = None                   # a line cut by a kill, or garbage
+                if valid_record(rec):
+                    self.done[rec["index"]] = rec
+                else:
+                    self.skipped += 1
+        try:
+            self._fd = os.open(self.path, os.O_WRONLY | os.O_CREAT | os.O_APPEND
+                               | (0 if resume else os.O_TRUNC), 0o644)
+            if resume and os.fstat(self._fd).st_size > 0:
+                # make sure a line cut by a kill does not swallow the next record
+                with open(self.path, "rb") as f:
+                    f.seek(-1, os.SEEK_END)
+                    if f.read(1) != b"\n":
+                        self._write(b"\n")
+        except OSError as exc:
+            raise OutputError(f"{self.path}: cannot write the journal ({exc.strerror})") from None
 
     def finished(self, sample: dict) -> Optional[dict]:
         rec = self.done.get(sample["index"])
         return rec if rec is not None and rec.get("key") == sample["key"] else None
 
+    def _write(self, data: bytes) -> None:
+        view = memoryview(data)
+        while view:
+            n = os.write(self._fd, view)
+            view = view[n:]
+
     def write(self, rec: dict) -> None:
+        """Append one record as one line (one ``write``, O_APPEND), fsynced; an OutputError
+        naming the journal if it cannot be written (a full disk)."""
+        from neuroadapt.scenarios.artifacts import OutputError
+
         # in the record's own key order: a resumed record gives results.csv the same
         # columns, in the same order, as a fresh one
-        self._f.write(json.dumps(rec) + "\n")
-        self._f.flush()
-        os.fsync(self._f.fileno())
+        line = (json.dumps(rec) + "\n").encode("utf-8")
+        try:
+            self._write(line)
+            os.fsync(self._fd)
+        except OSError as exc:
+            raise OutputError(f"{self.path}: cannot write the journal ({exc.strerror}); the "
+                              f"samples journalled so far are kept (--resume)") from None
         self.done[int(rec["index"])] = rec
 
     def close(self) -> None:
-        self._f.close()
+        if self._fd is not None:
+            os.close(self._fd)
+            self._fd = None
 
 
 # ---------------------------------------------------------------- progress
@@ -161,11 +295,15 @@ class Progress:
         if not final and now - self.last < self.every_s:
             return
         self.last = now
-        if self.tty:
-            self.stream.write("\r" + self.line() + ("\n" if final else ""))
-        else:
-            self.stream.write(self.line() + "\n")
-        self.stream.flush()
+        try:
+            if self.tty:
+                self.stream.write("\r" + self.line() + ("\n" if final else ""))
+            else:
+                self.stream.write(self.line() + "\n")
+            self.stream.flush()
+        except (OSError, ValueError):    # stderr full or closed: the campaign goes on
+            self.every_s = float("inf")
+            self.tty = False
 
 
 # ---------------------------------------------------------------- engines
@@ -179,6 +317,7 @@ def _pool_context(preload: Sequence[str]):
     # does (the workers are the parallelism; the initialiser would be too late).
     for v in _THREAD_VARS:
         os.environ.setdefault(v, "1")
+    os.environ[PARENT_VAR] = str(os.getpid())      # the forkserver guards itself on import
     if "forkserver" in mp.get_all_start_methods():
         ctx = mp.get_context("forkserver")
         ctx.set_forkserver_preload(["neuroadapt.campaigns.execute", "neuroadapt.scenarios.simulation",
@@ -196,7 +335,7 @@ def _run_local(todo: list[dict], workers: int, fn, on_record, preload: Sequence[
     crashes = {}
     while pending:
         ex = ProcessPoolExecutor(max_workers=workers, mp_context=_pool_context(preload),
-                                 initializer=_worker_init)
+                                 initializer=_worker_init, initargs=(os.getpid(),))
         broken = False
         try:
             futs = {ex.submit(fn, s): s for s in pending}
@@ -220,8 +359,9 @@ def _run_local(todo: list[dict], workers: int, fn, on_record, preload: Sequence[
                     except Exception as exc:      # e.g. the record could not be pickled
                         rec = _error_record(s, f"{type(exc).__name__}: {exc}")
                     on_record(rec)
-        except KeyboardInterrupt:
-            ex.shutdown(wait=False, cancel_futures=True)
+        except BaseException:            # Ctrl-C, SIGTERM, a journal that cannot be written
+            broken = True
+            stop_pool(ex)
             raise
         finally:
             if not broken:
@@ -229,6 +369,27 @@ def _run_local(todo: list[dict], workers: int, fn, on_record, preload: Sequence[
             else:
                 ex.shutdown(wait=False, cancel_futures=True)
         pending.sort(key=lambda s: s["index"])
+
+
+def stop_pool(ex, grace_s: float = 2.0) -> None:
+    """End a process pool now: its workers are sent SIGTERM, then SIGKILL after
+    ``grace_s``; the samples they were running are lost (they are not journalled)."""
+    procs = list(getattr(ex, "_processes", {}).values())   # the executor's own table
+    ex.shutdown(wait=False, cancel_futures=True)
+    for p in procs:
+        try:
+            p.terminate()
+        except (OSError, ValueError, AttributeError):
+            pass
+    t_end = time.monotonic() + grace_s
+    for p in procs:
+        try:
+            p.join(max(0.0, t_end - time.monotonic()))
+            if p.is_alive():
+                p.kill()
+                p.join(1.0)
+        except (OSError, ValueError, AssertionError, AttributeError):
+            pass
 
 
 def _error_record(s: dict, reason: str) -> dict:
@@ -344,3 +505,9 @@ def execute(samples: Iterable[dict], journal: Journal, *, workers: int = 1,
     else:
         _run_local(todo, workers, fn, on_record, preload)
     return results
+
+
+# A forkserver (or a spawned worker) imports this module first: it ends when the campaign
+# that started it dies, SIGKILL included (its workers then end by their own guard).
+if os.environ.get(PARENT_VAR) == str(os.getppid()):
+    _set_parent_death_signal()

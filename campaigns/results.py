@@ -9,8 +9,10 @@ that differ between two runs of the same campaign.  Rows are sorted by sample in
 does not depend on the order in which the samples finished.
 """
 import csv
+import io
 import json
 import math
+import os
 from pathlib import Path
 from typing import Optional
 
@@ -89,14 +91,35 @@ def _csv_cell(v) -> str:
     return str(v)
 
 
+def write_atomic(path: Path, text: str) -> Path:
+    """Write ``text`` to ``path`` whole or not at all: into a temporary file beside it,
+    fsynced, then renamed over it (``os.replace``), so a crash or a kill mid-way leaves
+    the old file or the new one, never half of one."""
+    path = Path(path)
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        with open(tmp, "w", newline="") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            tmp.unlink()
+        except OSError:
+            pass
+        raise
+    return path
+
+
 def write_csv(table: list[dict], path: Path) -> Path:
     cols = columns(table)
-    with open(path, "w", newline="") as f:
-        w = csv.writer(f, lineterminator="\n")
-        w.writerow(cols)
-        for r in table:
-            w.writerow([_csv_cell(r.get(c)) for c in cols])
-    return path
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(cols)
+    for r in table:
+        w.writerow([_csv_cell(r.get(c)) for c in cols])
+    return write_atomic(path, buf.getvalue())
 
 
 def read_csv(path: Path, drop_timings: bool = True) -> list[dict]:
@@ -124,8 +147,7 @@ def write_json(campaign: Campaign, samples: list[Sample], records: dict[int, dic
                       "scenario_file": f"scenarios/sample-{s.index:05d}.yaml"})
     doc = {"campaign": campaign.name, "description": campaign.spec.description,
            "base": campaign.spec.base, **info, "samples": items}
-    path.write_text(json.dumps(json_safe(doc), indent=1) + "\n")
-    return path
+    return write_atomic(path, json.dumps(json_safe(doc), indent=1) + "\n")
 
 
 def write_scenarios(samples: list[Sample], records: dict[int, dict], folder: Path) -> None:
@@ -133,7 +155,7 @@ def write_scenarios(samples: list[Sample], records: dict[int, dict], folder: Pat
     for s in samples:
         rec = records.get(s.index)
         if rec is not None and rec.get("scenario_yaml"):
-            (folder / f"sample-{s.index:05d}.yaml").write_text(rec["scenario_yaml"])
+            write_atomic(folder / f"sample-{s.index:05d}.yaml", rec["scenario_yaml"])
 
 
 def plural(n, word: str) -> str:
@@ -173,10 +195,15 @@ def summary(campaign: Campaign, samples: list[Sample], table: list[dict], info: 
              f"- engine: {info.get('engine')}, {plural(info.get('workers'), 'worker')}; "
              f"{_fmt(info.get('elapsed_s'))} s wall"
              + (f" ({plural(info['resumed'], 'sample')} resumed from the journal)" if info.get("resumed") else ""),
+             ] + ([f"- journal: {plural(info['journal_skipped'], 'line')} skipped (not UTF-8, not "
+                   f"JSON or not a valid record); a sample without a valid line ran again"]
+                  if info.get("journal_skipped") else []) + [
              "- success: status ok" + ((f" and `{spec.success.metric}` true" if is_categorical(table, spec.success.metric)
                                         else f" and `{spec.success.metric}` <= {spec.success.max:g}")
                                        if spec.success.metric else ""),
-             ] + ([f"- **interrupted**: {len(table)} samples finished; `--resume` runs the rest"]
+             ] + (["- **interrupted**"
+                   + (f" ({info['interrupted']})" if isinstance(info.get("interrupted"), str) else "")
+                   + f": {len(table)} samples finished; `--resume` runs the rest"]
                   if info.get("interrupted") else []) + [
              "", "## Outcomes per controller", "",
              "| controller | samples | ok | diverged | error | success rate |", "|---|---|---|---|---|---|"]
