@@ -245,8 +245,10 @@ def load_campaign(name_or_path: str) -> Campaign:
 
 
 def _load(path: Path) -> Campaign:
-    raw = read_yaml(path)
-    from neuroadapt.scenarios.loading import check_raw
+    from neuroadapt.scenarios.loading import check_raw, read_text, shown_path, yaml_mapping
+
+    text = read_text(path)            # read once: what is checked is what is loaded
+    raw = yaml_mapping(text, shown_path(path.name))
 
     # the distribution fields are pydrake classes: check the rest, leave tags to Drake
     plain = {k: v for k, v in raw.items() if k != "vary"}
@@ -269,7 +271,7 @@ def _load(path: Path) -> Campaign:
                                     + (f"tag {tag}" if tag else repr(d))
                                     + (f" (did you mean {hint[0]}?)" if hint and tag else ""))
     try:
-        spec = yaml_load_typed(schema=CampaignSpec, data=path.read_text())
+        spec = yaml_load_typed(schema=CampaignSpec, data=text)
     except RuntimeError as exc:
         raise ScenarioError(f"{path.name}: {str(exc).splitlines()[0]}") from None
     check_spec(spec)

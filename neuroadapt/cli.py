@@ -283,14 +283,27 @@ class _Signals:
                 old = signal.signal(sig, handler)
                 self.saved.setdefault(sig, old)
 
+    def _unraisable(self, info) -> None:
+        """A KeyboardInterrupt that landed where Python cannot raise it (a weakref callback
+        inside an import, a ``__del__``) would be printed and lost: send the signal again,
+        so that it is raised where it can be."""
+        if isinstance(info.exc_value, KeyboardInterrupt) and self.received is not None:
+            signal.raise_signal(self.received)
+            return
+        self._hook(info)
+
     def starting(self) -> "_Signals":
         self._set(self._exit_now if self.program else self._raise)
+        if self.active:
+            self._hook, sys.unraisablehook = sys.unraisablehook, self._unraisable
         return self
 
     def running(self) -> None:
         self._set(self._raise)
 
     def ended(self) -> None:
+        if self.active and sys.unraisablehook == self._unraisable:
+            sys.unraisablehook = self._hook
         if self.program:
             self._set(lambda signum, frame: os._exit(EXIT_CODES.get(signum, 130)))
         elif self.active:
@@ -344,12 +357,26 @@ def _quiet_stdout() -> None:
         pass
 
 
+def _escape(exc: UnicodeError):
+    """Text that the terminal's encoding cannot take, as escapes: a byte of a file name that
+    is not UTF-8 (a surrogate in Python's str) as ``\\xff``, any other character as
+    ``\\u....``."""
+    if isinstance(exc, UnicodeEncodeError):
+        bad = exc.object[exc.start:exc.end]
+        out = "".join(f"\\x{ord(c) - 0xDC00:02x}" if 0xDC80 <= ord(c) <= 0xDCFF
+                      else c.encode("ascii", "backslashreplace").decode("ascii") for c in bad)
+        return out, exc.end
+    raise exc
+
+
 def main(argv=None) -> int:
     """The command line; returns the exit code (module docstring)."""
+    import codecs
+    codecs.register_error("neuroadapt-escape", _escape)
     for stream in (sys.stdout, sys.stderr):   # a non-UTF-8 path is printed with escapes
         try:
-            stream.reconfigure(errors="backslashreplace")
-        except (AttributeError, ValueError):
+            stream.reconfigure(errors="neuroadapt-escape")
+        except (AttributeError, ValueError, LookupError):
             pass
     signals = _Signals(program=argv is None).starting()
     stdout, sys.stdout = sys.stdout, _GuardedStdout(sys.stdout)

@@ -1,0 +1,549 @@
+"""The fault catalogue (issue 23): every fault a run or a campaign can meet gives exit
+0, 2, 3, 130 or 143 with one line, or is survived with nothing lost, and no process
+outlives its command.
+
+Each case is bounded in time (a timeout on every command) and in memory (every command
+run in its own process has an address-space limit, ``MEMORY_LIMIT``), and cleans up
+exactly the processes it started: each command runs in a new session (its own process
+group), the test waits for that group to be empty and, if a case fails, kills that group
+and no other.  The short form runs by default (CI); ``NEUROADAPT_FULL=1`` runs the long
+form, with many more moments at which the signals arrive.
+"""
+import csv
+import json
+import os
+import resource
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from neuroadapt import cli
+from neuroadapt.campaigns import execute, results
+from neuroadapt.campaigns.cli import run_campaign
+from neuroadapt.params import ParameterError, check_positive, validate
+from neuroadapt.scenarios import folder_lock, loading
+
+HERE = Path(__file__).resolve().parent
+REPO = HERE.parents[1]
+TINY = str(HERE / "tiny.yaml")       # 8 samples of 0.3 s
+SLOW = str(HERE / "slow.yaml")       # the same 8 samples of 4 s, to be stopped mid-way
+PY = sys.executable
+LONG = os.environ.get("NEUROADAPT_FULL") == "1"
+MEMORY_LIMIT = 4 << 30               # bytes of address space per process of a command
+TIMEOUT_S = 90                       # the longest any one command of these tests may take
+
+
+# ---------------------------------------------------------------- processes
+def _limits():
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+
+
+def group_alive(pgid: int) -> list[int]:
+    """The pids of process group ``pgid`` that are still running (zombies excluded)."""
+    pids = []
+    for d in os.listdir("/proc"):
+        if not d.isdigit():
+            continue
+        try:
+            stat = Path(f"/proc/{d}/stat").read_text()
+        except OSError:
+            continue
+        fields = stat[stat.rindex(")") + 2:].split()
+        state, pgrp = fields[0], int(fields[2])
+        if pgrp == pgid and state not in ("Z", "X"):
+            pids.append(int(d))
+    return pids
+
+
+class Command:
+    """One CLI command in a new session (its own process group), with a memory limit."""
+
+    def __init__(self, *args, cwd=None, stdout=subprocess.PIPE, stderr=subprocess.PIPE):
+        self.p = subprocess.Popen([PY, "-m", "neuroadapt.cli", *map(str, args)], cwd=cwd or REPO,
+                                  stdout=stdout, stderr=stderr, start_new_session=True,
+                                  preexec_fn=_limits)
+        self.pgid = self.p.pid
+        self.out = self.err = ""
+
+    def signal(self, sig) -> None:
+        os.kill(self.p.pid, sig)
+
+    def wait(self, timeout=TIMEOUT_S) -> int:
+        out, err = self.p.communicate(timeout=timeout)
+        self.out = (out or b"").decode("utf-8", "replace")
+        self.err = (err or b"").decode("utf-8", "replace")
+        return self.p.returncode
+
+    def wait_for_file(self, path: Path, lines: int = 1, timeout=TIMEOUT_S) -> None:
+        t0 = time.time()
+        while time.time() - t0 < timeout:
+            if path.exists() and len([ln for ln in path.read_bytes().split(b"\n") if ln]) >= lines:
+                return
+            if self.p.poll() is not None:
+                pytest.fail(f"the command ended before {path.name} had {lines} lines: "
+                            f"{self.p.stderr.read().decode() if self.p.stderr else ''}")
+            time.sleep(0.05)
+        pytest.fail(f"{path} did not get {lines} lines in {timeout} s")
+
+    def assert_group_ends(self, within_s: float = 5.0) -> None:
+        """No process of this command's group runs ``within_s`` after the command ended."""
+        t0 = time.time()
+        while time.time() - t0 < within_s:
+            if not group_alive(self.pgid):
+                return
+            time.sleep(0.1)
+        left = group_alive(self.pgid)
+        assert not left, f"processes outlived the command by {within_s} s: {left}"
+
+    def cleanup(self) -> None:
+        if self.p.poll() is None:
+            self.p.kill()
+        try:
+            os.killpg(self.pgid, signal.SIGKILL)     # only the group this test started
+        except ProcessLookupError:
+            pass
+        self.p.wait(timeout=30)
+
+
+@pytest.fixture
+def command():
+    started = []
+
+    def start(*args, **kw):
+        c = Command(*args, **kw)
+        started.append(c)
+        return c
+    yield start
+    for c in started:
+        c.cleanup()
+
+
+def one_line(err: str) -> str:
+    lines = [ln for ln in err.strip().splitlines() if ln.strip()]
+    assert "Traceback" not in err, err
+    assert lines, "no message"
+    return lines[-1]
+
+
+def journal_records(path: Path) -> list[dict]:
+    return [json.loads(ln) for ln in path.read_bytes().split(b"\n") if ln.strip()]
+
+
+@pytest.fixture(scope="module")
+def reference(tmp_path_factory):
+    """The slow campaign run to its end, in-process, one worker: the table to match."""
+    return run_campaign(SLOW, tmp_path_factory.mktemp("ref"), workers=1, quiet=True)
+
+
+def cli_error(capsys, argv) -> str:
+    rc = cli.main(argv)
+    err = capsys.readouterr().err
+    assert rc == 2, err
+    return one_line(err)
+
+
+# ---------------------------------------------------------------- YAML: aliases, depth, size
+BOMB = "diagram: short_period_abnc\n" + 'a: &a ["lol","lol","lol","lol","lol","lol","lol","lol","lol"]\n' + "".join(
+    f"{b}: &{b} [{', '.join(['*' + a] * 9)}]\n" for a, b in zip("abcdefgh", "bcdefghi"))
+
+
+@pytest.mark.parametrize("cmd", ["show", "run", "campaign"])
+def test_billion_laughs_is_refused_at_once(cmd, command, tmp_path):
+    path = tmp_path / "bomb.yaml"
+    path.write_text(BOMB if cmd != "campaign" else BOMB.replace("diagram: short_period_abnc",
+                                                                "base: short-period"))
+    assert len(path.read_bytes()) < 600
+    t0 = time.time()
+    c = command(cmd, path, *(["--out", tmp_path / "o"] if cmd != "show" else []))
+    assert c.wait(timeout=30) == 2, c.err
+    assert time.time() - t0 < 30
+    assert "bomb.yaml: line 2: YAML anchors and aliases (&name, *name) are not accepted" in one_line(c.err)
+    c.assert_group_ends()
+
+
+def test_an_alias_in_an_override_is_refused(capsys):
+    line = cli_error(capsys, ["show", "short-period", "--set", "config.command.levels_deg=&x [1]"])
+    assert line.endswith("config.command.levels_deg: line 1: YAML anchors and aliases (&name, "
+                         "*name) are not accepted; write the values out")
+
+
+@pytest.mark.parametrize("text", [
+    "config: " + "[" * 5000 + "]" * 5000,                               # flow lists
+    "config: " + "{a: " * 3000 + "1" + "}" * 3000,                      # flow mappings
+    "config:\n" + "".join("  " * (i + 1) + f"k{i}:\n" for i in range(40)),   # block mappings
+], ids=["flow-lists", "flow-mappings", "block-mappings"])
+def test_deep_nesting_is_refused_with_the_limit(text, capsys, tmp_path):
+    path = tmp_path / "deep.yaml"
+    path.write_text("diagram: short_period_abnc\n" + text + "\n")
+    line = cli_error(capsys, ["show", str(path)])
+    assert line.startswith("neuroadapt: error: deep.yaml: line ")
+    assert line.endswith(f"nested more than {loading.MAX_YAML_DEPTH} levels deep (the limit of a "
+                         f"scenario file)")
+
+
+def test_deep_nesting_in_an_override_is_refused(capsys):
+    deep = "[" * 40 + "1" + "]" * 40
+    line = cli_error(capsys, ["show", "short-period", "--set", f"config.command.levels_deg={deep}"])
+    assert f"nested more than {loading.MAX_YAML_DEPTH} levels deep" in line
+
+
+@pytest.mark.parametrize("kind", ["sparse-50MB", "comments-300KB"])
+def test_a_huge_file_is_refused_before_it_is_read(kind, command, tmp_path):
+    path = tmp_path / "huge.yaml"
+    with open(path, "wb") as f:
+        if kind == "sparse-50MB":
+            f.write(b"diagram: short_period_abnc\n")
+            f.truncate(50 << 20)
+        else:
+            f.write(b"diagram: short_period_abnc\n" + b"# a comment line\n" * 20000)
+    t0 = time.time()
+    c = command("show", path)
+    assert c.wait(timeout=30) == 2, c.err
+    assert time.time() - t0 < 30
+    assert one_line(c.err) == (f"neuroadapt: error: huge.yaml: larger than "
+                               f"{loading.MAX_FILE_BYTES // 1024} KiB (the limit of a scenario file; "
+                               f"the shipped ones are under 10 KB)")
+
+
+def test_the_shipped_files_are_well_inside_the_caps():
+    import yaml
+
+    files = sorted(loading.SCENARIO_DIR.glob("*.yaml")) + sorted((REPO / "campaigns").rglob("*.yaml"))
+    assert len(files) > 40
+    for f in files:
+        assert f.stat().st_size < loading.MAX_FILE_BYTES / 20, f
+        depth = deepest = 0
+        for ev in yaml.parse(f.read_text()):
+            if isinstance(ev, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):
+                depth += 1
+                deepest = max(deepest, depth)
+            elif isinstance(ev, (yaml.MappingEndEvent, yaml.SequenceEndEvent)):
+                depth -= 1
+        assert deepest <= loading.MAX_YAML_DEPTH // 3, (f, deepest)
+    for name, _, _ in loading.list_scenarios():
+        steps, key, _ = loading.step_count(loading.load_scenario(name).spec)
+        assert steps <= loading.MAX_STEPS / 100, (name, steps, key)
+
+
+# ---------------------------------------------------------------- files that are not files
+def _fifo(p):
+    os.mkfifo(p)
+
+
+def _loop(p):
+    os.symlink(p.with_name("other.yaml"), p)
+    os.symlink(p, p.with_name("other.yaml"))
+
+
+@pytest.mark.parametrize("make, expected", [
+    (_fifo, "s.yaml: exists but is a FIFO (named pipe), not a regular scenario file"),
+    (_loop, "s.yaml: a loop of symbolic links (not a scenario file)"),
+    (lambda p: os.symlink("/dev/zero", p), "s.yaml: exists but is a character device, not a "
+                                           "regular scenario file"),
+    (lambda p: p.mkdir(), "s.yaml: exists but is a folder, not a regular scenario file"),
+    (lambda p: os.symlink(p.with_name("gone.yaml"), p), "s.yaml: a symbolic link to a file that "
+                                                        "does not exist"),
+], ids=["fifo", "symlink-loop", "dev-zero", "folder", "dangling-link"])
+def test_a_path_that_is_not_a_regular_file_is_called_what_it_is(make, expected, capsys, tmp_path):
+    p = tmp_path / "s.yaml"
+    make(p)
+    assert cli_error(capsys, ["run", str(p), "--out", str(tmp_path / "o")]).endswith(expected)
+    assert not (tmp_path / "o").exists()
+
+
+def test_a_file_name_that_is_not_utf8_is_refused_before_simulating(capsys, tmp_path):
+    src = (loading.SCENARIO_DIR / "short-period.yaml").read_bytes()
+    bad = os.path.join(os.fsencode(tmp_path), b"sp\xff.yaml")
+    with open(bad, "wb") as f:
+        f.write(src)
+    line = cli_error(capsys, ["run", os.fsdecode(bad), "--out", str(tmp_path / "o")])
+    assert line.endswith("sp\\xff.yaml: the file name is not valid UTF-8 (it is written into the "
+                         "artifacts); rename the file")
+    assert not (tmp_path / "o").exists()
+
+
+def test_an_output_folder_that_is_not_utf8_works_and_is_printed_escaped(command, tmp_path):
+    out = os.path.join(os.fsencode(tmp_path), b"o\xff")
+    c = command("run", "manipulator-nominal", "--set", "duration_s=0.3", "--quiet", "--out",
+                os.fsdecode(out))
+    assert c.wait() == 0, c.err
+    assert "o\\xff/ (report.md" in c.out
+    assert os.path.isfile(os.path.join(out, b"metrics.json"))
+    assert os.path.isfile(os.path.join(out, b"scenario.yaml"))
+
+
+# ---------------------------------------------------------------- the endless run
+@pytest.mark.parametrize("override, key", [
+    ("config.controller.period_s=1e-9", "config.controller.period_s"),
+    ("check_interval_s=1e-9", "check_interval_s"),
+    ("integrator.max_step_size=1e-9", "integrator.max_step_size"),
+])
+def test_an_endless_run_is_refused_naming_both_keys(override, key, capsys, tmp_path):
+    line = cli_error(capsys, ["run", "crane", "--set", override, "--out", str(tmp_path / "o")])
+    assert line.startswith(f"neuroadapt: error: {key}: 1e-09 s with duration_s = ")
+    assert f"more than the {loading.MAX_STEPS:.0e} a run may take; lengthen {key} or shorten " \
+           f"duration_s" in line
+    assert not (tmp_path / "o").exists()
+
+
+def test_the_step_cap_also_guards_a_spec_edited_after_loading():
+    from neuroadapt.scenarios import simulation
+
+    sc = loading.load_scenario("crane", ["duration_s=1"])
+    sc.spec.config.controller.period_s = 1e-9
+    with pytest.raises(loading.ScenarioError, match="config.controller.period_s: 1e-09 s with "
+                                                    "duration_s = 1 s is 1e"):
+        simulation.simulate(sc)
+
+
+# ---------------------------------------------------------------- typed bad input
+def test_parameter_errors_are_typed_and_still_value_errors():
+    from neuroadapt.campaigns.spec import Controller
+
+    with pytest.raises(ParameterError, match=r"tau_s: must be > 0 \(got -1\)"):
+        check_positive("tau_s", -1)
+    assert issubclass(ParameterError, ValueError)
+    with pytest.raises(ParameterError, match="c.name: missing"):   # a check()'s plain ValueError
+        validate(Controller(), "c")
+    assert ParameterError in cli.input_errors()
+
+
+# ---------------------------------------------------------------- the journal
+GOOD = {"index": 0, "key": "a", "status": "ok", "reason": None, "metrics": {"x": 1.0},
+        "scenario_yaml": None, "wall_time_s": 0.1, "sample_time_s": 0.2, "cpu_time_s": 0.2}
+
+
+@pytest.mark.parametrize("line", [
+    b"\xff\xfe not utf-8",
+    b'{"index": "one", "key": "a", "status": "ok"}',
+    b'{"index": true, "key": "a", "status": "ok"}',
+    b'{"index": -1, "key": "a", "status": "ok"}',
+    b'{"index": 1, "key": 5, "status": "ok"}',
+    b'{"index": 1, "key": "a", "status": "finished"}',
+    b'{"index": 1, "key": "a", "status": "ok", "metrics": [1, 2]}',
+    b'{"index": 1, "key": "a", "status": "ok", "wall_time_s": "fast"}',
+    b"[1, 2, 3]",
+    b"[" * 100000 + b"]" * 100000,
+    b'{"index": 1, "ke',
+], ids=["not-utf8", "index-text", "index-bool", "index-negative", "key-number", "status-unknown",
+        "metrics-list", "timing-text", "a-list", "deep-json", "cut-line"])
+def test_a_bad_journal_line_is_skipped_and_counted(line, tmp_path):
+    p = tmp_path / "journal.jsonl"
+    p.write_bytes(json.dumps(GOOD).encode() + b"\n" + line + b"\n"
+                  + json.dumps({**GOOD, "index": 2}).encode() + b"\n")
+    j = execute.Journal(p, resume=True)
+    assert sorted(j.done) == [0, 2] and j.skipped == 1
+    j.close()
+
+
+def test_a_campaign_resumes_over_bad_journal_lines_and_counts_them(command, tmp_path):
+    out = tmp_path / "c"
+    run_campaign(TINY, out, workers=1, quiet=True)
+    want = results.read_csv(out / "results.csv")
+    lines = (out / "journal.jsonl").read_bytes().split(b"\n")
+    lines[1] = b"\xff\xfe garbage"
+    lines[2] = b'{"index": "one", "key": "x", "status": "ok"}'
+    (out / "journal.jsonl").write_bytes(b"\n".join(lines))
+    c = command("campaign", TINY, "--workers", "1", "--out", out, "--resume")
+    assert c.wait() == 0, c.err
+    assert "6 resumed from the journal" in c.out
+    assert "neuroadapt: note: 2 journal lines skipped (not UTF-8, not JSON or not a valid record)" in c.err
+    assert "- journal: 2 lines skipped" in (out / "summary.md").read_text()
+    assert results.read_csv(out / "results.csv") == want
+
+
+def test_a_journal_that_cannot_be_read_is_exit_2_naming_it(capsys, tmp_path):
+    (tmp_path / "o" / "journal.jsonl").mkdir(parents=True)
+    line = cli_error(capsys, ["campaign", TINY, "--workers", "1", "--out", str(tmp_path / "o"),
+                              "--resume"])
+    assert line == f"neuroadapt: error: {tmp_path}/o/journal.jsonl: cannot read the journal (Is a directory)"
+
+
+@pytest.mark.parametrize("workers", [1, 2])
+def test_a_journal_that_cannot_be_written_is_exit_2_naming_it(workers, command, tmp_path):
+    out = tmp_path / "o"
+    out.mkdir()
+    os.symlink("/dev/full", out / "journal.jsonl")        # every write: no space left on device
+    c = command("campaign", TINY, "--workers", workers, "--out", out)
+    assert c.wait() == 2, c.err
+    assert one_line(c.err) == (f"neuroadapt: error: {out}/journal.jsonl: cannot write the journal "
+                               f"(No space left on device); the samples journalled so far are "
+                               f"kept (--resume)")
+    c.assert_group_ends()
+    assert not (out / folder_lock.LOCK_NAME).exists()
+
+
+def test_result_files_are_written_whole_or_not_at_all(tmp_path, monkeypatch):
+    path = tmp_path / "results.csv"
+    results.write_atomic(path, "old,table\n")
+
+    def crash(src, dst):
+        raise OSError(28, "No space left on device")
+    monkeypatch.setattr(os, "replace", crash)
+    with pytest.raises(OSError):
+        results.write_csv([{"sample": 0, "status": "ok"}], path)
+    assert path.read_text() == "old,table\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["results.csv"]     # no temporary file left
+
+
+# ---------------------------------------------------------------- one writer per folder
+def test_a_second_campaign_in_the_same_folder_is_refused(command, tmp_path, reference):
+    out = tmp_path / "o"
+    first = command("campaign", SLOW, "--workers", "1", "--out", out)
+    first.wait_for_file(out / "journal.jsonl", lines=1)
+    second = command("campaign", SLOW, "--workers", "1", "--out", out)
+    assert second.wait() == 2
+    assert one_line(second.err) == (f"neuroadapt: error: --out {out}: in use by another neuroadapt "
+                                    f"process (pid {first.p.pid}: campaign slow); wait for it to "
+                                    f"end, or use another --out")
+    third = command("run", "manipulator-nominal", "--quiet", "--out", out)
+    assert third.wait() == 2 and "in use by another neuroadapt process" in one_line(third.err)
+    assert first.wait() == 0, first.err
+    recs = journal_records(out / "journal.jsonl")        # every line whole, each sample once
+    assert sorted(r["index"] for r in recs) == list(range(8))
+    assert results.read_csv(out / "results.csv") == results.read_csv(reference.out / "results.csv")
+    assert not (out / folder_lock.LOCK_NAME).exists()
+
+
+def test_a_stale_lock_is_taken_over(capsys, tmp_path):
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / folder_lock.LOCK_NAME).write_text("pid 999999999: campaign gone\n")   # not locked
+    assert cli.main(["run", "manipulator-nominal", "--set", "duration_s=0.3", "--quiet",
+                     "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert (f"neuroadapt: note: --out {out}: took over a stale lock (pid 999999999: campaign gone, "
+            f"no longer running)") in err
+    assert not (out / folder_lock.LOCK_NAME).exists()
+
+
+def test_the_lock_refuses_a_second_holder_and_is_released(tmp_path):
+    out = tmp_path
+    with folder_lock.FolderLock(out, "test") as lock:
+        assert folder_lock.holder_pid(out) == os.getpid() and lock.fd is not None
+        with pytest.raises(Exception, match="in use by another neuroadapt process"):
+            folder_lock.FolderLock(out, "second").acquire()     # refused, even in one process
+    assert not (out / folder_lock.LOCK_NAME).exists()
+    folder_lock.FolderLock(out, "third").acquire().release()
+
+
+# ---------------------------------------------------------------- signals
+def _campaign_until(command, out: Path, n_lines: int, workers: int = 2):
+    c = command("campaign", SLOW, "--workers", workers, "--out", out)
+    c.wait_for_file(out / "journal.jsonl", lines=n_lines)
+    return c
+
+
+@pytest.mark.parametrize("sig, code, words", [(signal.SIGTERM, 143, "terminated (SIGTERM)"),
+                                              (signal.SIGINT, 130, "interrupted")])
+def test_a_stopped_campaign_writes_its_rows_and_the_pool_ends(sig, code, words, command, tmp_path):
+    out = tmp_path / "o"
+    c = _campaign_until(command, out, 2)
+    c.signal(sig)
+    assert c.wait() == code, c.err
+    n = len(journal_records(out / "journal.jsonl"))
+    assert one_line(c.err) == (f"neuroadapt: {words}; {n} sample{'s' if n != 1 else ''} written to "
+                               f"results.csv; run again with --resume to finish")
+    with open(out / "results.csv") as f:
+        assert len(list(csv.DictReader(f))) == n
+    assert "- **interrupted**" in (out / "summary.md").read_text()
+    c.assert_group_ends()
+    assert not (out / folder_lock.LOCK_NAME).exists()
+
+
+KILL_AT = [1, 3, 5] if LONG else [3]
+
+
+@pytest.mark.parametrize("n_lines", KILL_AT)
+def test_sigkill_leaves_no_process_and_a_resume_gives_the_same_table(n_lines, command, tmp_path,
+                                                                     reference):
+    out = tmp_path / "o"
+    c = _campaign_until(command, out, n_lines)
+    assert len(group_alive(c.pgid)) >= 3             # the campaign, its forkserver, workers
+    c.signal(signal.SIGKILL)
+    assert c.wait() == -signal.SIGKILL
+    c.assert_group_ends(within_s=5.0)
+    assert not (out / "results.csv").exists()
+    assert folder_lock.holder_pid(out) == c.p.pid    # a stale lock, taken over below
+    again = command("campaign", SLOW, "--workers", 2, "--out", out, "--resume")
+    assert again.wait() == 0, again.err
+    assert "took over a stale lock" in again.err
+    assert results.read_csv(out / "results.csv") == results.read_csv(reference.out / "results.csv")
+    again.assert_group_ends()
+
+
+RUN_MOMENTS = [0.3, 0.8, 1.2, 1.5, 1.8, 2.5, 4.0] if not LONG else [0.2 + 0.25 * i for i in range(20)]
+
+
+@pytest.mark.parametrize("moment", RUN_MOMENTS)
+def test_ctrl_c_at_any_moment_of_a_run_is_interrupted(moment, command, tmp_path):
+    c = command("run", "short-period", "--set", "duration_s=300", "--quiet", "--out", tmp_path / "o")
+    time.sleep(moment)
+    c.signal(signal.SIGINT)
+    rc = c.wait()
+    assert "Traceback" not in c.err, c.err
+    assert rc in (130, -signal.SIGINT), (rc, c.err)
+    if rc == 130 and (tmp_path / "o" / "metrics.json").exists():
+        m = json.loads((tmp_path / "o" / "metrics.json").read_text())
+        assert m["status"] == "interrupted" and "interrupted" in c.out
+    elif rc == 130:
+        assert one_line(c.err) == "neuroadapt: interrupted"
+    c.assert_group_ends()
+
+
+def test_sigterm_during_a_run_writes_its_artifacts(command, tmp_path):
+    out = tmp_path / "o"
+    c = command("run", "short-period", "--set", "duration_s=3000", "--quiet", "--out", out)
+    t0 = time.time()
+    while not (out / folder_lock.LOCK_NAME).exists() and time.time() - t0 < 60:
+        time.sleep(0.05)                    # locked: loaded, about to simulate
+    time.sleep(1.0)
+    c.signal(signal.SIGTERM)
+    assert c.wait() == 143, c.err
+    m = json.loads((out / "metrics.json").read_text())
+    assert m["status"] == "interrupted" and m["reason"].startswith("stopped by SIGTERM at t = ")
+    assert (out / "report.md").exists() and (out / "timeseries.npz").exists()
+    c.assert_group_ends()
+
+
+# ---------------------------------------------------------------- stdout and stderr
+def test_a_full_disk_on_stdout_is_one_line_and_the_artifacts_are_written(tmp_path):
+    out = tmp_path / "o"
+    with open("/dev/full", "w") as full:
+        c = Command("run", "manipulator-nominal", "--set", "duration_s=0.3", "--out", out,
+                    stdout=full)
+        try:
+            rc = c.wait()
+        finally:
+            c.cleanup()
+    assert rc == 2, c.err
+    assert one_line(c.err) == ("neuroadapt: error: cannot write to standard output (No space left "
+                               "on device); the files of the command are written before its "
+                               "summary is printed")
+    assert json.loads((out / "metrics.json").read_text())["status"] == "ok"
+
+
+def test_a_closed_pipe_on_stdout_is_quiet_and_the_artifacts_are_written(tmp_path):
+    out = tmp_path / "o"
+    p = subprocess.run(f"{PY} -m neuroadapt.cli run manipulator-nominal --set duration_s=0.3 "
+                       f"--out {out} | head -1", shell=True, capture_output=True, text=True,
+                       timeout=TIMEOUT_S, cwd=REPO, preexec_fn=_limits)
+    assert p.stdout.startswith("manipulator-nominal: ok")
+    assert "Traceback" not in p.stderr and "error" not in p.stderr, p.stderr
+    assert (out / "metrics.json").exists()
+
+
+def test_a_campaign_with_a_full_stderr_still_finishes(tmp_path):
+    out = tmp_path / "o"
+    with open("/dev/full", "w") as full:
+        c = Command("campaign", TINY, "--workers", "1", "--out", out, stderr=full)
+        try:
+            rc = c.wait()
+        finally:
+            c.cleanup()
+    assert rc == 0
+    assert len(results.read_csv(out / "results.csv")) == 8
