@@ -7,8 +7,10 @@ The samples run on a local process pool (--workers, default all cores) or on a
 Dask cluster (--scheduler ADDRESS; --scheduler local starts a LocalCluster of
 --workers processes; needs the extra: pip install 'neuroadapt[campaigns]').
 Writes results.csv, results.json, summary.md, scenarios/ and the plots into
---out (default out/campaigns/NAME). 'neuroadapt campaign list' lists the shipped
-campaigns; docs/campaigns.md describes the file.
+--out (default out/campaigns/NAME), which is locked while the campaign runs (a second
+campaign or run there is refused). Ctrl-C or SIGTERM writes the rows done so far and
+exits 130 / 143; --resume runs the rest. 'neuroadapt campaign list' lists the shipped
+campaigns; docs/campaigns.md describes the file and what survives a stop.
 """
 import argparse
 import os

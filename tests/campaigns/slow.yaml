@@ -1,8 +1,8 @@
-# The fault tests' campaign (tests/campaigns/test_faults.py): the tiny one, 4 s a sample, so that
+# The fault tests' campaign (tests/campaigns/test_faults.py): the tiny one, 2 s a sample, so that
 # a test can stop it mid-way. 2 grid points x 2 draws x 2 controllers = 8 samples.
-description: "fault tests: tiny.yaml with 4 s samples"
+description: "fault tests: tiny.yaml with 2 s samples"
 base: manipulator-nominal
-set: [duration_s=4, check_interval_s=0.1]
+set: [duration_s=2, check_interval_s=0.1]
 controllers:
   - {name: nominal}
   - {name: rbf, scenario: manipulator-rbf}

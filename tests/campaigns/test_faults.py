@@ -30,7 +30,7 @@ from neuroadapt.scenarios import folder_lock, loading
 HERE = Path(__file__).resolve().parent
 REPO = HERE.parents[1]
 TINY = str(HERE / "tiny.yaml")       # 8 samples of 0.3 s
-SLOW = str(HERE / "slow.yaml")       # the same 8 samples of 4 s, to be stopped mid-way
+SLOW = str(HERE / "slow.yaml")       # the same 8 samples of 2 s, to be stopped mid-way
 PY = sys.executable
 LONG = os.environ.get("NEUROADAPT_FULL") == "1"
 MEMORY_LIMIT = 4 << 30               # bytes of address space per process of a command
@@ -266,12 +266,11 @@ def test_a_file_name_that_is_not_utf8_is_refused_before_simulating(capsys, tmp_p
     assert not (tmp_path / "o").exists()
 
 
-def test_an_output_folder_that_is_not_utf8_works_and_is_printed_escaped(command, tmp_path):
+def test_an_output_folder_that_is_not_utf8_works_and_is_printed_escaped(capsys, tmp_path):
     out = os.path.join(os.fsencode(tmp_path), b"o\xff")
-    c = command("run", "manipulator-nominal", "--set", "duration_s=0.3", "--quiet", "--out",
-                os.fsdecode(out))
-    assert c.wait() == 0, c.err
-    assert "o\\xff/ (report.md" in c.out
+    assert cli.main(["run", "manipulator-nominal", "--set", "duration_s=0.3", "--quiet", "--out",
+                     os.fsdecode(out)]) == 0
+    assert "o\\xff/ (report.md" in capsys.readouterr().out
     assert os.path.isfile(os.path.join(out, b"metrics.json"))
     assert os.path.isfile(os.path.join(out, b"scenario.yaml"))
 
@@ -476,7 +475,7 @@ def test_sigkill_leaves_no_process_and_a_resume_gives_the_same_table(n_lines, co
     again.assert_group_ends()
 
 
-RUN_MOMENTS = [0.3, 0.8, 1.2, 1.5, 1.8, 2.5, 4.0] if not LONG else [0.2 + 0.25 * i for i in range(20)]
+RUN_MOMENTS = [0.3, 0.9, 1.5, 2.5] if not LONG else [0.2 + 0.25 * i for i in range(20)]
 
 
 @pytest.mark.parametrize("moment", RUN_MOMENTS)
