@@ -29,6 +29,7 @@ a deterministic function of its definition, and the results are sorted by index.
 """
 import json
 import os
+import stat
 import sys
 import time
 import traceback
@@ -188,7 +189,17 @@ class Journal:
         self.path = Path(path)
         self.done: dict[int, dict] = {}
         self.skipped = 0
-        if resume and os.path.lexists(self.path):
+        try:
+            st = os.stat(self.path)
+        except FileNotFoundError:
+            st = None
+        except OSError as exc:
+            raise OutputError(f"{self.path}: cannot read the journal ({exc.strerror})") from None
+        if st is not None and not stat.S_ISREG(st.st_mode):
+            # a FIFO would block, a device (/dev/zero) never end, a folder cannot be written
+            raise OutputError(f"{self.path}: exists but is not a regular file; move it away "
+                              f"(the journal is a file of JSON lines)")
+        if resume and st is not None:
             try:
                 data = self.path.read_bytes()
             except OSError as exc:
@@ -227,17 +238,22 @@ class Journal:
             view = view[n:]
 
     def write(self, rec: dict) -> None:
-        """Append one record as one line (one ``write``, O_APPEND), fsynced; an OutputError
-        naming the journal if it cannot be written (a full disk)."""
+        """Append one record as one line (O_APPEND), fsynced; an OutputError naming the
+        journal if it cannot be written (a full disk), with the part written cut off again."""
         from neuroadapt.scenarios.artifacts import OutputError
 
         # in the record's own key order: a resumed record gives results.csv the same
         # columns, in the same order, as a fresh one
         line = (json.dumps(rec) + "\n").encode("utf-8")
+        end = os.lseek(self._fd, 0, os.SEEK_END)
         try:
             self._write(line)
             os.fsync(self._fd)
         except OSError as exc:
+            try:                             # no half line left behind (one writer: locked)
+                os.ftruncate(self._fd, end)
+            except OSError:
+                pass
             raise OutputError(f"{self.path}: cannot write the journal ({exc.strerror}); the "
                               f"samples journalled so far are kept (--resume)") from None
         self.done[int(rec["index"])] = rec

@@ -62,10 +62,11 @@ def group_alive(pgid: int) -> list[int]:
 class Command:
     """One CLI command in a new session (its own process group), with a memory limit."""
 
-    def __init__(self, *args, cwd=None, stdout=subprocess.PIPE, stderr=subprocess.PIPE):
+    def __init__(self, *args, cwd=None, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                 preexec_fn=_limits):
         self.p = subprocess.Popen([PY, "-m", "neuroadapt.cli", *map(str, args)], cwd=cwd or REPO,
                                   stdout=stdout, stderr=stderr, start_new_session=True,
-                                  preexec_fn=_limits)
+                                  preexec_fn=preexec_fn)
         self.pgid = self.p.pid
         self.out = self.err = ""
 
@@ -355,24 +356,42 @@ def test_a_campaign_resumes_over_bad_journal_lines_and_counts_them(command, tmp_
     assert results.read_csv(out / "results.csv") == want
 
 
-def test_a_journal_that_cannot_be_read_is_exit_2_naming_it(capsys, tmp_path):
-    (tmp_path / "o" / "journal.jsonl").mkdir(parents=True)
-    line = cli_error(capsys, ["campaign", TINY, "--workers", "1", "--out", str(tmp_path / "o"),
-                              "--resume"])
-    assert line == f"neuroadapt: error: {tmp_path}/o/journal.jsonl: cannot read the journal (Is a directory)"
+@pytest.mark.parametrize("make", [lambda p: p.mkdir(), os.mkfifo,
+                                  lambda p: os.symlink("/dev/zero", p)],
+                         ids=["folder", "fifo", "dev-zero"])
+@pytest.mark.parametrize("resume", [False, True])
+def test_a_journal_that_is_not_a_file_is_exit_2_naming_it(make, resume, capsys, tmp_path):
+    (tmp_path / "o").mkdir()
+    make(tmp_path / "o" / "journal.jsonl")
+    line = cli_error(capsys, ["campaign", TINY, "--workers", "1", "--out", str(tmp_path / "o")]
+                     + (["--resume"] if resume else []))
+    assert line == (f"neuroadapt: error: {tmp_path}/o/journal.jsonl: exists but is not a regular "
+                    f"file; move it away (the journal is a file of JSON lines)")
+    assert not (tmp_path / "o" / "results.csv").exists()
+
+
+def _file_size_limit(n_bytes):
+    def limits():
+        _limits()
+        resource.setrlimit(resource.RLIMIT_FSIZE, (n_bytes, n_bytes))
+    return limits
 
 
 @pytest.mark.parametrize("workers", [1, 2])
-def test_a_journal_that_cannot_be_written_is_exit_2_naming_it(workers, command, tmp_path):
+def test_a_journal_that_fills_the_disk_is_exit_2_naming_it(workers, command, tmp_path):
+    """The journal fails on its third record (a file-size limit stands in for a full disk:
+    the write fails with EFBIG); the two records before it are kept, whole."""
     out = tmp_path / "o"
-    out.mkdir()
-    os.symlink("/dev/full", out / "journal.jsonl")        # every write: no space left on device
-    c = command("campaign", TINY, "--workers", workers, "--out", out)
+    run_campaign(TINY, tmp_path / "ref", workers=1, quiet=True)
+    sizes = [len(ln) + 1 for ln in (tmp_path / "ref" / "journal.jsonl").read_bytes().split(b"\n") if ln]
+    c = command("campaign", TINY, "--workers", workers, "--out", out,
+                preexec_fn=_file_size_limit(sum(sorted(sizes)[-2:]) + 10))
     assert c.wait() == 2, c.err
     assert one_line(c.err) == (f"neuroadapt: error: {out}/journal.jsonl: cannot write the journal "
-                               f"(No space left on device); the samples journalled so far are "
-                               f"kept (--resume)")
+                               f"(File too large); the samples journalled so far are kept (--resume)")
     c.assert_group_ends()
+    recs = journal_records(out / "journal.jsonl")         # every line whole
+    assert 1 <= len(recs) < 8
     assert not (out / folder_lock.LOCK_NAME).exists()
 
 
