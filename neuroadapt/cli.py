@@ -226,8 +226,8 @@ def parser() -> argparse.ArgumentParser:
 
 def _show_warning(message, *args, **kwargs) -> None:
     """A warning of ours (a failure after the end of the run, an --out folder holding
-    another scenario's files): one line on stderr, at once."""
-    print(f"neuroadapt: warning: {message}", file=sys.stderr, flush=True)
+    another scenario's files): one line on stderr, at once (if stderr can take it)."""
+    _say(f"neuroadapt: warning: {message}")
 
 
 #: the exit code of each signal that stops a command (128 + its number, as a shell says)

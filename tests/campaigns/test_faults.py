@@ -555,13 +555,31 @@ def test_a_closed_pipe_on_stdout_is_quiet_and_the_artifacts_are_written(tmp_path
     assert (out / "metrics.json").exists()
 
 
-def test_a_campaign_with_a_full_stderr_still_finishes(tmp_path):
+@pytest.mark.parametrize("what", ["campaign", "run"])
+def test_a_full_stderr_stops_the_messages_not_the_command(what, tmp_path):
     out = tmp_path / "o"
+    args = (["campaign", TINY, "--workers", "1"] if what == "campaign" else
+            ["run", "short-period", "--set", "duration_s=30"])         # a warning, progress lines
     with open("/dev/full", "w") as full:
-        c = Command("campaign", TINY, "--workers", "1", "--out", out, stderr=full)
+        c = Command(*args, "--out", out, stderr=full)
         try:
             rc = c.wait()
         finally:
             c.cleanup()
     assert rc == 0
-    assert len(results.read_csv(out / "results.csv")) == 8
+    if what == "campaign":
+        assert len(results.read_csv(out / "results.csv")) == 8
+    else:
+        assert json.loads((out / "metrics.json").read_text())["status"] == "ok"
+        assert c.out.startswith("short-period: ok")
+
+
+@pytest.mark.skipif(not LONG, reason="long form (NEUROADAPT_FULL=1): a Dask LocalCluster starts slowly")
+def test_sigkill_of_a_campaign_on_a_local_dask_cluster_leaves_no_process(command, tmp_path):
+    pytest.importorskip("dask.distributed")
+    out = tmp_path / "o"
+    c = command("campaign", SLOW, "--workers", 2, "--scheduler", "local", "--out", out)
+    c.wait_for_file(out / "journal.jsonl", lines=1)
+    c.signal(signal.SIGKILL)
+    c.wait()
+    c.assert_group_ends(within_s=10.0)
