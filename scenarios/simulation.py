@@ -109,7 +109,7 @@ def run_loop(scenario, closed_loop: ClosedLoop, progress: Optional[Progress] = N
     ``artifacts.run_metrics(scenario, data)`` for the metrics.
     """
     spec = scenario.spec
-from neuroadapt.scenarios.loading import check_steps
+    from neuroadapt.scenarios.loading import check_steps
     check_steps(spec)          # a spec edited after loading cannot make an endless run either
     sim = Simulator(closed_loop.require_diagram())
     ApplySimulatorConfig(spec.integrator, sim)
