@@ -25,7 +25,7 @@ from neuroadapt.plants.f16 import model as m
 from neuroadapt.plants.f16 import trim as tr
 from neuroadapt.plants.f16.plant import (FLIGHT_DATA_NAMES, FLIGHT_DATA_UNITS, WIND_AXES_NAMES,
                               WIND_AXES_UNITS, F16Plant)
-from neuroadapt.params import check_range, check_size
+from neuroadapt.params import ParameterError, check_range, check_size
 
 
 def _stable_plant():
@@ -147,7 +147,7 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
     try:
         trim = tr.trim_level(config.speed_mps, config.altitude_m, p)
     except ValueError as exc:
-        raise ValueError(f"config.speed_mps, altitude_m: no level trim of config.plant at "
+        raise ParameterError(f"config.speed_mps, altitude_m: no level trim of config.plant at "
                          f"{config.speed_mps:g} m/s, {config.altitude_m:g} m ({exc})") from None
 
     lb = LoopBuilder("f16_open_loop", builder, replace, REPLACEABLE)

@@ -26,7 +26,7 @@ import numpy as np
 from pydrake.systems.primitives import Demultiplexer, Multiplexer
 
 from neuroadapt.diagrams.loop import ClosedLoop, LoopBuilder
-from neuroadapt.params import check_choice, check_int, check_positive, check_range, check_size, fmt
+from neuroadapt.params import ParameterError, check_choice, check_int, check_positive, check_range, check_size, fmt
 from neuroadapt.plants.f16 import data as f16d
 from neuroadapt.plants.f16 import linearize as f16lin
 from neuroadapt.plants.f16 import model as f16m
@@ -241,7 +241,7 @@ def start_trim(config: Config):
     try:
         return f16trim.trim_level(tp.speed_mps, tp.altitude_m, config.plant)
     except ValueError as exc:
-        raise ValueError(f"config.trajectory.speed_mps, altitude_m: no level trim of config.plant "
+        raise ParameterError(f"config.trajectory.speed_mps, altitude_m: no level trim of config.plant "
                          f"at {fmt(tp.speed_mps)} m/s, {fmt(tp.altitude_m)} m ({exc})") from None
 
 

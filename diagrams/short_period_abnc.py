@@ -33,7 +33,7 @@ from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, 
 from neuroadapt.systems.short_period.commands import FilteredPulseCommand, PulseTrainParams
 from neuroadapt.systems.networks import growing_rbf as grbf
 from neuroadapt.systems.networks.rbf_system import GrowingRbfNetwork, LinearInverse
-from neuroadapt.params import check_finite, check_nonnegative, check_positive, fmt
+from neuroadapt.params import ParameterError, check_finite, check_nonnegative, check_positive, fmt
 
 SURFACES = ("left elevator", "right elevator")
 ALPHA_ENVELOPE_RAD = math.radians(90.0)
@@ -223,7 +223,7 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
         fail = lb.add(SurfaceFailure(2, config.failures, position_limits_deg=limits),
                       "elevator_failures")
     except ValueError as exc:
-        raise ValueError(f"config.{exc}") from None
+        raise ParameterError(f"config.{exc}") from None
     for f in config.failures:
         lb.event(f.time_s, failure_label(f))
     lb.connect(nn1.GetOutputPort("output"), ssrc.get_input_port())

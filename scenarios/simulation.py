@@ -28,10 +28,9 @@ Progress = Callable[[float, float, float], None]   # (t, duration, wall seconds 
 
 def _is_parameter_error(exc: ValueError) -> bool:
     """Bad input, recognised by its type: a ``ParameterError`` of the parameter checks (a
-    block's ``validated()`` copy).  A plain ValueError whose message starts with a
-    ``config.`` path is a diagram's own check between fields (it names the keys, e.g. no
-    level trim at ``config.trajectory.speed_mps``); anything else is a bug."""
-    return isinstance(exc, ParameterError) or str(exc).startswith("config.")
+    block's ``validated()`` copy, or a diagram's own check between fields, which names the
+    keys, e.g. no level trim at ``config.trajectory.speed_mps``); anything else is a bug."""
+    return isinstance(exc, ParameterError)
 
 
 def build(scenario) -> ClosedLoop:
