@@ -36,7 +36,8 @@ from neuroadapt.systems.actuators import Actuator, ActuatorParams, FailureSpec, 
 from neuroadapt.systems.landing.abnc import (LandingStageParams, NetworkGains, NetworkGrowth,
                                              Nn1Stage, Nn2Stage, Nn3Stage)
 from neuroadapt.systems.landing.allocation import ALLOCATIONS, SURFACES, Allocation, output_names
-from neuroadapt.systems.landing.flare import SinkRateFlare
+from neuroadapt.systems.landing.energy import FeedForward, GuidanceFeedForward, TrimConstants
+from neuroadapt.systems.landing.flare import AimPointFlare, SinkRateFlare
 from neuroadapt.systems.landing.guidance import (COMMAND_LABELS, PATH_LABELS, LandingGuidance,
                                                  LandingPath, OuterLoopParams, TrajectoryParams)
 from neuroadapt.systems.landing.guidance_plus import LandingGuidancePlus
@@ -193,6 +194,8 @@ class Config:
     log_period_s: float = 0.02
     parameter_log_period_s: float = 1.0
     initial_offset_m: list[float] = field(default_factory=lambda: [0.0, 0.0])
+    # issue 21: thrust and gust-lift feed-forwards on NN3's command (systems/landing/energy.py)
+    feedforward: FeedForward = field(default_factory=FeedForward)
 
     def check(self) -> None:
         check_choice("allocation", self.allocation, ALLOCATIONS)
@@ -222,6 +225,9 @@ class Config:
                                  f"limits [{fmt(lo_deg)}, {fmt(hi_deg)}] deg "
                                  f"(got {fmt(f.position_deg)})")
         check_size("initial_offset_m", self.initial_offset_m, 2)
+        if isinstance(self.controller, Ndi) and self.feedforward.any:
+            raise ValueError("feedforward: must be off with controller !Ndi (its K3 inverts "
+                             "the thrust and the lift at the measured airspeed itself)")
         for i, d in enumerate(self.initial_offset_m):
             check_range(f"initial_offset_m[{i}]", d, -200.0, 200.0)
 
@@ -323,6 +329,26 @@ def ndi_stage_params(config: Config, tr) -> dict:
     return out
 
 
+def feedforward_trim(tr, params: f16m.F16Params) -> TrimConstants:
+    """The start trim's mass, g, engine-map slope dT/d delta_p (central difference of
+    ``thrust_command``) and lift coefficient CL0 = -CZ cos(alpha) + CX sin(alpha) with its
+    slope CL_alpha (central difference in alpha) for ``energy.GuidanceFeedForward``."""
+    x0, u0 = np.array(tr.state, float), np.array(tr.controls, float)
+    mach = float(f16m.evaluate(x0.tolist(), u0.tolist(), [0.0, 0.0, 0.0], params)[1][4])
+    d = 1e-4
+    dT = (f16m.thrust_command(u0[0] + d, x0[11], mach)
+          - f16m.thrust_command(u0[0] - d, x0[11], mach)) / (2 * d)
+
+    def cl(da):
+        x = x0.copy()
+        x[1] += da
+        c = f16m.coefficients(x, u0, [0.0, 0.0, 0.0], params)
+        return -c[2] * math.cos(x[1]) + c[0] * math.sin(x[1])
+
+    return TrimConstants(mass_kg=f16d.MASS_KG, g=f16d.G_MPS2, dthrust_dthrottle=dT,
+                         cl0=cl(0.0), cl_alpha=(cl(1e-4) - cl(-1e-4)) / 2e-4)
+
+
 def controller_model(params: f16m.F16Params) -> ControllerModel:
     """The NDI's copy of the healthy plant (zero wind, the plant's F16Params)."""
     return ControllerModel(dynamics=lambda x, u, w: f16m.evaluate(x, u, w, params),
@@ -371,7 +397,8 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
     plant = lb.add(F16Plant(config.plant, x0=x0), "F16", plant=True)
     wind = lb.add(LandingWind(config.wind, seed=seed, period_s=dt,
                               ground_altitude_m=config.plant.ground_altitude_m), "wind")
-    guidance = (LandingGuidancePlus if isinstance(config.trajectory.flare, SinkRateFlare)
+    guidance = (LandingGuidancePlus
+                if isinstance(config.trajectory.flare, (SinkRateFlare, AimPointFlare))
                 else LandingGuidance)
     guid = lb.add(guidance(config.trajectory, config.outer, dt), "guidance")
     s3, s2, s1 = controller_stages(config, tr)
@@ -409,7 +436,20 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
         lb.connect(surf_cmd, stage.GetInputPort("surfaces_delayed"))
         lb.connect(thr, stage.GetInputPort("throttle_delayed"))
     lb.connect(g_split.get_output_port(0), nn3.GetInputPort("desired"))
-    lb.connect(nn3.GetOutputPort("command"), s3_split.get_input_port())
+    ffw = None
+    if config.feedforward.any:
+        lim3 = stage_limits(config, tr)["nn3"]
+        ffw = lb.add(GuidanceFeedForward(config.feedforward, guid.path,
+                                         feedforward_trim(tr, config.plant),
+                                         (lim3[0][1], lim3[1][1]), config.throttle_limits, dt),
+                     "feedforward")
+        for port, src in (("state", st), ("wind_axes", wa),
+                          ("path", guid.GetOutputPort("path")),
+                          ("command", nn3.GetOutputPort("command"))):
+            lb.connect(src, ffw.GetInputPort(port))
+        lb.connect(ffw.GetOutputPort("command"), s3_split.get_input_port())
+    else:
+        lb.connect(nn3.GetOutputPort("command"), s3_split.get_input_port())
     lb.connect(s3_split.get_output_port(0), d2.get_input_port(0))
     lb.connect(g_split.get_output_port(1), d2.get_input_port(1))
     lb.connect(d2.get_output_port(), nn2.GetInputPort("desired"))
@@ -439,6 +479,9 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
     nsteps = max(wind.n_steps, 1)
     lb.log("wind_steps", wind.GetOutputPort("step_times"),
            [f"step{i} [s]" for i in range(nsteps)], config.parameter_log_period_s)
+    if ffw is not None:
+        lb.log("feedforward", ffw.GetOutputPort("feedforward"),
+               ["d_alpha [rad]", "d_throttle [-]", "gamma_path [rad]"], lp)
     for key, stage in (("nn3", nn3), ("nn2", nn2), ("nn1", nn1)):
         outs = STAGE_OUTPUTS.get(stage.stage) or output_names(config.allocation)
         labels = ([f"{n} [-]" for n in STAGE_ERRORS[stage.stage]] + [f"v{i} [-]" for i in range(3)]

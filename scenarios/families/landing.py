@@ -206,6 +206,16 @@ def metrics(data: RunData, config: dg.Config) -> dict:
         hit = np.nonzero(seg == k)[0]
         starts[str(k)] = float(t[hit[0]]) if hit.size else None
     out["segment_start_s"] = starts
+    # the flare trigger (issue 21 b, c): where it starts, the airspeed error to the speed
+    # schedule and the height error to the glide line on the sample before it
+    ft = data.column("path", "flare_time")
+    hit = np.nonzero(ft >= 0.0)[0]
+    if hit.size:
+        i, j = int(hit[0]), max(int(hit[0]) - 1, 0)
+        out["flare"] = {"trigger_x_m": float(data.column("path", "along_x")[i]),
+                        "trigger_V_error_mps": float(verr[j]), "trigger_dh_m": float(herr[j])}
+    else:
+        out["flare"] = {"trigger_x_m": None, "trigger_V_error_mps": None, "trigger_dh_m": None}
     neurons = {}
     if isinstance(config.controller, dg.Abnc):
         for key, names in neuron_labels(config).items():

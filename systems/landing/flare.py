@@ -78,3 +78,73 @@ def exponential_flare(t_s: float, h_flare_m: float, tau_s: float, h_a_m: float) 
     """(h, h_dot) of the designed exponential t_s after the flare entry."""
     ex = math.exp(-t_s / tau_s)
     return h_a_m + (h_flare_m - h_a_m) * ex, -(h_flare_m - h_a_m) * ex / tau_s
+
+
+# ---------------------------------------------------------------------------
+# Issue 21 (c): the same exponential laid out over the runway, aimed at a touchdown point
+# ---------------------------------------------------------------------------
+@dataclass
+class AimPointFlare:
+    """Flare that aims at a touchdown point (YAML ``trajectory.flare: !AimPointFlare
+    {...}``; ``aim_point_constants``, ``aim_point_climb_rate``): the sink-rate flare's
+    exponential as a height profile over the runway x, ending at ``aim_x_m`` with the
+    slope of ``sink_mps`` at the design speed.  ``lead_s`` T_L as for ``SinkRateFlare``;
+    ``trigger_height_m`` h_F, the height where the profile leaves the glide line (the
+    glide line is moved along x so that the profile ends at the aim point)."""
+
+    sink_mps: float = 0.7
+    lead_s: float = 0.7
+    trigger_height_m: float = 9.0
+    aim_x_m: float = 200.0
+
+    def check(self) -> None:
+        if not 0.0 < self.trigger_height_m <= 100.0:
+            raise ValueError(f"trigger_height_m: must be in (0, 100] m (got "
+                             f"{self.trigger_height_m})")
+        if not 0.0 < self.sink_mps < 5.0:
+            raise ValueError(f"sink_mps: must be in (0, 5) m/s (got {self.sink_mps})")
+        if not 0.0 <= self.lead_s <= 10.0:
+            raise ValueError(f"lead_s: must be in [0, 10] s (got {self.lead_s})")
+        if not -2000.0 <= self.aim_x_m <= 2000.0:
+            raise ValueError(f"aim_x_m: must be in [-2000, 2000] m (got {self.aim_x_m})")
+
+
+def aim_point_constants(h_flare_m: float, h_td_m: float, glide_slope: float, sink_mps: float,
+                        speed_mps: float, aim_x_m: float) -> tuple:
+    """(L m, h_a m, x_F m) of the profile h_r(x) = h_a + (h_F - h_a) exp(-(x - x_F)/L):
+
+        (h_F - h_a)/L = glide_slope (tan|glide2|: leaves the glide line with its slope),
+        (h_TD - h_a)/L = sink / V     (meets h_TD at the aim point with the sink at V),
+        L = (h_F - h_TD)/(glide_slope - sink/V),  x_F = x_aim - L ln((h_F - h_a)/(h_TD - h_a))
+    """
+    s_td = sink_mps / speed_mps
+    if not glide_slope > s_td > 0.0:
+        raise ValueError(f"sink_mps: must be in (0, glide sink {glide_slope * speed_mps:.3f}) "
+                         f"(got {sink_mps})")
+    L = (h_flare_m - h_td_m) / (glide_slope - s_td)
+    h_a = h_td_m - s_td * L
+    return L, h_a, aim_x_m - L * math.log((h_flare_m - h_a) / (h_td_m - h_a))
+
+
+def aim_point_profile(x_m: float, x_f_m: float, h_flare_m: float, L_m: float, h_a_m: float,
+                      glide_slope: float) -> tuple:
+    """(h_r, dh_r/dx, d2h_r/dx2) at runway x: the glide line before x_F, the exponential
+    after it (continuous with its slope at x_F)."""
+    if x_m < x_f_m:
+        return h_flare_m + (x_f_m - x_m) * glide_slope, -glide_slope, 0.0
+    a = (h_flare_m - h_a_m) * math.exp(-(x_m - x_f_m) / L_m)
+    return h_a_m + a, -a / L_m, a / (L_m * L_m)
+
+
+def aim_point_climb_rate(h_m: float, h_dot_mps: float, s_dot_mps: float, profile: tuple,
+                         k_1_s: float, lead_s: float) -> float:
+    """h_dot_c = r1 + T_L r2 - k (e + T_L (h_dot - r1)) [m/s], with r1 = s_dot h_r',
+    r2 = s_dot^2 h_r'', e = h - h_r.  Behind a first-order flight-path loop
+    T_L h_ddot + h_dot = h_dot_c (s_dot constant) the error obeys
+    T_L e_ddot + (1 + k T_L) e_dot + k e = 0, characteristic polynomial (T_L s + 1)(s + k):
+    the profile is flown exactly from a state on it, an error decays at k and 1/T_L, and
+    the touchdown x is the aim point whatever the ground speed (a faster aircraft sinks
+    faster, s_dot/V times the design sink)."""
+    h_r, d1, d2 = profile
+    r1, r2 = s_dot_mps * d1, s_dot_mps * s_dot_mps * d2
+    return r1 + lead_s * r2 - k_1_s * (h_m - h_r + lead_s * (h_dot_mps - r1))

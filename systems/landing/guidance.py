@@ -42,7 +42,7 @@ import numpy as np
 from pydrake.systems.framework import BasicVector, LeafSystem
 
 from neuroadapt.params import check_positive, check_range, validated
-from neuroadapt.systems.landing.flare import SinkRateFlare
+from neuroadapt.systems.landing.flare import AimPointFlare, SinkRateFlare
 
 G_MPS2 = 9.805416  # S&L g (32.17 ft/s^2) as in plants/f16/data.py; a parameter of the path
 
@@ -85,8 +85,10 @@ class TrajectoryParams:
     touchdown_cg_height_m: float = 1.5
     touchdown_sink_mps: float = 0.5
     beta_d_deg: float = 0.0
-    # !SinkRateFlare: the ABNC+ / NDI+ flare (issue 16), flown by guidance_plus
-    flare: typing.Union[TimeFlare, HeightFlare, SinkRateFlare] = field(default_factory=TimeFlare)
+    # !SinkRateFlare: the ABNC+ / NDI+ flare (issue 16), !AimPointFlare (issue 21), flown by
+    # guidance_plus
+    flare: typing.Union[TimeFlare, HeightFlare, SinkRateFlare, AimPointFlare] = field(
+        default_factory=TimeFlare)
     gravity_mps2: float = G_MPS2
 
     def check(self) -> None:

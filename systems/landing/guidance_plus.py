@@ -9,14 +9,26 @@ designed exponential at the flare time and h_dot_ref = h_dot_c.  The trigger (th
 first sample of segment 5 at h <= h_F), the speed schedule and the cross-track
 channel are the paper's.  With ``trigger_height_m`` the glide-2 line is the same and
 only extended down to that height (flare_altitude_m and flare_start_x_m moved along it).
+
+With ``trajectory.flare: !AimPointFlare {...}`` (issue 21 c) the flare's reference is a
+height profile over the runway x instead (``flare.aim_point_profile``): the glide line
+down to h_F at x_F, then the exponential that ends at the aim point, and
+h_dot_c = ``flare.aim_point_climb_rate`` (s_dot = the along-track ground speed, the
+error stiffness k = V / L, the inverse of the profile's time constant at the design
+speed).  The glide-2 line keeps its slope and is moved along x so that its end x_F puts
+the touchdown at the aim point.  The flare starts at the first sample of segment 5 with
+x >= x_F or h <= h_F (a low aircraft starts it early, on the glide line's part of the
+profile).
 """
 
 import dataclasses
 import math
 
 from neuroadapt.params import validated
-from neuroadapt.systems.landing.flare import (SinkRateFlare, exponential_flare,
-                                              flare_climb_rate, flare_constants)
+from neuroadapt.systems.landing.flare import (AimPointFlare, SinkRateFlare, aim_point_climb_rate,
+                                              aim_point_constants, aim_point_profile,
+                                              exponential_flare, flare_climb_rate,
+                                              flare_constants)
 from neuroadapt.systems.landing.guidance import LandingGuidance, kinematics
 
 
@@ -31,14 +43,23 @@ class LandingGuidancePlus(LandingGuidance):
 
     def __init__(self, trajectory, outer, period_s: float = 0.02, name: str = "guidance"):
         trajectory = validated(trajectory)
-        if not isinstance(trajectory.flare, SinkRateFlare):
-            raise ValueError(f"trajectory.flare: LandingGuidancePlus flies !SinkRateFlare "
-                             f"(got {type(trajectory.flare).__name__})")
+        if not isinstance(trajectory.flare, (SinkRateFlare, AimPointFlare)):
+            raise ValueError(f"trajectory.flare: LandingGuidancePlus flies !SinkRateFlare or "
+                             f"!AimPointFlare (got {type(trajectory.flare).__name__})")
         self.flare = flare = trajectory.flare
         h_f = flare.trigger_height_m
-        if h_f > 0.0 and h_f != trajectory.flare_altitude_m:
+        tan2 = math.tan(math.radians(-trajectory.glide2_deg))
+        self.aim = isinstance(flare, AimPointFlare)
+        if self.aim:
+            self.L, self.h_a_x, x_f = aim_point_constants(
+                h_f, trajectory.touchdown_cg_height_m, tan2, flare.sink_mps,
+                trajectory.speed_mps, flare.aim_x_m)
+            self.k_aim = trajectory.speed_mps / self.L
+            self.tan2 = tan2
+            trajectory = dataclasses.replace(trajectory, flare_altitude_m=h_f,
+                                             flare_start_x_m=x_f)
+        elif h_f > 0.0 and h_f != trajectory.flare_altitude_m:
             # the same glide line, ended (and the flare triggered) at h_f instead
-            tan2 = math.tan(math.radians(-trajectory.glide2_deg))
             trajectory = dataclasses.replace(
                 trajectory, flare_altitude_m=h_f,
                 flare_start_x_m=trajectory.flare_start_x_m
@@ -51,6 +72,8 @@ class LandingGuidancePlus(LandingGuidance):
 
     def evaluate(self, x, element: int, flare_t: float, t: float):
         element, flare_t, cmd, path = super().evaluate(x, element, flare_t, t)
+        if self.aim:
+            return self._evaluate_aim(x, element, flare_t, t, cmd, path)
         if flare_t < 0.0:
             return element, flare_t, cmd, path
         h = x[11]
@@ -62,4 +85,25 @@ class LandingGuidancePlus(LandingGuidance):
                                   self.h_a)[0]
         cmd = (cmd[0], gamma_d, cmd[2], cmd[3])
         path = (path[0], path[1], h_ref, hdot_c) + tuple(path[4:])
+        return element, flare_t, cmd, path
+
+    def _evaluate_aim(self, x, element, flare_t, t, cmd, path):
+        """The aim-point flare (module docstring) on top of the paper's segments 1-5."""
+        P = self.path
+        if element != 3:
+            return element, flare_t, cmd, path
+        if flare_t < 0.0:
+            if path[0] == 5 and x[9] >= P.x_flare:
+                flare_t = t
+            else:
+                return element, flare_t, cmd, path
+        h, n = x[11], x[9]
+        nd, _ed, hd, vg, _chi, _gam = kinematics(x)
+        prof = aim_point_profile(n, P.x_flare, P.p.flare_altitude_m, self.L, self.h_a_x,
+                                 self.tan2)
+        hdot_c = aim_point_climb_rate(h, hd, nd, prof, self.k_aim, self.flare.lead_s)
+        sg = hdot_c / vg
+        gamma_d = math.asin(min(max(sg, -self._sin_g), self._sin_g))
+        cmd = (cmd[0], gamma_d, cmd[2], cmd[3])
+        path = (6, path[1], prof[0], hdot_c) + tuple(path[4:7]) + (flare_t,)
         return element, flare_t, cmd, path
