@@ -39,7 +39,7 @@ from neuroadapt.systems.landing.allocation import ALLOCATIONS, SURFACES, Allocat
 from neuroadapt.systems.landing.energy import FeedForward, GuidanceFeedForward, TrimConstants
 from neuroadapt.systems.landing.flare import AimPointFlare, SinkRateFlare
 from neuroadapt.systems.landing.guidance import (COMMAND_LABELS, PATH_LABELS, LandingGuidance,
-                                                 LandingPath, OuterLoopParams, TrajectoryParams)
+                                                 OuterLoopParams, TrajectoryParams)
 from neuroadapt.systems.landing.guidance_plus import LandingGuidancePlus
 from neuroadapt.systems.landing.ndi import (ControllerModel, LandingNdiParams, NdiK1Stage,
                                             NdiK2Stage, NdiK3Stage)
@@ -194,7 +194,8 @@ class Config:
     log_period_s: float = 0.02
     parameter_log_period_s: float = 1.0
     initial_offset_m: list[float] = field(default_factory=lambda: [0.0, 0.0])
-    # issue 21: thrust and gust-lift feed-forwards on NN3's command (systems/landing/energy.py)
+    # issue 21: thrust, gust-lift and turn feed-forwards on NN3's command
+    # (systems/landing/energy.py)
     feedforward: FeedForward = field(default_factory=FeedForward)
 
     def check(self) -> None:
@@ -227,7 +228,8 @@ class Config:
         check_size("initial_offset_m", self.initial_offset_m, 2)
         if isinstance(self.controller, Ndi) and self.feedforward.any:
             raise ValueError("feedforward: must be off with controller !Ndi (its K3 inverts "
-                             "the thrust and the lift at the measured airspeed itself)")
+                             "the thrust and the lift at the measured airspeed itself and "
+                             "feeds the rate of chi_d forward)")
         for i, d in enumerate(self.initial_offset_m):
             check_range(f"initial_offset_m[{i}]", d, -200.0, 200.0)
 
@@ -381,8 +383,13 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
 
     ``builder``, ``replace`` (a key of ``REPLACEABLE``): ``neuroadapt.diagrams.loop``."""
     tr = start_trim(config)
-    path = LandingPath(config.trajectory)
-    n0, e0, h0, chi0 = path.initial_position()
+    dt = config.period_s
+    guidance = (LandingGuidancePlus
+                if isinstance(config.trajectory.flare, (SinkRateFlare, AimPointFlare))
+                else LandingGuidance)
+    guidance_block = guidance(config.trajectory, config.outer, dt)
+    # the start of the path the guidance flies (the aim-point flare moves the glide line)
+    n0, e0, h0, chi0 = guidance_block.path.initial_position()
     x0 = np.array(tr.state, float)
     x0[_X["psi"]], x0[_X["north"]], x0[_X["east"]], x0[_X["h"]] = chi0, n0, e0, h0
     # the first segment heads west (-90 deg): right of the path is north
@@ -390,17 +397,13 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
     x0[_X["east"]] += math.sin(chi0 + math.pi / 2) * config.initial_offset_m[0]
     x0[_X["h"]] += config.initial_offset_m[1]
     u0 = np.array(tr.controls, float)
-    dt = config.period_s
     ctl = controller_name(config)
 
     lb = LoopBuilder(f"landing_{ctl}_{config.allocation}", builder, replace, REPLACEABLE)
     plant = lb.add(F16Plant(config.plant, x0=x0), "F16", plant=True)
     wind = lb.add(LandingWind(config.wind, seed=seed, period_s=dt,
                               ground_altitude_m=config.plant.ground_altitude_m), "wind")
-    guidance = (LandingGuidancePlus
-                if isinstance(config.trajectory.flare, (SinkRateFlare, AimPointFlare))
-                else LandingGuidance)
-    guid = lb.add(guidance(config.trajectory, config.outer, dt), "guidance")
+    guid = lb.add(guidance_block, "guidance")
     s3, s2, s1 = controller_stages(config, tr)
     names = ("NN3_stage", "NN2_stage", "NN1_stage") if ctl == "abnc" else \
         ("NDI_K3_stage", "NDI_K2_stage", "NDI_K1_stage")
@@ -441,7 +444,8 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
         lim3 = stage_limits(config, tr)["nn3"]
         ffw = lb.add(GuidanceFeedForward(config.feedforward, guid.path,
                                          feedforward_trim(tr, config.plant),
-                                         (lim3[0][1], lim3[1][1]), config.throttle_limits, dt),
+                                         (lim3[0][1], lim3[1][1]), config.throttle_limits, dt,
+                                         mu_limit=lim3[1][0]),
                      "feedforward")
         for port, src in (("state", st), ("wind_axes", wa),
                           ("path", guid.GetOutputPort("path")),
@@ -481,7 +485,7 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
            [f"step{i} [s]" for i in range(nsteps)], config.parameter_log_period_s)
     if ffw is not None:
         lb.log("feedforward", ffw.GetOutputPort("feedforward"),
-               ["d_alpha [rad]", "d_throttle [-]", "gamma_path [rad]"], lp)
+               ["d_alpha [rad]", "d_throttle [-]", "gamma_path [rad]", "mu_path [rad]"], lp)
     for key, stage in (("nn3", nn3), ("nn2", nn2), ("nn1", nn1)):
         outs = STAGE_OUTPUTS.get(stage.stage) or output_names(config.allocation)
         labels = ([f"{n} [-]" for n in STAGE_ERRORS[stage.stage]] + [f"v{i} [-]" for i in range(3)]

@@ -34,6 +34,16 @@ and qbar ~ V_a^2, the lift of the trim at V_ref is kept at the measured airspeed
 (CL0, CL_alpha the lift coefficient and slope of the start trim).  A body-x gust then no
 longer reaches the flight path through the lift; the flight-path loop does not have to
 carry it into the flare.
+
+**Turn (f).**  On the arc (segment 2, radius R, a right turn) a coordinated turn at the
+ground speed V_g flies the path's curvature with the bank
+
+    mu_p = atan(V_g^2 cos(gamma_k) / (g R))                                      (E4)
+
+(the paper's path: R from 40 deg at 83 m/s).  Without it NN3 builds the bank from the
+course error alone (mu_d = -(Lambda/Omega) e_chi, 1.6 per rad): the aircraft lags the arc
+by 25-29 deg of course, drifts 200 m outside and banks up to 47 deg in calm air to come
+back (docs/landing.md, "Landing v3", f).
 """
 
 import math
@@ -54,19 +64,21 @@ class FeedForward:
     """The guidance feed-forwards added to NN3's command (YAML ``config.feedforward``;
     module docstring).  ``thrust``: (E2) on the throttle; ``thrust_lead_s``: the path is
     read that far ahead (the engine lag, 5 s, makes the energy error of a step zero);
-    ``gust_lift``: (E3) on alpha_d.  Only with ``controller: !Abnc`` (the NDI's K3
-    inverts both itself)."""
+    ``gust_lift``: (E3) on alpha_d; ``turn``: (E4) on mu_d.  Only with ``controller:
+    !Abnc`` (the NDI's K3 inverts the first two itself and feeds the rate of chi_d
+    forward)."""
 
     thrust: bool = False
     thrust_lead_s: float = 5.0
     gust_lift: bool = False
+    turn: bool = False
 
     @property
     def any(self) -> bool:
-        return bool(self.thrust or self.gust_lift)
+        return bool(self.thrust or self.gust_lift or self.turn)
 
     def check(self) -> None:
-        for k in ("thrust", "gust_lift"):
+        for k in ("thrust", "gust_lift", "turn"):
             if not isinstance(getattr(self, k), (bool, np.bool_)):
                 raise ValueError(f"{k}: must be true or false (got {getattr(self, k)!r})")
         check_range("thrust_lead_s", self.thrust_lead_s, 0.0, 30.0)
@@ -82,6 +94,12 @@ def thrust_feedforward(gamma_p: float, v_dot_ref: float, mass_kg: float, g: floa
 def constant_lift_alpha(v_a: float, v_ref: float, cl0: float, cl_alpha: float) -> float:
     """(E3): the alpha increment [rad] that keeps the trim lift at airspeed ``v_a``."""
     return cl0 / cl_alpha * ((v_ref / max(v_a, 1.0)) ** 2 - 1.0)
+
+
+def turn_bank(v_g: float, gamma_k: float, g: float, radius_m: float) -> float:
+    """(E4): the bank [rad] of a coordinated turn of radius ``radius_m`` at ground speed
+    ``v_g`` and flight-path angle ``gamma_k``."""
+    return math.atan(v_g * v_g * math.cos(gamma_k) / (g * radius_m))
 
 
 def path_gamma(path, seg: int, along_x: float, hdot_ref: float, v_g: float,
@@ -118,15 +136,16 @@ class GuidanceFeedForward(LeafSystem):
     chi rad, V_a m/s, alpha_a rad, beta_a rad]; ``path`` (8) the guidance's path output
     [segment -, cross-track m, h_ref m, h_dot_ref m/s, chi_p rad, V_ref m/s, along-track
     x m, flare time s]; ``command`` (3) NN3's published [mu_d rad, alpha_d rad, delta_p -].
-    Output ports: ``command`` (3) [mu_d, alpha_d + Delta alpha rad, delta_p + Delta
-    delta_p -], alpha_d and delta_p clamped to ``alpha_limits`` and ``throttle_limits``
-    (direct feedthrough of ``command``: no extra sample of delay); ``feedforward`` (3)
-    [Delta alpha rad, Delta delta_p -, gamma_p rad] (state output, one sample old).
+    Output ports: ``command`` (3) [mu_d + mu_p rad, alpha_d + Delta alpha rad, delta_p +
+    Delta delta_p -], clamped to +-``mu_limit``, ``alpha_limits`` and ``throttle_limits``
+    (direct feedthrough of ``command``: no extra sample of delay); ``feedforward`` (4)
+    [Delta alpha rad, Delta delta_p -, gamma_p rad, mu_p rad] (state output, one sample
+    old).
     """
 
     def __init__(self, params: FeedForward, path, trim: TrimConstants,
                  alpha_limits, throttle_limits, period_s: float = 0.02,
-                 name: str = "feedforward"):
+                 name: str = "feedforward", mu_limit: float = math.radians(60.0)):
         super().__init__()
         self.set_name(name)
         params.check()
@@ -135,12 +154,13 @@ class GuidanceFeedForward(LeafSystem):
         self.params, self.path, self.trim = params, path, trim
         self.period_s = float(period_s)
         self._alpha_lim = (float(alpha_limits[0]), float(alpha_limits[1]))
+        self._mu_lim = float(mu_limit)
         self._thr_lim = (float(throttle_limits[0]), float(throttle_limits[1]))
         self._x = self.DeclareVectorInputPort("state", 13)
         self._wa = self.DeclareVectorInputPort("wind_axes", 6)
         self._path = self.DeclareVectorInputPort("path", 8)
         self._cmd = self.DeclareVectorInputPort("command", 3)
-        self._ff = self.DeclareDiscreteState(BasicVector(np.zeros(3)))
+        self._ff = self.DeclareDiscreteState(BasicVector(np.zeros(4)))
         self._vprev = self.DeclareDiscreteState(BasicVector([float(path.p.speed_mps)]))
         self.DeclareStateOutputPort("feedforward", self._ff)
         self.DeclareVectorOutputPort("command", 3, self._calc_command,
@@ -149,19 +169,21 @@ class GuidanceFeedForward(LeafSystem):
         self.DeclarePeriodicDiscreteUpdateEvent(self.period_s, 0.0, self._update)
 
     def evaluate(self, x, wa, path, v_prev: float) -> tuple:
-        """(Delta alpha rad, Delta delta_p -, gamma_p rad) of one sample.  Pure."""
+        """(Delta alpha rad, Delta delta_p -, gamma_p rad, mu_p rad) of one sample.  Pure."""
         P, T = self.params, self.trim
         seg, hdot_ref, v_ref, along = int(round(path[_SEG])), path[_HDOT_REF], path[_V_REF], \
             path[_ALONG]
-        d_alpha, d_thr, gam = 0.0, 0.0, 0.0
+        d_alpha, d_thr, gam, mu = 0.0, 0.0, 0.0, 0.0
+        nd, _ed, _hd, vg, _chi, gam_k = kinematics(x)
+        if P.turn and seg == 2:
+            mu = turn_bank(vg, gam_k, T.g, self.path.R)
         if P.thrust:
-            nd, _ed, _hd, vg, _chi, _gam = kinematics(x)
             gam = path_gamma(self.path, seg, along, hdot_ref, vg, nd * P.thrust_lead_s)
             v_dot = (v_ref - v_prev) / self.period_s
             d_thr = thrust_feedforward(gam, v_dot, T.mass_kg, T.g, T.dthrust_dthrottle)
         if P.gust_lift:
             d_alpha = constant_lift_alpha(wa[3], v_ref, T.cl0, T.cl_alpha)
-        return d_alpha, d_thr, gam
+        return d_alpha, d_thr, gam, mu
 
     def _update(self, context, ds):
         x = self._x.Eval(context).tolist()
@@ -176,5 +198,6 @@ class GuidanceFeedForward(LeafSystem):
         ff = context.get_discrete_state(self._ff).get_value()
         lo_a, hi_a = self._alpha_lim
         lo_t, hi_t = self._thr_lim
-        out.SetFromVector([c[0], min(max(c[1] + ff[0], lo_a), hi_a),
+        m = self._mu_lim
+        out.SetFromVector([min(max(c[0] + ff[3], -m), m), min(max(c[1] + ff[0], lo_a), hi_a),
                            min(max(c[2] + ff[1], lo_t), hi_t)])

@@ -90,12 +90,15 @@ class AimPointFlare:
     exponential as a height profile over the runway x, ending at ``aim_x_m`` with the
     slope of ``sink_mps`` at the design speed.  ``lead_s`` T_L as for ``SinkRateFlare``;
     ``trigger_height_m`` h_F, the height where the profile leaves the glide line (the
-    glide line is moved along x so that the profile ends at the aim point)."""
+    glide line is moved along x so that the profile ends at the aim point); ``k_1_s`` the
+    height-error stiffness k [1/s] (0: V / L, the profile's own rate at the design speed,
+    the stiffness of the sink-rate flare)."""
 
     sink_mps: float = 0.7
     lead_s: float = 0.7
     trigger_height_m: float = 9.0
     aim_x_m: float = 200.0
+    k_1_s: float = 0.0
 
     def check(self) -> None:
         if not 0.0 < self.trigger_height_m <= 100.0:
@@ -107,6 +110,8 @@ class AimPointFlare:
             raise ValueError(f"lead_s: must be in [0, 10] s (got {self.lead_s})")
         if not -2000.0 <= self.aim_x_m <= 2000.0:
             raise ValueError(f"aim_x_m: must be in [-2000, 2000] m (got {self.aim_x_m})")
+        if not 0.0 <= self.k_1_s <= 10.0:
+            raise ValueError(f"k_1_s: must be in [0, 10] 1/s (got {self.k_1_s})")
 
 
 def aim_point_constants(h_flare_m: float, h_td_m: float, glide_slope: float, sink_mps: float,

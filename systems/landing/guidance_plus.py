@@ -14,8 +14,8 @@ With ``trajectory.flare: !AimPointFlare {...}`` (issue 21 c) the flare's referen
 height profile over the runway x instead (``flare.aim_point_profile``): the glide line
 down to h_F at x_F, then the exponential that ends at the aim point, and
 h_dot_c = ``flare.aim_point_climb_rate`` (s_dot = the along-track ground speed, the
-error stiffness k = V / L, the inverse of the profile's time constant at the design
-speed).  The glide-2 line keeps its slope and is moved along x so that its end x_F puts
+error stiffness k = ``k_1_s``, by default V / L, the inverse of the profile's time
+constant at the design speed).  The glide-2 line keeps its slope and is moved along x so that its end x_F puts
 the touchdown at the aim point.  The flare starts at the first sample of segment 5 with
 x >= x_F or h <= h_F (a low aircraft starts it early, on the glide line's part of the
 profile).
@@ -54,7 +54,7 @@ class LandingGuidancePlus(LandingGuidance):
             self.L, self.h_a_x, x_f = aim_point_constants(
                 h_f, trajectory.touchdown_cg_height_m, tan2, flare.sink_mps,
                 trajectory.speed_mps, flare.aim_x_m)
-            self.k_aim = trajectory.speed_mps / self.L
+            self.k_aim = flare.k_1_s or trajectory.speed_mps / self.L
             self.tan2 = tan2
             trajectory = dataclasses.replace(trajectory, flare_altitude_m=h_f,
                                              flare_start_x_m=x_f)

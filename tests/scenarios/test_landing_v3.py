@@ -71,7 +71,8 @@ def test_ndi_plus_builds_without_the_block():
     assert not any(isinstance(s, GuidanceFeedForward) for s in loop.systems.values())
 
 
-@pytest.mark.parametrize("name", ["landing-v3-tune-0-baseline"])
+@pytest.mark.parametrize("name", ["landing-v3-tune-0-baseline", "landing-v3-tune-c-aim-flare",
+                                  "landing-v3-tune-f-lateral"])
 def test_tuning_campaigns_expand_and_load(name):
     c = load_campaign(f"campaigns/{name}.yaml")
     samples = ex.expand(c)

@@ -12,6 +12,7 @@ from neuroadapt.diagrams import landing as L
 from neuroadapt.plants.f16 import model as f16m
 from neuroadapt.plants.f16 import trim as f16trim
 from neuroadapt.systems.landing.energy import (FeedForward, GuidanceFeedForward, TrimConstants,
+                                               turn_bank,
                                                constant_lift_alpha, path_gamma,
                                                thrust_feedforward)
 from neuroadapt.systems.landing.guidance import LandingPath, TrajectoryParams
@@ -99,7 +100,7 @@ def test_block_ports_and_one_update():
         ["state", "wind_axes", "path", "command"]
     assert [blk.get_input_port(i).size() for i in range(4)] == [13, 6, 8, 3]
     assert blk.GetOutputPort("command").size() == 3
-    assert blk.GetOutputPort("feedforward").size() == 3
+    assert blk.GetOutputPort("feedforward").size() == 4
     ctx = blk.CreateDefaultContext()
     x = np.zeros(13)
     x[0] = 83.0
@@ -124,7 +125,33 @@ def test_block_ports_and_one_update():
 
 @pytest.mark.parametrize("kw, field", [({"thrust_lead_s": -1.0}, "thrust_lead_s"),
                                        ({"thrust": 1.0}, "thrust"),
-                                       ({"gust_lift": "yes"}, "gust_lift")])
+                                       ({"gust_lift": "yes"}, "gust_lift"),
+                                       ({"turn": 0}, "turn")])
 def test_bad_values_name_the_field(kw, field):
     with pytest.raises(ValueError, match=field):
         FeedForward(**kw).check()
+
+
+@pytest.mark.parametrize("bank_deg", [20.0, 25.0, 40.0])
+def test_turn_bank_against_the_full_f16_turn_trim(bank_deg):
+    """(E4) at the speed and turn radius of the 6-DOF coordinated-turn trim gives back the
+    trim's wind-axes bank mu (the model's own wind_axes; phi is larger by the alpha
+    geometry) within 0.2 deg."""
+    tr = f16trim.trim_turn(83.0, 600.0, math.radians(bank_deg), PLANT)
+    R = 83.0 / abs(tr.turn_rate)
+    _xd, extras = f16m.evaluate(tr.state.tolist(), tr.controls.tolist(), [0.0, 0.0, 0.0], PLANT)
+    mu = f16m.wind_axes(tr.state.tolist(), [0.0, 0.0, 0.0], extras)[0]
+    assert math.degrees(turn_bank(83.0, 0.0, G, R)) == pytest.approx(math.degrees(abs(mu)),
+                                                                      abs=0.2)
+
+
+def test_turn_feedforward_only_on_the_arc():
+    blk, P, tc = _block(turn=True)
+    x = np.zeros(13)
+    x[0] = 83.0
+    wa = [0.0, 0.0, 0.0, 83.0, 0.2, 0.0]
+    on_arc = blk.evaluate(x.tolist(), wa, [2, 0.0, 600.0, 0.0, 0.0, 83.0, 100.0, -1.0], 83.0)
+    assert on_arc[3] == pytest.approx(math.atan(83.0 ** 2 / (G * P.R)))
+    assert on_arc[3] == pytest.approx(math.radians(40.0), abs=1e-3)   # the paper's arc
+    assert blk.evaluate(x.tolist(), wa, [3, 0.0, 600.0, 0.0, 0.0, 83.0, -9000.0, -1.0],
+                        83.0)[3] == 0.0
