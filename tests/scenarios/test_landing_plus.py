@@ -50,7 +50,7 @@ def test_short_plus_run_uses_the_plus_guidance():
     assert res.metrics["status"] == "ok"
 
 
-@pytest.mark.parametrize("name, n", [("landing-wind-envelope", 1008),
+@pytest.mark.parametrize("name, n", [("landing-wind-envelope", 1344),
                                      ("landing-plus-monte-carlo", 120)])
 def test_campaigns_expand_and_load(name, n):
     c = load_campaign(name)
