@@ -230,6 +230,9 @@ class Config:
             raise ValueError("feedforward: must be off with controller !Ndi (its K3 inverts "
                              "the thrust and the lift at the measured airspeed itself and "
                              "feeds the rate of chi_d forward)")
+        if self.feedforward.gamma_rate and not isinstance(self.trajectory.flare, AimPointFlare):
+            raise ValueError("feedforward.gamma_rate: needs trajectory.flare: !AimPointFlare "
+                             "(the rate comes from its profile)")
         for i, d in enumerate(self.initial_offset_m):
             check_range(f"initial_offset_m[{i}]", d, -200.0, 200.0)
 
@@ -347,8 +350,12 @@ def feedforward_trim(tr, params: f16m.F16Params) -> TrimConstants:
         c = f16m.coefficients(x, u0, [0.0, 0.0, 0.0], params)
         return -c[2] * math.cos(x[1]) + c[0] * math.sin(x[1])
 
+    cla = (cl(1e-4) - cl(-1e-4)) / 2e-4
+    qbar = float(f16m.evaluate(x0.tolist(), u0.tolist(), [0.0, 0.0, 0.0], params)[1][3])
+    # gamma_dot per alpha at the trim: (qbar S CL_alpha + T cos(alpha)) / (m V)
+    z_alpha = (qbar * f16d.S_M2 * cla + x0[12] * math.cos(x0[1])) / (f16d.MASS_KG * x0[0])
     return TrimConstants(mass_kg=f16d.MASS_KG, g=f16d.G_MPS2, dthrust_dthrottle=dT,
-                         cl0=cl(0.0), cl_alpha=(cl(1e-4) - cl(-1e-4)) / 2e-4)
+                         cl0=cl(0.0), cl_alpha=cla, z_alpha=z_alpha)
 
 
 def controller_model(params: f16m.F16Params) -> ControllerModel:
@@ -445,7 +452,9 @@ def build(config: Config, seed: int = 0, *, builder=None, replace=None) -> Close
         ffw = lb.add(GuidanceFeedForward(config.feedforward, guid.path,
                                          feedforward_trim(tr, config.plant),
                                          (lim3[0][1], lim3[1][1]), config.throttle_limits, dt,
-                                         mu_limit=lim3[1][0]),
+                                         mu_limit=lim3[1][0],
+                                         gamma_rate_of=getattr(guid, "flare_gamma_rate", None)
+                                         if getattr(guid, "aim", False) else None),
                      "feedforward")
         for port, src in (("state", st), ("wind_axes", wa),
                           ("path", guid.GetOutputPort("path")),

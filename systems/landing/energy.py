@@ -44,6 +44,17 @@ ground speed V_g flies the path's curvature with the bank
 course error alone (mu_d = -(Lambda/Omega) e_chi, 1.6 per rad): the aircraft lags the arc
 by 25-29 deg of course, drifts 200 m outside and banks up to 47 deg in calm air to come
 back (docs/landing.md, "Landing v3", f).
+
+**Flight-path rate (a).**  NN3's (5) is v = -Gamma e: the flare's fast change of gamma_d is
+followed only after a flight-path error has built up (issue 21 a).  The approximate linear
+inverse of gamma_dot = Z_alpha Delta alpha (Z_alpha = (qbar S CL_alpha + T cos(alpha))/(m V)
+at the start trim, 0.54 1/s) fed the designed rate of the guidance's own law,
+
+    Delta alpha_rate = gamma_dot_p / Z_alpha,   gamma_dot_p = s_dot^2 h_r''(x) / V_g       (E5)
+
+(the aim-point profile's curvature at the along-track ground speed s_dot, the guidance's
+``flare_gamma_rate``: no difference of a measured or commanded signal) is added to alpha_d;
+the networks learn what it misses.
 """
 
 import math
@@ -64,21 +75,22 @@ class FeedForward:
     """The guidance feed-forwards added to NN3's command (YAML ``config.feedforward``;
     module docstring).  ``thrust``: (E2) on the throttle; ``thrust_lead_s``: the path is
     read that far ahead (the engine lag, 5 s, makes the energy error of a step zero);
-    ``gust_lift``: (E3) on alpha_d; ``turn``: (E4) on mu_d.  Only with ``controller:
-    !Abnc`` (the NDI's K3 inverts the first two itself and feeds the rate of chi_d
-    forward)."""
+    ``gust_lift``: (E3) on alpha_d; ``turn``: (E4) on mu_d; ``gamma_rate``: (E5) on
+    alpha_d (needs ``trajectory.flare: !AimPointFlare``).  Only with ``controller: !Abnc``
+    (the NDI's K3 inverts the first two itself and feeds the commands' rates forward)."""
 
     thrust: bool = False
     thrust_lead_s: float = 5.0
     gust_lift: bool = False
     turn: bool = False
+    gamma_rate: bool = False
 
     @property
     def any(self) -> bool:
-        return bool(self.thrust or self.gust_lift or self.turn)
+        return bool(self.thrust or self.gust_lift or self.turn or self.gamma_rate)
 
     def check(self) -> None:
-        for k in ("thrust", "gust_lift", "turn"):
+        for k in ("thrust", "gust_lift", "turn", "gamma_rate"):
             if not isinstance(getattr(self, k), (bool, np.bool_)):
                 raise ValueError(f"{k}: must be true or false (got {getattr(self, k)!r})")
         check_range("thrust_lead_s", self.thrust_lead_s, 0.0, 30.0)
@@ -116,16 +128,17 @@ def path_gamma(path, seg: int, along_x: float, hdot_ref: float, v_g: float,
 @dataclass
 class TrimConstants:
     """What the feed-forwards need from the start trim: mass [kg], g [m/s^2], the engine
-    map's slope dT/d delta_p [N], CL0 [-] and CL_alpha [1/rad]."""
+    map's slope dT/d delta_p [N], CL0 [-], CL_alpha [1/rad] and Z_alpha [1/s]."""
 
     mass_kg: float
     g: float
     dthrust_dthrottle: float
     cl0: float
     cl_alpha: float
+    z_alpha: float = 1.0
 
     def check(self) -> None:
-        for k in ("mass_kg", "g", "dthrust_dthrottle", "cl0", "cl_alpha"):
+        for k in ("mass_kg", "g", "dthrust_dthrottle", "cl0", "cl_alpha", "z_alpha"):
             check_positive(k, getattr(self, k))
 
 
@@ -145,13 +158,18 @@ class GuidanceFeedForward(LeafSystem):
 
     def __init__(self, params: FeedForward, path, trim: TrimConstants,
                  alpha_limits, throttle_limits, period_s: float = 0.02,
-                 name: str = "feedforward", mu_limit: float = math.radians(60.0)):
+                 name: str = "feedforward", mu_limit: float = math.radians(60.0),
+                 gamma_rate_of=None):
         super().__init__()
         self.set_name(name)
         params.check()
         trim.check()
         check_positive("period_s", period_s)
         self.params, self.path, self.trim = params, path, trim
+        if params.gamma_rate and gamma_rate_of is None:
+            raise ValueError("gamma_rate: needs the guidance's designed flight-path rate "
+                             "(trajectory.flare: !AimPointFlare)")
+        self._gamma_rate_of = gamma_rate_of
         self.period_s = float(period_s)
         self._alpha_lim = (float(alpha_limits[0]), float(alpha_limits[1]))
         self._mu_lim = float(mu_limit)
@@ -183,6 +201,8 @@ class GuidanceFeedForward(LeafSystem):
             d_thr = thrust_feedforward(gam, v_dot, T.mass_kg, T.g, T.dthrust_dthrottle)
         if P.gust_lift:
             d_alpha = constant_lift_alpha(wa[3], v_ref, T.cl0, T.cl_alpha)
+        if P.gamma_rate:
+            d_alpha += self._gamma_rate_of(x, path) / T.z_alpha
         return d_alpha, d_thr, gam, mu
 
     def _update(self, context, ds):

@@ -107,3 +107,13 @@ class LandingGuidancePlus(LandingGuidance):
         cmd = (cmd[0], gamma_d, cmd[2], cmd[3])
         path = (6, path[1], prof[0], hdot_c) + tuple(path[4:7]) + (flare_t,)
         return element, flare_t, cmd, path
+
+    def flare_gamma_rate(self, x, path) -> float:
+        """The designed rate of gamma_d in the aim-point flare [rad/s]: s_dot^2 h_r''(x) / V_g
+        (``energy`` (E5)); 0 before the flare and with the sink-rate flare."""
+        if not self.aim or path[0] < 6:
+            return 0.0
+        nd, _ed, _hd, vg, _chi, _gam = kinematics(x)
+        prof = aim_point_profile(x[9], self.path.x_flare, self.path.p.flare_altitude_m, self.L,
+                                 self.h_a_x, self.tan2)
+        return nd * nd * prof[2] / vg

@@ -146,3 +146,20 @@ def test_bad_values_name_the_field(kw, field):
 
 def test_sink_rate_flare_unchanged():
     assert SinkRateFlare().trigger_height_m == 0.0
+
+
+def test_designed_gamma_rate_is_the_profile_curvature():
+    """flare_gamma_rate = s_dot^2 h_r'' / V_g in the flare, 0 before it; against a central
+    difference of asin(s_dot h_r'(x)/V) along x at the same speed."""
+    g = LandingGuidancePlus(TrajectoryParams(flare=AimPointFlare(aim_x_m=AIM)),
+                            OuterLoopParams(Gamma_h=0.4))
+    L, h_a, x_f = aim_point_constants(H_F, H_TD, TAN2, SINK, 83.0, AIM)
+    x = _state(n=x_f + 60.0, h=6.0).tolist()
+    assert g.flare_gamma_rate(x, [5] + [0.0] * 7) == 0.0
+    rate = g.flare_gamma_rate(x, [6] + [0.0] * 7)
+
+    def gam(n):
+        return math.asin(83.0 * aim_point_profile(n, x_f, H_F, L, h_a, TAN2)[1] / 83.0)
+    fd = (gam(x[9] + 0.5) - gam(x[9] - 0.5)) / 1.0 * 83.0
+    assert rate == pytest.approx(fd, rel=2e-3)
+    assert rate > 0.0

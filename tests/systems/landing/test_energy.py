@@ -155,3 +155,39 @@ def test_turn_feedforward_only_on_the_arc():
     assert on_arc[3] == pytest.approx(math.radians(40.0), abs=1e-3)   # the paper's arc
     assert blk.evaluate(x.tolist(), wa, [3, 0.0, 600.0, 0.0, 0.0, 83.0, -9000.0, -1.0],
                         83.0)[3] == 0.0
+
+
+def test_z_alpha_against_the_f16_derivatives():
+    """Z_alpha of the diagram against gamma_dot per alpha of the full model at the start
+    trim, alpha and theta perturbed together (gamma fixed): central differences of
+    ``derivatives``, gamma_dot = theta_dot - alpha_dot wings level."""
+    tr = f16trim.trim_level(83.0, 600.0, PLANT)
+    tc = L.feedforward_trim(tr, PLANT)
+    u = np.array(tr.controls, float)
+
+    def gdot(d):
+        x = np.array(tr.state, float)
+        x[1] += d
+        x[4] += d
+        xd = f16m.derivatives(x, u, np.zeros(3), PLANT)
+        return xd[4] - xd[1]
+    want = (gdot(1e-5) - gdot(-1e-5)) / 2e-5
+    assert tc.z_alpha == pytest.approx(want, rel=0.02)
+    assert want == pytest.approx(0.541, abs=0.005)          # docs/landing.md, design aid
+
+
+def test_gamma_rate_feedforward_is_the_profile_rate_over_z_alpha():
+    P = LandingPath(TrajectoryParams())
+    tcs = TrimConstants(mass_kg=M, g=G, dthrust_dthrottle=66000.0, cl0=0.8, cl_alpha=3.6,
+                        z_alpha=0.54)
+    rate = {"v": 0.0}
+    blk = GuidanceFeedForward(FeedForward(gamma_rate=True), P, tcs, (-0.1, 0.35), (0.0, 1.0),
+                              0.02, gamma_rate_of=lambda x, path: rate["v"])
+    x = np.zeros(13)
+    x[0] = 83.0
+    wa = [0.0, 0.0, 0.0, 83.0, 0.2, 0.0]
+    path = [6, 0.0, 5.0, -2.0, 0.0, 82.0, 0.0, 100.0]
+    rate["v"] = 0.027
+    assert blk.evaluate(x.tolist(), wa, path, 82.0)[0] == pytest.approx(0.027 / 0.54)
+    with pytest.raises(ValueError, match="gamma_rate"):
+        GuidanceFeedForward(FeedForward(gamma_rate=True), P, tcs, (-0.1, 0.35), (0.0, 1.0))
