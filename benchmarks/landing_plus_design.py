@@ -16,7 +16,10 @@ terms, the actuators as 50 ms lags):
   sigma_dot = -Lambda e_eff - Omega sigma, e_eff = e + k_I z, z_dot = e;
   NN1: e = q - q_d (delta_e = sigma), NN2: e = alpha_a - alpha_d (q_d = sigma),
   NN3: e_gamma = gamma_k - gamma_d (alpha_d = sigma), e_V = V_a - V_d (throttle);
-* K4: gamma_d = gamma_ref - Gamma_h (h - h_ref) / V (h_ref on the glide).
+* K4: gamma_d = gamma_ref - Gamma_h (h - h_ref) / V (h_ref on the glide);
+* issue 21: ``inertial=1`` puts NN3's speed row on the inertial speed (no gust in e_V),
+  ``kgl`` adds the linearised constant-lift feed-forward (E3) kgl (V_a - V_d) to alpha_d
+  (kgl = -2 CL0 / (CL_alpha V) = -0.00528 rad per m/s at the start trim).
 
     .venv/bin/python benchmarks/landing_plus_design.py [--set nn3.Lambda_g=30 ...]
 
@@ -40,6 +43,8 @@ PUBLISHED = dict(
     LV=1.0, OV=5.0, kIV=0.05,    # NN3 speed row
     Gh=0.2,                      # K4 Gamma_h
     Mde=1.0,                     # elevator effectiveness factor (0.5: one elevator failed)
+    inertial=0.0,                # 1: NN3's speed row on the inertial V (issue 21 b)
+    kgl=0.0,                     # issue 21 d: alpha_d += kgl (V_a - V_d) [rad per m/s]
 )
 
 
@@ -104,7 +109,8 @@ def build(g, V=83.0, sigma_u=2.65, L_u=154.0, dt=0.02, tau_act=0.05):
     F[I["s3"], :] += -g["L3"] * (e3 + g["kI3"] * np.eye(n)[I["z3"]])
     F[I["s3"], I["s3"]] -= g["O3"]
     # speed row
-    eV = V_a(); Gr[I["zV"], 1] = -1.0; Gr[I["sV"], 1] = g["LV"]
+    eV = V_a() if not g.get("inertial") else np.eye(n)[I["V"]]
+    Gr[I["zV"], 1] = -1.0; Gr[I["sV"], 1] = g["LV"]
     if g["kIV"] > 0.0:
         F[I["zV"], :] += eV
     else:
@@ -113,6 +119,7 @@ def build(g, V=83.0, sigma_u=2.65, L_u=154.0, dt=0.02, tau_act=0.05):
     F[I["sV"], I["sV"]] -= g["OV"]
     # NN2 alpha row: alpha_d = sigma_3 one sample old (d2)
     F[I["d2"], I["s3"]] += 1.0 / dt
+    F[I["d2"], :] += g.get("kgl", 0.0) * V_a() / dt     # constant-lift feed-forward (E3)
     F[I["d2"], I["d2"]] -= 1.0 / dt
     e2 = alpha_a(); e2[I["d2"]] -= 1.0; e2[I["al"]] += 0.0
     # sigma_3 is the deviation of alpha_d from the trim alpha: e2 relative to trim
