@@ -77,12 +77,20 @@ def test_ndi_plus_builds_without_the_block():
     assert not any(isinstance(s, GuidanceFeedForward) for s in loop.systems.values())
 
 
-@pytest.mark.parametrize("name", ["landing-v3-tune-0-baseline", "landing-v3-tune-c-aim-flare",
-                                  "landing-v3-tune-f-lateral"])
-def test_tuning_campaigns_expand_and_load(name):
+@pytest.mark.parametrize("name, n", [("landing-v3-tune-0-baseline", 140),
+                                     ("landing-v3-tune-b-energy", 100),
+                                     ("landing-v3-tune-c-aim-flare", 140),
+                                     ("landing-v3-tune-d-gust-lift", 100),
+                                     ("landing-v3-tune-f-lateral", 140),
+                                     ("landing-v3-tune-a-gamma-rate", 100),
+                                     ("landing-v3-report", 200), ("landing-v3-calm", 7)])
+def test_v3_campaigns_expand_and_load(name, n):
     c = load_campaign(f"campaigns/{name}.yaml")
     samples = ex.expand(c)
-    assert len(samples) == 7 * 20
-    assert {s.drawn["turbulence_seed"] for s in samples} == set(range(100, 120))
+    assert len(samples) == n
+    seeds = {s.drawn["turbulence_seed"] for s in samples}
+    # tuning on 100-119 only, the report on 0-19 only
+    assert seeds == (set(range(100, 120)) if "tune" in name else
+                     set(range(20)) if "report" in name else {0})
     k = len(ex.controllers(c))
     ex.check_samples(c, samples[:k])
