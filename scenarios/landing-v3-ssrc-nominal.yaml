@@ -4,20 +4,18 @@
 # (docs/landing.md, "Landing v3"):
 # (b) energy: the thrust feed-forward (systems/landing/energy.py, E2) and NN3's speed loop on
 #     the inertial speed (a body-x gust no longer drives the throttle);
-# (c) the aim-point flare: the flare's exponential laid over the runway x, ending at
-#     x = 200 m (the pill box's centre), height-error stiffness 1 1/s (the gamma loop's
-#     bandwidth, design aid);
+# (c) the aim-point flare (!AimPointFlare) was measured and dropped: x within 7-40 m (std) of
+#     its aim, but hard landings (sink 1.1-3.0 m/s); the flare stays ABNC+'s sink-rate flare;
 # (d) the constant-lift alpha feed-forward from the measured airspeed (E3);
 # (f) the turn feed-forward (E4), the turn flown at 23.9 deg (ICAO Doc 8168 PANS-OPS Vol. II,
 #     Part III, Sec. 2, Ch. 1, 1.2.4.1: approach turns at 25 deg or 3 deg/s, whichever is
 #     less) and the bank command limited to 30 deg.
 diagram: landing
 base: landing-plus-ssrc-nominal
-description: "ABNC+ v3 SSRC landing, winds, no failure (issue 21: energy loop, aim-point flare, gust lift, turn)"
+description: "ABNC+ v3 SSRC landing, winds, no failure (issue 21: energy loop, gust lift, turn)"
 config:
   controller: !Abnc {speed_signal: inertial}
   feedforward: {thrust: true, gust_lift: true, turn: true}
   trajectory:
     turn_bank_deg: 23.9
-    flare: !AimPointFlare {sink_mps: 0.7, lead_s: 0.7, trigger_height_m: 9.0, aim_x_m: 200.0, k_1_s: 1.0}
   command_limits: {mu_deg: 30.0}
