@@ -81,7 +81,7 @@ def test_ndi_plus_builds_without_the_block():
                                      ("landing-v3-tune-b-energy", 100),
                                      ("landing-v3-tune-c-aim-flare", 140),
                                      ("landing-v3-tune-d-gust-lift", 100),
-                                     ("landing-v3-tune-f-lateral", 140),
+                                     ("landing-v3-tune-f-lateral", 100),
                                      ("landing-v3-tune-a-gamma-rate", 100),
                                      ("landing-v3-report", 200), ("landing-v3-calm", 7)])
 def test_v3_campaigns_expand_and_load(name, n):
