@@ -7,15 +7,11 @@
 # (c) the aim-point flare (!AimPointFlare) was measured and dropped: x within 7-40 m (std) of
 #     its aim, but hard landings (sink 1.1-3.0 m/s); the flare stays ABNC+'s sink-rate flare;
 # (d) the constant-lift alpha feed-forward from the measured airspeed (E3);
-# (f) the turn feed-forward (E4), the turn flown at 23.9 deg (ICAO Doc 8168 PANS-OPS Vol. II,
-#     Part III, Sec. 2, Ch. 1, 1.2.4.1: approach turns at 25 deg or 3 deg/s, whichever is
-#     less) and the bank command limited to 30 deg.
+# (f) the turn feed-forward (E4) with a 23.9 deg turn and a 30 deg bank limit was measured and
+#     dropped: on the tuning seeds it lost the MSRC two-aileron case (0 of 6, 12 km off the path).
 diagram: landing
 base: landing-plus-ssrc-nominal
-description: "ABNC+ v3 SSRC landing, winds, no failure (issue 21: energy loop, gust lift, turn)"
+description: "ABNC+ v3 SSRC landing, winds, no failure (issue 21: energy loop, gust lift)"
 config:
   controller: !Abnc {speed_signal: inertial}
-  feedforward: {thrust: true, gust_lift: true, turn: true}
-  trajectory:
-    turn_bank_deg: 23.9
-  command_limits: {mu_deg: 30.0}
+  feedforward: {thrust: true, gust_lift: true}
