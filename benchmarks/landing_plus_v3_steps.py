@@ -50,8 +50,8 @@ def _get(m, dotted):
 def row(recs):
     n = len(recs)
     ok = [r for _s, r in recs if r["status"] == "ok" and _get(r["metrics"], "pill_box.pass")]
-    worst = Counter((_get(r["metrics"], "pill_box.worst") if r["status"] == "ok" else r["status"])
-                    for _s, r in recs if r not in ok)
+    worst = Counter(((_get(r["metrics"], "pill_box.worst") or "no touchdown")
+                     if r["status"] == "ok" else r["status"]) for _s, r in recs if r not in ok)
     val = {k: [v for _s, r in recs if (v := _get(r["metrics"], k)) is not None]
            for k in ("pill_box.x.value", "pill_box.sink_rate.value", "flare.trigger_V_error_mps",
                      "throttle.saturated_s", "envelope.phi_max_abs_deg")}
