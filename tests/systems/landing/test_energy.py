@@ -135,12 +135,16 @@ def test_bad_values_name_the_field(kw, field):
 @pytest.mark.parametrize("bank_deg", [20.0, 25.0, 40.0])
 def test_turn_bank_against_the_full_f16_turn_trim(bank_deg):
     """(E4) at the speed and turn radius of the 6-DOF coordinated-turn trim gives back the
-    trim's wind-axes bank mu (the model's own wind_axes; phi is larger by the alpha
-    geometry) within 0.2 deg."""
+    trim's wind-axes bank mu (the kinematic relation of S&L Sec. 2.4; phi is larger by the
+    alpha geometry) within 0.2 deg."""
     tr = f16trim.trim_turn(83.0, 600.0, math.radians(bank_deg), PLANT)
     R = 83.0 / abs(tr.turn_rate)
-    _xd, extras = f16m.evaluate(tr.state.tolist(), tr.controls.tolist(), [0.0, 0.0, 0.0], PLANT)
-    mu = f16m.wind_axes(tr.state.tolist(), [0.0, 0.0, 0.0], extras)[0]
+    # the wind-axes bank of the trim (zero wind) from (alpha, beta, phi, theta)
+    al, be, ph, th = (float(tr.state[i]) for i in (1, 2, 3, 4))
+    smcg = (math.sin(th) * math.cos(al) * math.sin(be) + math.sin(ph) * math.cos(th) * math.cos(be)
+            - math.sin(al) * math.sin(be) * math.cos(ph) * math.cos(th))
+    cmcg = math.sin(th) * math.sin(al) + math.cos(al) * math.cos(ph) * math.cos(th)
+    mu = math.atan2(smcg, cmcg)
     assert math.degrees(turn_bank(83.0, 0.0, G, R)) == pytest.approx(math.degrees(abs(mu)),
                                                                       abs=0.2)
 
