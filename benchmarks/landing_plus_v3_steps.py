@@ -6,7 +6,7 @@ deviation, [min, max]), the sink rate (median, max), the airspeed error at the f
     .venv/bin/python benchmarks/landing_plus_v3_steps.py CAMPAIGN[=OUTDIR] [...] [--by-seed]
 
 CAMPAIGN is campaigns/NAME.yaml's NAME (or a path); OUTDIR its --out folder (default
-out/campaigns/NAME).  Reads OUTDIR/journal.jsonl, so a campaign stopped early is tabled as
+results/campaigns/NAME when it holds a journal, else out/campaigns/NAME).  Reads OUTDIR/journal.jsonl, so a campaign stopped early is tabled as
 far as it ran (the counts say how many samples each row has).  Prints markdown.
 """
 import argparse
@@ -23,7 +23,10 @@ def load(name_out: str):
     name, _, out = name_out.partition("=")
     path = name if name.endswith(".yaml") else f"campaigns/{name}.yaml"
     stem = Path(path).stem
-    out = Path(out or f"out/campaigns/{stem}")
+    if not out:
+        committed = Path(f"results/campaigns/{stem}")
+        out = committed if (committed / "journal.jsonl").exists() else f"out/campaigns/{stem}"
+    out = Path(out)
     c = load_campaign(path)
     samples = {s.index: s for s in ex.expand(c)}
     rows = defaultdict(list)
