@@ -6,10 +6,11 @@ OUT    ?= out
 
 .PHONY: setup demo test test-full bench clean graphviz
 
-$(VENV)/.installed: pyproject.toml
+# constraints.txt pins the tested set (pyproject.toml keeps the ranges for library users).
+$(VENV)/.installed: pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -e '.[test,campaigns,speed]'
+	$(PY) -m pip install --quiet -c constraints.txt -e '.[test,campaigns,speed,gallery]'
 	touch $@
 
 setup: $(VENV)/.installed
