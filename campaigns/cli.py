@@ -23,7 +23,7 @@ from typing import Optional
 from neuroadapt.campaigns import expand as ex
 from neuroadapt.campaigns import execute, plots, results
 from neuroadapt.campaigns.spec import list_campaigns, load_campaign
-from neuroadapt.scenarios.artifacts import prepare_out_dir
+from neuroadapt.scenarios.artifacts import prepare_out_dir, provenance
 from neuroadapt.scenarios.folder_lock import FolderLock
 from neuroadapt.scenarios.loading import ScenarioError
 
@@ -135,7 +135,8 @@ def _run_and_write(campaign, todo, out: Path, journal, engine, *, workers, sched
             "controllers": len(ex.controllers(campaign)),
             "samples_requested": samples, "resumed": skipped,
             "journal_skipped": journal.skipped,
-            "elapsed_s": round(time.perf_counter() - t0, 2), "interrupted": interrupted}
+            "elapsed_s": round(time.perf_counter() - t0, 2), "interrupted": interrupted,
+            "provenance": provenance()}
     # every file whole or not at all (results.write_atomic): a kill while they are written
     # leaves the previous file or the new one
     table = results.rows(campaign, todo, records)
@@ -162,7 +163,10 @@ def _cmd_campaign(args) -> int:
         c = by.setdefault(r["controller"], [0, 0])
         c[0] += 1
         c[1] += bool(r["success"])
-    print(f"{run.name}: {plural(len(t), 'sample')} ({results.draws_text(run.info)}) in "
+    total = run.info["samples_total"]
+    ran = (f"{len(t)} of {total} samples (--samples {run.info['samples_requested']})"
+           if len(t) < total else plural(len(t), "sample"))
+    print(f"{run.name}: {ran} ({results.draws_text(run.info)}) in "
           f"{run.info['elapsed_s']} s ({run.info['engine']}, {plural(run.info['workers'], 'worker')})"
           + (f", {run.info['resumed']} resumed from the journal" if run.info["resumed"] else ""))
     for c, (n, ok) in by.items():

@@ -7,6 +7,9 @@
                                          and print a short summary (--json: the metrics)
   neuroadapt diagram NAME [--depth N]    the block diagram (.dot, and .svg with graphviz)
   neuroadapt campaign NAME [--workers N] sweeps and Monte Carlo over a scenario (docs/campaigns.md)
+  neuroadapt gallery [--quick] [--out DIR]
+                                         every paper's claims beside our runs, one offline page
+                                         (docs/gallery.md)
 
 Exit codes: 0 ok, 1 internal error (a bug in neuroadapt: the traceback is printed),
 2 bad input (scenario, key, value, option, output folder; also a full disk on stdout),
@@ -52,14 +55,49 @@ def out_dir(option: "str | None", default: Path) -> Path:
     return Path(option)
 
 
+def _lineage(name: str) -> list[str]:
+    """The scenario's ``base:`` chain, the scenario first, then its family (``diagram:``)."""
+    from neuroadapt.scenarios.loading import read_yaml, scenario_path
+
+    chain, fam, path = [], None, scenario_path(name)
+    while path is not None and path.stem not in chain:
+        chain.append(path.stem)
+        raw = read_yaml(path)
+        if raw.get("diagram") and fam is None:
+            fam = str(raw["diagram"])
+        path = scenario_path(raw["base"]) if raw.get("base") else None
+    return chain + [fam or "?"]
+
+
 def _cmd_list(args) -> int:
+    """Grouped by paper (legend.PAPERS), each base scenario before its variants."""
+    from neuroadapt.scenarios import legend
     from neuroadapt.scenarios.loading import list_scenarios
-    rows = list_scenarios()
-    w = max((len(r[0]) for r in rows), default=10)
-    wf = max((len(r[1]) for r in rows), default=10)
-    print(f"{'scenario':<{w}}  {'diagram':<{wf}}  description")
-    for name, fam, desc in rows:
-        print(f"{name:<{w}}  {fam:<{wf}}  {desc}")
+    rows = {name: desc for name, _, desc in list_scenarios()}
+    lin = {n: _lineage(n) for n in rows}
+    fam = {n: lin[n][-1] for n in rows}
+    wf = max((len(f) for f in fam.values()), default=10)
+    fams = list(legend.PAPERS)
+    kids: dict = {}
+    for n in rows:
+        kids.setdefault(lin[n][1] if len(lin[n]) > 2 else None, []).append(n)
+
+    def tree(n, depth):                          # each base, then its variants under it
+        yield n, depth
+        for k in sorted(kids.get(n, [])):
+            yield from tree(k, depth + 1)
+
+    roots = sorted(kids.get(None, []), key=lambda n: (legend.PAPERS.get(fam[n], ("999", ""))[0],
+                                                      fams.index(fam[n]) if fam[n] in fams else 99, n))
+    order = [x for r in roots for x in tree(r, 0)]
+    w = max(len(n) + 2 * d for n, d in order) + 2
+    paper = None
+    for i, (n, depth) in enumerate(order):
+        p = legend.PAPERS.get(fam[n], ("-", "other"))
+        if p != paper:
+            paper = p
+            print(f"{'' if i == 0 else chr(10)}paper {p[0]}: {p[1]}")
+        print(f"  {'  ' * depth + n:<{w}}{fam[n]:<{wf}}  {rows[n]}")
     return 0
 
 
@@ -90,7 +128,8 @@ class _Progress:
 
 #: keys of every run's metrics that the summary line states itself (or leaves to the files)
 _BASE_KEYS = ("scenario", "status", "reason", "seed", "overrides", "sim_time_s", "wall_time_s",
-              "real_time_factor", "windows_s", "null_reasons", "null_reason")
+              "real_time_factor", "windows_s", "null_reasons", "null_reason", "provenance",
+              "plausibility")
 _HEADLINES = 8      # at most this many metric lines in the summary
 
 
@@ -153,9 +192,7 @@ def _cmd_run(args) -> int:
     m = result.metrics
     if args.json:
         print(json.dumps(m, indent=2))
-    else:
-        if result.analysis and not args.quiet:
-            print(result.analysis.rstrip("\n") + "\n")
+    else:                             # the analysis block stays in analysis.md / report.md
         lines = summary(result, out)
         print("\n".join([lines[0], lines[-1]] if args.quiet else lines))
     return {"ok": 0, "diverged": 3, "interrupted": 130}[m["status"]]

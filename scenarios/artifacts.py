@@ -1,5 +1,11 @@
 """What a run leaves on disk: metrics.json, timeseries.npz, plots, scenario.yaml,
-the block diagram (diagram.dot, diagram.svg), report.md and the family's extra files."""
+the block diagram (diagram.dot, diagram.svg), report.md and the family's extra files.
+
+Every run's metrics.json, report.md and scenario.yaml header carry its provenance
+(``provenance()``: Python, drake, numpy, scipy, matplotlib and neuroadapt's version and
+commit) and metrics.json its plausibility check (``scenarios.plausibility``).
+"""
+import functools
 import html
 import json
 import math
@@ -91,6 +97,52 @@ def json_safe(obj):
     if isinstance(obj, np.ndarray):
         return json_safe(obj.tolist())
     return obj
+
+
+PROVENANCE_PACKAGES = ("drake", "numpy", "scipy", "matplotlib")
+
+
+@functools.lru_cache(maxsize=1)
+def provenance() -> dict:
+    """What a result was made with: the versions of Python and of the packages that
+    change numbers (drake, numpy, scipy, matplotlib), neuroadapt's version and the git
+    commit of its source (``dirty`` when the tracked files differ from it; ``unknown``
+    outside a git checkout)."""
+    import platform
+    from importlib import metadata
+
+    import neuroadapt
+
+    out = {"python": platform.python_version()}
+    for name in PROVENANCE_PACKAGES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = None
+    out["neuroadapt"] = neuroadapt.__version__
+    root = Path(__file__).resolve().parents[1]
+    commit, dirty = "unknown", None
+    try:
+        r = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
+                           timeout=10)
+        if r.returncode == 0 and r.stdout.strip():
+            commit = r.stdout.strip()
+            d = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], cwd=root,
+                               capture_output=True, text=True, timeout=10)
+            dirty = bool(d.stdout.strip()) if d.returncode == 0 else None
+    except (OSError, subprocess.SubprocessError):
+        pass
+    out["commit"] = commit
+    out["dirty"] = dirty
+    return out
+
+
+def provenance_text(prov: dict) -> str:
+    """One line: ``neuroadapt 0.1.0 (commit abc1234), Python 3.11.2, drake 1.51.1, ...``."""
+    c = prov.get("commit") or "unknown"
+    commit = (c[:12] if c != "unknown" else c) + (", uncommitted changes" if prov.get("dirty") else "")
+    return (f"neuroadapt {prov.get('neuroadapt')} (commit {commit}), Python {prov.get('python')}, "
+            + ", ".join(f"{n} {prov.get(n)}" for n in PROVENANCE_PACKAGES))
 
 
 def base_metrics(scenario, data: RunData) -> dict:
@@ -186,7 +238,7 @@ def _cell(v) -> str:
     return value_text(v).replace("|", "\\|")
 
 
-_HEADER_KEYS = ("scenario", "status", "reason", "overrides")
+_HEADER_KEYS = ("scenario", "status", "reason", "overrides", "provenance", "plausibility")
 
 
 def _text(s: str) -> str:
@@ -374,7 +426,17 @@ def write_report(scenario, metrics: dict, out: Path, files, analysis: Optional[s
              f"(real-time factor {_cell(m['real_time_factor'])})",
              f"- integrator: {ic.integration_scheme}, max step {fmt(ic.max_step_size)} s, "
              + (f"error control, accuracy {fmt(ic.accuracy)}" if ic.use_error_control else "fixed step"),
+             f"- made with: {provenance_text(m.get('provenance') or provenance())}",
              ""]
+    pl = m.get("plausibility")
+    if pl is not None:
+        lines += ["## Plausibility", "",
+                  f"{pl['checked']} limit{'s' if pl['checked'] != 1 else ''} declared by the family "
+                  f"(`scenarios/families/{scenario.family_name}.py`, `PLAUSIBILITY`); "
+                  + (f"{len(pl['violations'])} exceeded:" if pl["violations"] else "none exceeded."), ""]
+        lines += [f"- **{_text(v['name'])}**: {_cell(v['value'])} {v['unit']} > {_cell(v['max'])} "
+                  f"(`{v['metric']}`; source: {_text(v['source'])})" for v in pl["violations"]]
+        lines += [""] if pl["violations"] else []
     rep = _Report(scenario.family_name, scenario.name)
     lines += rep.legend_lines()
     lines += ["## Metrics", ""] + rep.metrics(m)
@@ -397,13 +459,19 @@ def write_report(scenario, metrics: dict, out: Path, files, analysis: Optional[s
 def write_all(scenario, closed_loop, data: RunData, metrics: dict, out: Path,
               analysis: Optional[str] = None) -> list[Path]:
     """Every artifact of a run into ``out`` (already checked by prepare_out_dir)."""
+    from neuroadapt.scenarios import plausibility
+
     out = Path(out)
     files = []
+    prov = provenance()
+    metrics["plausibility"] = plausibility.check(scenario.family_name, metrics)
+    metrics["provenance"] = dict(prov)
     p = out / "metrics.json"
     p.write_text(json.dumps(metrics, indent=2) + "\n")
     files.append(p)
     p = out / "scenario.yaml"
-    p.write_text(scenario.to_yaml())
+    p.write_text(f"# resolved scenario {scenario.name}; made with {provenance_text(prov)}\n"
+                 + scenario.to_yaml())
     files.append(p)
     files.append(write_timeseries(data, out / "timeseries.npz"))
     files += [Path(f) for f in scenario.family.plots(data, scenario.config, out)]

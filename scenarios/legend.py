@@ -34,6 +34,17 @@ class Entry:
 
 E = Entry
 
+#: family -> (paper, design): ``neuroadapt list`` groups the scenarios by it (docs/papers.md)
+PAPERS = {
+    "short_period_abnc": ("000", "ABNC, linear short-period demo"),
+    "landing": ("000", "ABNC, F-16 landing"),
+    "f16_open_loop": ("000", "F-16 model checks (trim, open loop)"),
+    "rbv": ("001", "NN robust adaptive dynamic inversion, reusable booster"),
+    "manipulator": ("002", "Elman and adaptive-RBF compensators, two-link arm"),
+    "helicopter": ("003", "prescribed-performance backstepping + RBF + DOB, helicopter"),
+    "crane": ("004", "adaptive HJI sliding mode + two RBF networks, 3-D crane"),
+}
+
 COMMON = {
     "seed": E("random seed of the run (turbulence, initial draws)"),
     "sim_time_s": E("simulated time reached", "s"),

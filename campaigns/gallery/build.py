@@ -12,6 +12,12 @@
    ``quick_samples`` samples of an envelope campaign and the first
    ``QUICK_ABLATION_DRAWS`` draw(s) (all controllers) of an ablation.
 3. The page: ``page.write_page`` (index.html + assets/).
+
+A campaign whose results are committed under ``results/campaigns/NAME/`` (results.csv,
+results.json with its commit and versions) is read from there, not run again, unless
+``--rerun``; a seed campaign (``seeds: true`` in the claims file) without committed
+results is *not run* unless ``--rerun``.  The page says which campaigns it read and
+which it ran.
 """
 import json
 import os
@@ -33,6 +39,7 @@ from neuroadapt.scenarios.artifacts import prepare_out_dir
 from neuroadapt.scenarios.loading import ScenarioError
 
 QUICK_ABLATION_DRAWS = 1        # --quick: the first draw of each ablation (every controller): a smoke test
+RESULTS_DIR = Path(__file__).resolve().parents[2] / "results" / "campaigns"
 
 
 @dataclass
@@ -54,6 +61,8 @@ class CampaignResult:
     spec: object = None
     samples: Optional[int] = None     # the --samples limit of this build (None: all)
     error: str = ""                   # the campaign could not run (bad file, engine error)
+    source: str = "run"               # "run" by this build, or "committed" (results/campaigns/NAME)
+    provenance: dict = field(default_factory=dict)   # commit and versions of the results
 
 
 @dataclass
@@ -71,6 +80,8 @@ class Gallery:
     started_utc: str
     elapsed_s: float = 0.0
     command: str = ""
+    rerun: bool = False
+    quick_runs: set = field(default_factory=set)     # runs this build shortened (quick_set)
 
 
 def _family(scenario: str) -> Optional[str]:
@@ -118,16 +129,18 @@ def plan_runs(papers: list[Paper], quick: bool) -> dict[str, RunDef]:
 
 
 def plan_campaigns(papers: list[Paper], quick: bool) -> dict[str, list[tuple[str, str, Optional[int]]]]:
-    """paper -> [(campaign, role, samples limit)]; a shipped file only (missing: not built)."""
+    """paper -> [(campaign, role, samples limit)]; a shipped file only (missing: not built).
+    role: ``envelope``, ``seeds`` (a seed campaign, read from results/) or ``ablation``."""
     abl = ablation_campaigns(papers)
     out = {}
     for p in papers:
         items = []
         for c in p.campaigns:
+            role = "seeds" if c.seeds else "envelope"
             if quick and c.quick_samples <= 0:
-                items.append((c.name, "envelope", 0))
+                items.append((c.name, role, 0))
                 continue
-            items.append((c.name, "envelope", c.quick_samples if quick else (c.samples or None)))
+            items.append((c.name, role, c.quick_samples if quick else (c.samples or None)))
         for name in abl[p.paper]:
             items.append((name, "ablation", -QUICK_ABLATION_DRAWS if quick else None))
         out[p.paper] = items
@@ -163,10 +176,44 @@ def provenance() -> dict:
         load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
     except OSError:
         load = ""
+    from neuroadapt.scenarios.artifacts import provenance as versions
+
     return {"commit": commit or "unknown", "commit_date": _git("log", "-1", "--format=%cI"),
             "dirty": dirty, "cpu": cpu or platform.processor() or platform.machine(),
             "cores": cores, "load_start": load, "python": platform.python_version(),
-            "host": platform.node()}
+            "host": platform.node(), "versions": versions()}
+
+
+def _typed(v: str):
+    """A results.csv cell back as the value it was written from (results._csv_cell)."""
+    if v == "":
+        return None
+    if v in ("true", "false"):
+        return v == "true"
+    try:
+        f = float(v)
+    except ValueError:
+        return v
+    return int(f) if v.lstrip("-").isdigit() else f
+
+
+def committed(name: str, root: Path = None) -> Optional[tuple[list, dict]]:
+    """(table, info) of the committed results/campaigns/NAME/ (None when there are none);
+    info is results.json without its samples (engine, counts, commit and versions)."""
+    folder = Path(root or RESULTS_DIR) / name
+    if not (folder / "results.csv").is_file():
+        return None
+    from neuroadapt.campaigns.results import read_csv
+
+    table = [{k: _typed(v) for k, v in r.items()} for r in read_csv(folder / "results.csv")]
+    info = {}
+    if (folder / "results.json").is_file():
+        try:
+            doc = json.loads((folder / "results.json").read_text())
+            info = {k: v for k, v in doc.items() if k != "samples"}
+        except ValueError:
+            info = {"note": "results.json unreadable"}
+    return table, info
 
 
 def _preload(defs) -> list[str]:
@@ -179,7 +226,8 @@ def _preload(defs) -> list[str]:
 
 
 def run_all(out: Path, papers: list[Paper], *, quick: bool, workers: int,
-            scheduler: Optional[str], resume: bool, stream=None) -> Gallery:
+            scheduler: Optional[str], resume: bool, stream=None, rerun: bool = False,
+            results_dir: Optional[Path] = None) -> Gallery:
     stream = stream if stream is not None else sys.stderr
     out = prepare_out_dir(out)
     run_dir = out / "runs"
@@ -221,6 +269,26 @@ def run_all(out: Path, papers: list[Paper], *, quick: bool, workers: int,
             if not (CAMPAIGN_DIR / f"{name}.yaml").exists():
                 res.error = "not shipped (no campaigns/%s.yaml in this commit)" % name
                 continue
+            done = None if rerun else committed(name, results_dir)
+            if done is not None:
+                try:
+                    camp = load_campaign(name)
+                    res.spec = camp.spec
+                    from neuroadapt.campaigns import plots
+
+                    cout.mkdir(parents=True, exist_ok=True)
+                    res.table, res.info = done
+                    res.figures = [Path(f) for f in plots.all_plots(camp, res.table, cout)]
+                except (ScenarioError, ValueError, OSError, KeyError) as exc:
+                    res.error = f"committed results unreadable: {type(exc).__name__}: {exc}"
+                res.source = "committed"
+                res.provenance = dict(res.info.get("provenance") or {})
+                continue
+            if role == "seeds" and not rerun:
+                res.error = (f"not run: no committed results/campaigns/{name}/results.csv "
+                             f"(neuroadapt gallery --rerun runs it, or neuroadapt campaign {name} "
+                             f"--workers 2 --out results/campaigns/{name})")
+                continue
             if limit == 0:
                 res.error = "not run by --quick (the full gallery runs it)"
                 continue
@@ -246,10 +314,13 @@ def run_all(out: Path, papers: list[Paper], *, quick: bool, workers: int,
     return Gallery(out, papers, quick, runs, defs, camps, planned,
                    engine=(f"dask ({scheduler})" if scheduler else
                            ("in-process" if workers == 1 else "process pool")),
-                   workers=workers, resumed=resumed, started_utc=started)
+                   workers=workers, resumed=resumed, started_utc=started, rerun=rerun,
+                   quick_runs={d.name for d in defs.values()
+                               if quick and any(r.name == d.name and r.quick_set
+                                                for p in papers for r in p.runs)})
 
 
-def command_line(out, workers, scheduler, quick, resume) -> str:
+def command_line(out, workers, scheduler, quick, resume, rerun=False) -> str:
     parts = ["neuroadapt", "gallery", "--out", str(out)]
     if workers is not None:
         parts += ["--workers", str(workers)]
@@ -259,11 +330,14 @@ def command_line(out, workers, scheduler, quick, resume) -> str:
         parts.append("--quick")
     if resume:
         parts.append("--resume")
+    if rerun:
+        parts.append("--rerun")
     return " ".join(parts)
 
 
 def build(out="out/gallery", *, workers: Optional[int] = None, scheduler: Optional[str] = None,
-          quick: bool = False, resume: bool = False, stream=None, claims_dir=None) -> Path:
+          quick: bool = False, resume: bool = False, stream=None, claims_dir=None,
+          rerun: bool = False, results_dir=None) -> Path:
     """Run everything and write ``out/index.html``; returns its path."""
     from neuroadapt.campaigns.cli import default_workers
     from neuroadapt.campaigns.gallery import page
@@ -275,7 +349,7 @@ def build(out="out/gallery", *, workers: Optional[int] = None, scheduler: Option
         raise ScenarioError(f"--workers: must be >= 1 (got {n})")
     papers = load_all() if claims_dir is None else load_all(Path(claims_dir))
     g = run_all(Path(out), papers, quick=quick, workers=n, scheduler=scheduler, resume=resume,
-                stream=stream)
-    g.command = command_line(out, workers, scheduler, quick, False)
+                stream=stream, rerun=rerun, results_dir=results_dir)
+    g.command = command_line(out, workers, scheduler, quick, False, rerun)
     g.elapsed_s = time.perf_counter() - t0
     return page.write_page(g, prov, t0)

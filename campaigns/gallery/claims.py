@@ -54,6 +54,7 @@ class Run:
     set: list[str] = field(default_factory=list)        # overrides (full and quick)
     quick: bool = True                     # run it in the --quick gallery
     quick_set: list[str] = field(default_factory=list)  # extra overrides in the quick form
+    expect: str = "ok"                     # the status the claim expects ("diverged": a negative control)
 
 
 @dataclass
@@ -63,25 +64,44 @@ class CampaignRef:
     name: str = ""
     samples: int = 0                       # first N samples in the full gallery; 0: all
     quick_samples: int = 0                 # first N samples in --quick; 0: not run by --quick
+    seeds: bool = False                    # a seed campaign: read from results/campaigns/NAME/
+                                           # (committed), run only by --rerun
 
 
 @dataclass
 class Rule:
-    reproduced: str = ""                   # expressions over ours, baseline, paper and values
-    partly: str = ""
+    reproduced: str = ""                   # the claimed outcome, for the design as published
+    modified: str = ""                     # the same outcome for the modified design ...
+    modification: str = ""                 # ... which this names (ABNC+, the prefilter, ...)
+    parts: dict[str, str] = field(default_factory=dict)   # claimed quantities one by one (partly)
 
 
 @dataclass
 class Why:
     reproduced: str = ""                   # one line each; {name} is replaced by the value
+    modified: str = ""
     partly: str = ""
     not_reproduced: str = ""
+
+
+@dataclass
+class Seeds:
+    """A stochastic claim's campaign: k of n samples of ``controller`` (and ``where``
+    column = value) with success; read from the committed results/campaigns/NAME/."""
+
+    campaign: str = ""
+    controller: str = ""
+    where: dict[str, str] = field(default_factory=dict)
+    rate: float = 0.9                      # the success rate needed (or the paper's own)
+    n_min: int = 20                        # the samples needed for a verdict that is not smoke
 
 
 @dataclass
 class Claim:
     where: str = ""                        # figure or section of the paper
     claim: str = ""
+    quote: str = ""                        # the paper's sentence or number the claim judges
+    reading: str = ""                      # why the rule reads the sentence so (docs/gallery.md)
     paper: str = ""                        # the paper's number or statement, as printed
     ours: str = ""                         # number reference (verdict.py)
     baseline: str = ""                     # number reference of the baseline ("" if none)
@@ -90,6 +110,8 @@ class Claim:
     rule: Rule = field(default_factory=Rule)
     why: Why = field(default_factory=Why)
     docs: str = ""                         # docs/ page (and #anchor) that explains it
+    seeds: Optional[Seeds] = None          # a stochastic claim: judged on a seed campaign
+    modified_seeds: Optional[Seeds] = None  # the same for the modified design (rule.modification)
 
 
 @dataclass
@@ -103,11 +125,20 @@ class Signal:
 
 
 @dataclass
+class Line:
+    """A reference line: its value and what it is (with its source)."""
+
+    at: float = 0.0
+    label: str = ""
+
+
+@dataclass
 class Overlay:
     """One axes, the same signal of several runs drawn over each other."""
 
     title: str = ""
     runs: list[str] = field(default_factory=list)
+    labels: list[str] = field(default_factory=list)   # legend names (the controllers); default: runs
     y: Signal = field(default_factory=Signal)
     x: Optional[Signal] = None             # default: time
     reference: Optional[Signal] = None     # drawn dashed from the first run (the command)
@@ -117,12 +148,19 @@ class Overlay:
     ylim: list[float] = field(default_factory=list)
     logy: bool = False
     equal: bool = False
+    hlines: list[Line] = field(default_factory=list)   # a claimed limit, drawn and named
+    vlines: list[Line] = field(default_factory=list)   # an event time (a shear step, a failure)
+    hband: list[float] = field(default_factory=list)   # [lo, hi] of a claimed box along y
+    vband: list[float] = field(default_factory=list)   # [lo, hi] along x (the pill box's x)
     note: str = ""                         # one line under the figure
 
 
 @dataclass
 class Images:
-    """A PNG of each run (the same file name), side by side."""
+    """A figure of each run (the same file name).  When ``file`` is one of the family's
+    declared plots (``scenarios.plotting.Plot``), the gallery redraws the runs in one
+    figure, a column per run, paired panels sharing their y axis; otherwise the PNGs
+    are shown one under the other at full width."""
 
     title: str = ""
     runs: list[str] = field(default_factory=list)
@@ -148,16 +186,38 @@ class Paper:
     diagrams: list[str] = field(default_factory=list)
     replays: list[str] = field(default_factory=list)
 
+    def claim_id(self, i: int) -> str:
+        """The claim's id on the page and in docs/gallery.md: ``000-5`` (1-based)."""
+        return f"{self.paper}-{i + 1}"
+
 
 def _check(paper: Paper, where: str) -> None:
     names = [r.name for r in paper.runs]
     if len(set(names)) != len(names):
         raise ScenarioError(f"{where}: runs: a scenario is listed twice")
     for i, c in enumerate(paper.claims):
-        if not (c.where and c.claim and c.ours):
-            raise ScenarioError(f"{where}: claims[{i}]: needs where, claim and ours")
-        if not c.rule.reproduced:
+        if not (c.where and c.claim and (c.ours or c.seeds)):
+            raise ScenarioError(f"{where}: claims[{i}]: needs where, claim and ours (or seeds)")
+        if not c.quote:
+            raise ScenarioError(f"{where}: claims[{i}].quote: missing (the paper's sentence or "
+                                f"number the claim judges)")
+        if not c.reading:
+            raise ScenarioError(f"{where}: claims[{i}].reading: missing (why the rule reads the "
+                                f"paper's sentence so)")
+        if not c.rule.reproduced and c.seeds is None:
             raise ScenarioError(f"{where}: claims[{i}].rule.reproduced: missing")
+        if (c.rule.modified or c.modified_seeds is not None) and not c.rule.modification:
+            raise ScenarioError(f"{where}: claims[{i}].rule.modification: missing (name the "
+                                f"modification that rule.modified judges)")
+        for key in ("seeds", "modified_seeds"):
+            sd = getattr(c, key)
+            if sd is not None and not (sd.campaign and sd.controller):
+                raise ScenarioError(f"{where}: claims[{i}].{key}: needs campaign and controller")
+            if sd is not None and not (0 < sd.rate <= 1 and sd.n_min >= 1):
+                raise ScenarioError(f"{where}: claims[{i}].{key}: rate must be in (0, 1] and "
+                                    f"n_min >= 1")
+        if c.rule.parts and not c.why.partly:
+            raise ScenarioError(f"{where}: claims[{i}].why.partly: missing (rule.parts is set)")
     for i, f in enumerate(paper.figures):
         for r in f.runs:
             if r not in names:

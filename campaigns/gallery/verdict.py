@@ -19,18 +19,38 @@ that is missing (a run that gave no number) makes every comparison it enters fal
 so the rule does not hold.  The verdict is ``reproduced`` if that rule holds, else
 ``partly`` if that rule holds, else ``not reproduced``; ``not run`` when the run
 behind ``ours`` was not made (the quick form, a campaign that is not shipped).
+
+The vocabulary (``VERDICTS``, docs/gallery.md):
+
+- *reproduced*: the claim's ``rule.reproduced`` holds for the design as published;
+- *reproduced with a modification*: it does not, but ``rule.modified`` (the same outcome
+  for the modified design the claim names in ``rule.modification``) holds;
+- *partly*: neither, but some of the claim's quantities (``rule.parts``, each a claimed
+  quantity on its own) hold; the why line says which hold and which do not;
+- *not reproduced*: none of that; a claimed outcome that does not happen is this, whatever
+  else happens (flying to touchdown is not landing in the box);
+- *not run*: a run or campaign the rule reads was not made.
+
+A stochastic claim (``seeds``: turbulence or a random draw) is judged on a campaign's
+samples as k successes of n, with a 95 % Wilson interval: *reproduced* needs n >= n_min
+(20) and k/n >= rate (0.9, or the rate the paper states).  ``smoke`` marks a verdict made
+from fewer draws than the full form (the quick gallery, n < n_min): the page labels it and
+counts it apart.
 """
 import ast
 import math
 import re
 from dataclasses import dataclass
-from typing import Any, Optional
+from typing import Any, Optional, Sequence
 
 import numpy as np
 
 _REF = re.compile(r"^(?:campaign/(?P<camp>[^/]+)/(?P<ctrl>[^:]+)|(?P<run>[^:]+)):(?P<rest>.+)$")
 _STAT = re.compile(r"^(?P<stat>[a-z_0-9]+)(?:\((?P<col>[^)]*)\))?$")
 STATS = ("mean", "std", "min", "max", "p5", "p50", "p95", "success_rate", "n", "n_ok")
+REPRODUCED, MODIFIED, PARTLY, NOT_REPRODUCED, NOT_RUN = (
+    "reproduced", "reproduced with a modification", "partly", "not reproduced", "not run")
+VERDICTS = (REPRODUCED, MODIFIED, PARTLY, NOT_REPRODUCED, NOT_RUN)
 
 
 @dataclass
@@ -287,13 +307,47 @@ def why_line(template: str, names: dict) -> str:
         raise RuleError(f"why {template!r}: {exc}") from None
 
 
+def wilson(k: int, n: int, z: float = 1.959963984540054) -> tuple:
+    """The 95 % Wilson score interval of a proportion k/n (E. B. Wilson, JASA 1927):
+    centre (k + z^2/2) / (n + z^2), half-width z sqrt(k(n-k)/n + z^2/4) / (n + z^2)."""
+    if n <= 0:
+        return (None, None)
+    c = (k + z * z / 2) / (n + z * z)
+    h = z * math.sqrt(k * (n - k) / n + z * z / 4) / (n + z * z)
+    return (max(0.0, c - h), min(1.0, c + h))
+
+
+def _truthy(v) -> bool:
+    return v is True or (isinstance(v, str) and v.strip().lower() == "true")
+
+
+def seed_count(rows: list, seeds) -> dict:
+    """k of n for a claim's ``seeds`` (claims.Seeds): the samples of ``seeds.controller``
+    whose columns match ``seeds.where``; a sample counts as a success when its ``success``
+    column is true (a diverged or failed sample is a failure, never left out)."""
+    rs = [r for r in rows if str(r.get("controller")) == seeds.controller
+          and all(str(r.get(c)) == str(v) for c, v in seeds.where.items())]
+    n = len(rs)
+    k = sum(_truthy(r.get("success")) for r in rs)
+    lo, hi = wilson(k, n)
+    return {"k": k, "n": n, "rate": (k / n) if n else None, "ci95": [lo, hi] if n else None}
+
+
+def seeds_meet(count: dict, seeds) -> bool:
+    return count["n"] >= seeds.n_min and count["rate"] is not None and count["rate"] >= seeds.rate
+
+
 @dataclass
 class Verdict:
-    verdict: str                 # reproduced, partly, not reproduced, not run
+    verdict: str                 # one of VERDICTS
     why: str
     ours: Value
     baseline: Optional[Value]
     values: dict
+    smoke: bool = False          # made from fewer draws than the full form
+    parts: Optional[dict] = None          # claimed quantity -> holds (True / False / None)
+    seeds: Optional[dict] = None          # k, n, rate, ci95, campaign, controller, source
+    modified_seeds: Optional[dict] = None
 
 
 def rule_names(expr: str) -> set:
@@ -307,27 +361,89 @@ def rule_names(expr: str) -> set:
     return {n.id for n in ast.walk(tree) if isinstance(n, ast.Name)}
 
 
-def judge(claim, runs: dict, campaigns: dict) -> Verdict:
-    """The claim's verdict from the made runs; ``not run`` when a run its rule reads
-    was not made or failed before it simulated (status error)."""
+def _rule_exprs(rule) -> list[str]:
+    return [rule.reproduced, rule.modified, *rule.parts.values()]
+
+
+def _seed_counts(claim, campaigns: dict, sources: dict) -> tuple:
+    """(published, modified) counts, or a note when a campaign is missing."""
+    out, missing = [], []
+    for sd in (claim.seeds, claim.modified_seeds):
+        if sd is None or not sd.campaign:
+            out.append(None)
+            continue
+        rows = campaigns.get(sd.campaign)
+        if rows is None:
+            missing.append(f"campaign {sd.campaign} not run (no committed results/campaigns/"
+                           f"{sd.campaign}/results.csv; neuroadapt gallery --rerun makes it)")
+            out.append(None)
+            continue
+        c = seed_count(rows, sd)
+        c.update(campaign=sd.campaign, controller=sd.controller, where=dict(sd.where),
+                 n_min=sd.n_min, rate_needed=sd.rate, source=sources.get(sd.campaign, ""))
+        if c["n"] == 0:
+            missing.append(f"campaign {sd.campaign} has no sample of {sd.controller}"
+                           + (f" with {sd.where}" if sd.where else ""))
+        out.append(c)
+    return out[0], out[1], missing
+
+
+def judge(claim, runs: dict, campaigns: dict, quick_runs: Sequence[str] = (),
+          sources: Optional[dict] = None) -> Verdict:
+    """The claim's verdict from the made runs and campaigns (see the module docstring);
+    ``not run`` when a run its rule reads was not made or failed before it simulated
+    (status error), or when its seed campaign has no results.  ``quick_runs``: the runs
+    this build shortened (the quick form), whose verdicts are smoke."""
     ours = resolve(claim.ours, runs, campaigns)
     base = resolve(claim.baseline, runs, campaigns) if claim.baseline else None
     vals = {k: resolve(r, runs, campaigns) for k, r in claim.values.items()}
     refs = {"ours": ours, "baseline": base, **vals}
     names = {k: (v.value if v is not None else None) for k, v in refs.items()}
-    used = rule_names(claim.rule.reproduced) | rule_names(claim.rule.partly)
+    seeds, mseeds, missing = _seed_counts(claim, campaigns, sources or {})
+    for prefix, c in (("", seeds), ("m", mseeds)):
+        if c is not None:
+            names.update({f"{prefix}k": c["k"], f"{prefix}n": c["n"], f"{prefix}rate": c["rate"],
+                          f"{prefix}lo": (c["ci95"] or [None])[0], f"{prefix}hi": (c["ci95"] or [None, None])[1]})
+    used = set().union(*(rule_names(x) for x in _rule_exprs(claim.rule)))
     lacking = [v for k, v in refs.items() if k in used and v is not None and not v.made]
+    if claim.seeds is not None and (seeds is None or seeds["n"] == 0):
+        return Verdict(NOT_RUN, "no verdict: " + "; ".join(missing), ours, base, vals,
+                       seeds=seeds, modified_seeds=mseeds)
     if lacking:
-        return Verdict("not run", "no verdict: " + "; ".join(dict.fromkeys(v.note for v in lacking)),
-                       ours, base, vals)
-    if holds(claim.rule.reproduced, names):
-        verdict, why = "reproduced", claim.why.reproduced
-    elif holds(claim.rule.partly, names):
-        verdict, why = "partly", claim.why.partly
+        return Verdict(NOT_RUN, "no verdict: " + "; ".join(dict.fromkeys(v.note for v in lacking)),
+                       ours, base, vals, seeds=seeds, modified_seeds=mseeds)
+    if claim.seeds is not None:
+        ok = seeds_meet(seeds, claim.seeds)
+        mok = mseeds is not None and mseeds["n"] > 0 and seeds_meet(mseeds, claim.modified_seeds)
+        smoke = seeds["n"] < claim.seeds.n_min
+        parts = None
     else:
-        verdict, why = "not reproduced", claim.why.not_reproduced
+        ok = holds(claim.rule.reproduced, names)
+        mok = bool(claim.rule.modified) and holds(claim.rule.modified, names)
+        smoke = False
+        parts = {k: (None if evaluate(x, names) is None else bool(evaluate(x, names)))
+                 for k, x in claim.rule.parts.items()} or None
+    if ok:
+        verdict, why = REPRODUCED, claim.why.reproduced
+    elif mok:
+        verdict, why = MODIFIED, claim.why.modified
+    elif parts and any(parts.values()):
+        verdict, why = PARTLY, claim.why.partly
+    else:
+        verdict, why = NOT_REPRODUCED, claim.why.not_reproduced
     line = why_line(why, names)
-    notes = [v.note for v in refs.values() if v is not None and v.note and v.value is None]
+    if verdict == MODIFIED and claim.rule.modification:
+        line = f"with {claim.rule.modification}: " + line
+    if parts:
+        held = [k for k, v in parts.items() if v]
+        failed = [k for k, v in parts.items() if not v]
+        line += (" [" + (f"holds: {', '.join(held)}" if held else "none holds")
+                 + (f"; does not hold: {', '.join(failed)}" if failed else "") + "]")
+    notes = [v.note for v in refs.values() if v is not None and v.note and v.value is None] + missing
     if notes:
         line = (line + " " if line else "") + "(" + "; ".join(dict.fromkeys(notes)) + ")"
-    return Verdict(verdict, line, ours, base, vals)
+    read = {r for k, v in refs.items() if k in used and v is not None for r in [v.source]}
+    if any(r in quick_runs for r in read):
+        smoke = True
+    return Verdict(verdict, line, ours, base, vals, smoke=smoke, parts=parts, seeds=seeds,
+                   modified_seeds=mseeds)

@@ -26,6 +26,7 @@ from neuroadapt.diagrams import helicopter as dg
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import WindowSpec, rms, tail_value
 from neuroadapt.scenarios.plotting import Band, Curve, Limits, Panel, Plot, draw
+from neuroadapt.scenarios.plausibility import Limit
 from neuroadapt.systems.helicopter.prescribed_performance import performance_bound
 
 AXES = ("phi", "theta", "psi")
@@ -264,6 +265,13 @@ def analysis(config: dg.Config) -> str:
               f"det A = {np.linalg.det(A):.4f}  (invertible)", "",
               f"hover trim A^-1 (-B): a = {v[0]:.5f} rad, b = {v[1]:.5f} rad, T_T = {v[2]:.4f} N"]
     return "\n".join(lines) + "\n"
+
+
+#: plausibility limits (scenarios.plausibility): controls beyond the paper's plotted range
+PLAUSIBILITY = (
+    Limit("control b beyond the paper's plotted range", "v_c_max_abs[1]", 0.3,
+          "paper 003, Figs. 7-9: the control inputs are plotted within +-0.3 rad", "rad"),
+)
 
 
 FAMILY = Family(config_type=dg.Config, build=dg.build, metrics=metrics, plots=plots,

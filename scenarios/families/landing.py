@@ -19,6 +19,7 @@ from neuroadapt.plants.f16 import trim as f16trim
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import rms
 from neuroadapt.scenarios.plotting import Curve, Limits, Panel, Plot, draw, save
+from neuroadapt.scenarios.plausibility import Limit
 from neuroadapt.systems.landing.allocation import SURFACES, output_names
 from neuroadapt.systems.landing.guidance import LandingPath
 from neuroadapt.systems.landing.stage import STAGE_OUTPUTS
@@ -415,6 +416,16 @@ def analysis(config: dg.Config) -> str:
     lines.append(f"- beta {tf['beta_deg']:+.2f} deg, phi {tf['phi_deg']:+.2f} deg, "
                  f"throttle {tf.get('throttle', float('nan')):.3f}")
     return "\n".join(lines) + "\n"
+
+
+#: plausibility limits (scenarios.plausibility): what a reader would question in a landing
+PLAUSIBILITY = (
+    Limit("bank beyond the path's 40 deg turn by more than 5 deg", "envelope.phi_max_abs_deg", 45.0,
+          "docs/landing-spec.md, path segment 2 (coordinated turn at bank 40 deg)", "deg"),
+    Limit("throttle on a limit for more than a quarter of the flight", "throttle.saturated_s", 0.25,
+          "a speed loop on its stop has no authority (throttle limits [0, 1], docs/landing-spec.md)",
+          "of the run", per_sim_time=True),
+)
 
 
 FAMILY = Family(config_type=dg.Config, build=dg.build, metrics=metrics, plots=plots,

@@ -10,6 +10,7 @@ from neuroadapt.diagrams import short_period_abnc as dg
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import WindowSpec, rms, window_values
 from neuroadapt.scenarios.plotting import Curve, Panel, Plot, draw, figure, save
+from neuroadapt.scenarios.plausibility import Limit
 from neuroadapt.systems.networks import growing_rbf as grbf
 
 FIG3C_TIMES_S = (0.0, 150.0, 250.0, 500.0)
@@ -126,6 +127,13 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
                   frameon=False)
         files.append(save(fig, out_dir / "fig3c_nn2_function.png"))
     return files
+
+
+#: plausibility limits (scenarios.plausibility)
+PLAUSIBILITY = (
+    Limit("elevator command beyond the actuator's +-25 deg", "elevator_command_max_abs_deg", 25.0,
+          "docs/abnc.md: elevator limits +-25 deg (the command is clipped by the actuator)", "deg"),
+)
 
 
 FAMILY = Family(config_type=dg.Config, build=dg.build, metrics=metrics, plots=plots,

@@ -20,123 +20,154 @@ runs:
   - {name: landing-msrc-el-ail, quick: false}
   - {name: landing-msrc-ail-ail, quick: false}
   - {name: landing-ndi-msrc-ail-ail, quick: false}
-  - {name: landing-ssrc-ail-ail}
+  - {name: landing-ssrc-ail-ail, expect: diverged}     # the negative control
 campaigns:
   - {name: short-period-envelope, quick_samples: 6}
   # 336 draws x 3 controllers in the file; the seed is its outermost grid entry, so the first
   # 252 samples are every cell at turbulence seeds 0 and 1 (about 2300 s of CPU)
   - {name: landing-wind-envelope, samples: 252, quick_samples: 0}
+  # the report seeds 0-19 of every paper case (ABNC as published, NDI, ABNC+, NDI+): read from
+  # the committed results/campaigns/landing-report-seeds/ (issue 21); --rerun remakes it
+  - {name: landing-report-seeds, quick_samples: 0, seeds: true}
+  - {name: landing-plus-monte-carlo, quick_samples: 0, seeds: true}
 claims:
   - where: "Fig. 3a, 100-300 s"
     claim: "alpha tracks the periodic pulse commands before the failure"
+    quote: "A simulation of the controller is performed with a series of periodic bidirectional angle of attack command pulses ... The actual and desired angle of attack signals are shown in Fig. 3a."
     paper: "tracks (plot only, no number)"
     ours: "short-period:alpha_nrmse_pre_failure"
     baseline: "short-period-ndi:alpha_nrmse_pre_failure"
     unit: "(rms error / rms command)"
-    rule: {reproduced: "ours <= 0.3", partly: "ours <= 0.6"}
+    rule: {reproduced: "ours <= 0.3"}
+    reading: "The paper prints no number; Fig. 3a shows the response on the command. An rms error of at most 0.3 of the command's rms is read as tracking."
     why:
       reproduced: "rms tracking error {ours} of the command's; the exact linear inverse of this perfectly known model gets {baseline}"
-      partly: "tracks loosely: rms error {ours} of the command's"
       not_reproduced: "rms error {ours} of the command's: it does not track"
     docs: abnc.md
   - where: "Fig. 3a, 300-500 s"
     claim: "after the left elevator hardover (-10 deg at 300 s) the loop stays stable, with a steady bias"
+    quote: "The left elevator failure introduces a bias in the aircraft signal after 300 s. This is because the ABNC by itself does not provide for an integral effect to ensure steady-state tracking."
     paper: "stable, biased (plot only)"
     ours: "short-period:alpha_nrmse_post_failure"
     baseline: "short-period-ndi:alpha_nrmse_post_failure"
     values: {status: "short-period:status", amax: "short-period:alpha_max_abs_deg", pre: "short-period:alpha_nrmse_pre_failure"}
-    rule: {reproduced: "status == 'ok' and amax < 10 and ours > pre", partly: "status == 'ok'"}
+    rule:
+      reproduced: "status == 'ok' and amax < 10 and ours > pre"
+      parts: {stable: "status == 'ok' and amax < 10", biased: "ours > pre"}
+    reading: "Two quantities: stable (the run ends ok and |alpha| stays below 10 deg) and biased (the error after the failure is larger than before it)."
     why:
       reproduced: "bounded (max |alpha| {amax} deg) and biased: the normalised error rises from {pre} to {ours}; the NDI, which keeps the healthy model, gets {baseline}"
-      partly: "the run stays stable but the bias the paper shows is not there ({pre} before, {ours} after)"
-      not_reproduced: "the run does not stay stable ({status})"
+      partly: "status {status}, max |alpha| {amax} deg; normalised error {pre} before, {ours} after"
+      not_reproduced: "the run does not stay stable ({status}) and shows no bias"
     docs: abnc.md
   - where: "Sec. II.E, end"
     claim: "an integral error term in the full controller removes the steady error after the failure"
+    quote: "It is possible to improve the response by introducing an integral error term. This is accomplished in the full ABNC controller"
     paper: "integral term added (no formula, no number)"
     ours: "short-period-integral:alpha_nrmse_post_failure"
     baseline: "short-period:alpha_nrmse_post_failure"
-    rule: {reproduced: "ours <= 0.5 * baseline", partly: "ours < baseline"}
+    rule: {reproduced: "ours <= 0.5 * baseline"}
+    reading: "'Improve the response' of a bias that is there because the law lacks integral action: the post-failure error must at least halve."
     why:
       reproduced: "with the integral term (our k_I reading) the post-failure error is {ours} against {baseline} without it"
-      partly: "the integral term lowers the post-failure error only a little: {ours} against {baseline}"
-      not_reproduced: "the integral term does not lower the post-failure error: {ours} against {baseline}"
+      not_reproduced: "the integral term does not halve the post-failure error: {ours} against {baseline}"
     docs: abnc.md
   - where: "Table 1, calm air (project check)"
     claim: "the ABNC cascade lands inside the pill box (no wind, no failure)"
+    quote: "The success of the landing mission is evaluated based on a successful touchdown in the landing pill box. The pill box conditions are defined in Table 1."
     paper: "pill box: x 100-300 m, |y| < 5 m, sink < 1 m/s, ..."
     ours: "landing-calm:pill_box.pass"
     baseline: "landing-ndi-calm:pill_box.pass"
     values: {x: "landing-calm:touchdown.x_m", sink: "landing-calm:touchdown.sink_rate_mps"}
     rule: {reproduced: "ours == true"}
+    reading: "Calm air has no random element: one run, judged by every row of Table 1."
     why:
       reproduced: "touchdown at x = {x} m, sink rate {sink} m/s, inside every limit"
       not_reproduced: "outside the pill box in calm air (x = {x} m, sink {sink} m/s)"
     docs: landing.md
   - where: "Fig. 6, normal case"
     claim: "SSRC lands inside the pill box in the spec's turbulence and shears"
+    quote: "Figure 6a shows the time history of altitude, velocity, sideslip, and cross track deviation for the complete landing trajectory for both normal and failure cases for the SSRC design."
     paper: "inside the pill box"
     ours: "landing-ssrc-nominal:pill_box.pass"
-    baseline: "landing-ndi-nominal:pill_box.pass"
-    values: {worst: "landing-ssrc-nominal:pill_box.worst", calm: "landing-calm:pill_box.pass"}
-    rule: {reproduced: "ours == true", partly: "calm == true"}
+    values: {worst: "landing-ssrc-nominal:pill_box.worst"}
+    seeds: {campaign: landing-report-seeds, controller: landing-ssrc-nominal}
+    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-ssrc-nominal}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
-      reproduced: "inside the pill box in wind"
-      partly: "outside the box in the spec's winds (worst limit: {worst}); inside in calm air (landing-calm)"
-      not_reproduced: "outside the box in wind (worst limit: {worst}) and in calm air"
+      reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"
+      modified: "{mk} of {mn} seeds inside the box ({mlo:.0%}-{mhi:.0%}); the published design {k} of {n}"
+      not_reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%}); seed 0 misses on: {worst}"
     docs: landing.md
   - where: "Fig. 6, failures"
     claim: "SSRC with the left elevator (-8 deg at 10 s) and left aileron (+8 deg at 8 s) failed lands inside the pill box, in wind"
+    quote: "The failure case corresponds to the left elevator stuck at -8 deg at 10 s and the left aleron stuck at 8 deg at 8 s. ... The result is a successful touchdown under failure meeting all the specifications."
     paper: "inside the pill box"
     ours: "landing-ssrc-el-ail:pill_box.pass"
-    baseline: "landing-ndi-el-ail:pill_box.pass"
-    values: {status: "landing-ssrc-el-ail:status", worst: "landing-ssrc-el-ail:pill_box.worst"}
-    rule: {reproduced: "ours == true", partly: "status == 'ok'"}
+    values: {worst: "landing-ssrc-el-ail:pill_box.worst"}
+    seeds: {campaign: landing-report-seeds, controller: landing-ssrc-el-ail}
+    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-ssrc-el-ail}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
-      reproduced: "inside the pill box with both failures in wind"
-      partly: "flies the whole path to touchdown with both failures, but lands outside the box in wind (worst limit: {worst})"
-      not_reproduced: "does not reach touchdown ({status})"
+      reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"
+      modified: "{mk} of {mn} seeds inside the box ({mlo:.0%}-{mhi:.0%}); the published design {k} of {n}"
+      not_reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%}); seed 0 misses on: {worst}"
     docs: landing.md
   - where: "Fig. 7, normal case"
     claim: "MSRC lands inside the pill box in wind"
+    quote: "Figure 7a shows the time history for the complete landing trajectory for both normal and failure cases for the MSRC implementation of the ABNC."
     paper: "inside the pill box"
     ours: "landing-msrc-nominal:pill_box.pass"
-    values: {status: "landing-msrc-nominal:status", worst: "landing-msrc-nominal:pill_box.worst"}
-    rule: {reproduced: "ours == true", partly: "status == 'ok'"}
+    values: {worst: "landing-msrc-nominal:pill_box.worst"}
+    seeds: {campaign: landing-report-seeds, controller: landing-msrc-nominal}
+    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-msrc-nominal}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
-      reproduced: "inside the pill box in wind"
-      partly: "reaches touchdown but outside the box (worst limit: {worst})"
-      not_reproduced: "does not reach touchdown ({status})"
+      reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"
+      modified: "{mk} of {mn} seeds inside the box ({mlo:.0%}-{mhi:.0%}); the published design {k} of {n}"
+      not_reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%}); seed 0 misses on: {worst}"
     docs: landing.md
   - where: "Fig. 7, failures"
     claim: "MSRC with the Fig. 6 failure pair lands inside the pill box in wind"
+    quote: "The failure case is identical to that for the SSRC in Figs. 6a and 6b. It is seen that the overall trajectory in the case of the MSRC is similar to that for the SSRC results"
     paper: "inside the pill box"
     ours: "landing-msrc-el-ail:pill_box.pass"
-    values: {status: "landing-msrc-el-ail:status", worst: "landing-msrc-el-ail:pill_box.worst"}
-    rule: {reproduced: "ours == true", partly: "status == 'ok'"}
+    values: {worst: "landing-msrc-el-ail:pill_box.worst"}
+    seeds: {campaign: landing-report-seeds, controller: landing-msrc-el-ail}
+    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-msrc-el-ail}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
-      reproduced: "inside the pill box in wind"
-      partly: "reaches touchdown but outside the box (worst limit: {worst})"
-      not_reproduced: "does not reach touchdown ({status})"
+      reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"
+      modified: "{mk} of {mn} seeds inside the box ({mlo:.0%}-{mhi:.0%}); the published design {k} of {n}"
+      not_reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%}); seed 0 misses on: {worst}"
     docs: landing.md
   - where: "Fig. 8"
     claim: "MSRC with both ailerons stuck (+8 / -10 deg at 8 s) lands inside the pill box"
+    quote: "the left aileron is failed to 8 deg and simultaneously the right aileron is also failed to -10 deg at 8 s. It is seen that the MSRC is able to handle the two-aileron failure case."
     paper: "inside the pill box"
     ours: "landing-msrc-ail-ail:pill_box.pass"
-    baseline: "landing-ndi-msrc-ail-ail:pill_box.pass"
-    values: {status: "landing-msrc-ail-ail:status", base_status: "landing-ndi-msrc-ail-ail:status", worst: "landing-msrc-ail-ail:pill_box.worst"}
-    rule: {reproduced: "ours == true", partly: "status == 'ok'"}
+    values: {worst: "landing-msrc-ail-ail:pill_box.worst"}
+    seeds: {campaign: landing-report-seeds, controller: landing-msrc-ail-ail}
+    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-msrc-ail-ail}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
-      reproduced: "inside the pill box with both ailerons stuck; the NDI baseline: {base_status}"
-      partly: "flies the whole path with both ailerons stuck but lands outside the box (worst limit: {worst}); the NDI baseline: {base_status}"
-      not_reproduced: "does not reach touchdown ({status})"
+      reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"
+      modified: "{mk} of {mn} seeds inside the box ({mlo:.0%}-{mhi:.0%}); the published design {k} of {n}"
+      not_reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%}); seed 0 misses on: {worst}"
     docs: landing.md
   - where: "Sec. II.F"
     claim: "negative control: SSRC cannot fly with both ailerons failed"
+    quote: "This method will not work for the case of two similar control surface failures (left and right ailerons)."
     paper: "loses control"
     ours: "landing-ssrc-ail-ail:status"
     values: {t: "landing-ssrc-ail-ail:sim_time_s"}
     rule: {reproduced: "ours == 'diverged'"}
+    reading: "A negative control: the paper says SSRC will not work, so the run must diverge; its divergence is the expected outcome (not counted as a failed run)."
     why:
       reproduced: "diverges at t = {t} s, as the paper says"
       not_reproduced: "the run does not diverge ({ours}), unlike the paper's statement"

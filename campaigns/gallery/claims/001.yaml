@@ -24,10 +24,11 @@ claims:
     ours: "rbv-plus30:alpha_error_rms_deg"
     baseline: "rbv-plus30-ndi:alpha_error_rms_deg"
     unit: deg
-    rule: {reproduced: "ours <= 0.25 * baseline", partly: "ours < baseline"}
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    rule: {reproduced: "ours <= 0.25 * baseline"}
+    reading: "'Reduce the requirement of model accuracy' under the +-30 % error: the network must cut the rms alpha error of the same NDI without it at least 4 times."
     why:
       reproduced: "the network cuts the rms alpha error of the same NDI from {baseline} to {ours} deg"
-      partly: "the network lowers the rms alpha error only a little: {ours} against {baseline} deg"
       not_reproduced: "the network does not lower the alpha error: {ours} against {baseline} deg"
     docs: rbv.md
   - where: "Sec. 5, -30 %"
@@ -36,11 +37,12 @@ claims:
     ours: "rbv-minus30:alpha_error_rms_deg"
     baseline: "rbv-minus30-ndi:alpha_error_rms_deg"
     unit: deg
-    rule: {reproduced: "ours <= 0.25 * baseline", partly: "ours < baseline"}
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    rule: {reproduced: "ours <= 0.25 * baseline"}
+    reading: "As for +30 %: the network must cut the NDI's rms alpha error at least 4 times."
     why:
       reproduced: "rms alpha error {ours} deg against the NDI's {baseline} deg"
-      partly: "a small gain: {ours} against {baseline} deg"
-      not_reproduced: "no gain: {ours} against {baseline} deg"
+      not_reproduced: "less than a 4-fold cut: {ours} against {baseline} deg"
     docs: rbv.md
   - where: "Sec. 5, onset at 20 s"
     claim: "the network adapts when the +30 % error appears as a step mid-flight"
@@ -48,11 +50,12 @@ claims:
     ours: "rbv-onset:alpha_error_rms_deg"
     baseline: "rbv-onset-ndi:alpha_error_rms_deg"
     unit: deg
-    rule: {reproduced: "ours <= 0.25 * baseline", partly: "ours < baseline"}
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    rule: {reproduced: "ours <= 0.25 * baseline"}
+    reading: "As for +30 %: the network must cut the NDI's rms alpha error at least 4 times."
     why:
       reproduced: "rms alpha error {ours} deg against the NDI's {baseline} deg"
-      partly: "a small gain: {ours} against {baseline} deg"
-      not_reproduced: "no gain: {ours} against {baseline} deg"
+      not_reproduced: "less than a 4-fold cut: {ours} against {baseline} deg"
     docs: rbv.md
   - where: "Sec. 5, unstable vehicle"
     claim: "tracking holds for the statically unstable vehicle with +30 % error"
@@ -60,11 +63,12 @@ claims:
     ours: "rbv-unstable:alpha_error_rms_deg"
     baseline: "rbv-unstable-ndi:alpha_error_rms_deg"
     unit: deg
-    rule: {reproduced: "ours <= 0.25 * baseline", partly: "ours < baseline"}
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    rule: {reproduced: "ours <= 0.25 * baseline"}
+    reading: "As for +30 %: the network must cut the NDI's rms alpha error at least 4 times."
     why:
       reproduced: "rms alpha error {ours} deg against the NDI's {baseline} deg"
-      partly: "a small gain: {ours} against {baseline} deg"
-      not_reproduced: "no gain: {ours} against {baseline} deg"
+      not_reproduced: "less than a 4-fold cut: {ours} against {baseline} deg"
     docs: rbv.md
   - where: "Fig. 8, bank"
     claim: "bank is tracked with +30 % moment error"
@@ -72,11 +76,12 @@ claims:
     ours: "rbv-plus30:bank_error_rms_deg"
     baseline: "rbv-plus30-ndi:bank_error_rms_deg"
     unit: deg
-    rule: {reproduced: "ours <= 0.5 * baseline", partly: "ours < baseline"}
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    rule: {reproduced: "ours <= 0.5 * baseline"}
+    reading: "'Improve the robustness' on bank: the network must at least halve the NDI's rms bank error."
     why:
       reproduced: "rms bank error {ours} deg against the NDI's {baseline} deg"
-      partly: "the network helps bank only a little: {ours} against {baseline} deg (the NDI already tracks bank)"
-      not_reproduced: "no gain on bank: {ours} against {baseline} deg"
+      not_reproduced: "the network does not halve the bank error: {ours} against {baseline} deg (the NDI already tracks bank)"
     docs: rbv.md
   - where: "Fig. 8, sideslip"
     claim: "sideslip stays near zero"
@@ -84,10 +89,14 @@ claims:
     ours: "rbv-plus30:beta_error_rms_deg"
     baseline: "rbv-plus30-ndi:beta_error_rms_deg"
     unit: deg
-    rule: {reproduced: "ours <= baseline", partly: "ours < 0.01"}
+    quote: "Fig. 8 (sideslip plotted near zero; no number in the text)"
+    rule:
+      reproduced: "ours < 0.01 and ours <= baseline"
+      parts: {near_zero: "ours < 0.01", no_worse_than_ndi: "ours <= baseline"}
+    reading: "Two quantities: near zero (rms sideslip error below 0.01 deg) and no worse than the NDI without the network."
     why:
       reproduced: "rms sideslip error {ours} deg, the NDI {baseline} deg"
-      partly: "tiny ({ours} deg) but larger than the NDI's {baseline} deg"
+      partly: "rms sideslip error {ours} deg, the NDI {baseline} deg"
       not_reproduced: "rms sideslip error {ours} deg"
     docs: rbv.md
   - where: "Fig. 8, weights"
@@ -95,7 +104,9 @@ claims:
     paper: "bounded (Fig. 8)"
     ours: "rbv-plus30:W_norm_max"
     values: {growing: "rbv-plus30:weights_growing_last_10s", final: "rbv-plus30:W_norm_final"}
+    quote: "Using Lyapunov theory proves the ultimate uniform boundedness of RBV closed loop control system."
     rule: {reproduced: "growing == false"}
+    reading: "Bounded weights: the weight norm is not growing over the last 10 s of the run."
     why:
       reproduced: "||W|| peaks at {ours} and ends at {final}; not growing over the last 10 s"
       not_reproduced: "||W|| still grows over the last 10 s (max {ours})"
@@ -106,7 +117,9 @@ claims:
     ours: "rbv-plus30:alpha_error_rms_deg"
     baseline: "rbv-no-robust:alpha_error_rms_deg"
     unit: deg
+    quote: "the external disturbance and network approximating error are suppressed by robust adaptive control"
     rule: {reproduced: "ours <= 0.9 * baseline"}
+    reading: "The robust term must lower the error of the network alone by at least 10 %."
     why:
       reproduced: "with the robust term {ours} deg, without it {baseline} deg"
       not_reproduced: "with the robust term {ours} deg, without it {baseline} deg: the robust term adds nothing measurable here (baseline = the network without it)"

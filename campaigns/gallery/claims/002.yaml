@@ -12,69 +12,103 @@ runs:
   - {name: manipulator-elman-paper}
   - {name: manipulator-nominal}
 campaigns:
-  - {name: manipulator-robustness, quick_samples: 6}
+  - {name: manipulator-robustness, quick_samples: 6, seeds: true}
 claims:
   - where: "Figs. 2-5"
     claim: "the adaptive RBF law (28)/(33) reaches the reference under the disturbance and the 60 % model error"
+    quote: "The two constructed neural networks reached the theoretical position in the case of unknown perturbations and incomplete dynamic model data"
     paper: "reaches it (plots)"
     ours: "manipulator-rbf-paper:settle_time_s"
     baseline: "manipulator-nominal:settle_time_s"
     values: {status: "manipulator-rbf-paper:status", remedied: "manipulator-rbf:settle_time_s"}
     unit: "s to settle (errors < 0.01 rad for good)"
-    rule: {reproduced: "ours < 15", partly: "remedied < 15"}
+    rule:
+      reproduced: "ours < 15"
+      modified: "remedied < 15"
+      modification: "a reference prefilter (manipulator-rbf; the printed law diverges)"
+    reading: "'Reached the position': every joint error below 0.01 rad for good within 15 s of the 20-s run, with the law as printed."
     why:
       reproduced: "the law as printed settles at {ours} s; the nominal controller never settles"
-      partly: "the law as printed: {status}; with a reference prefilter (manipulator-rbf) it settles at {remedied} s; the nominal controller never settles"
+      modified: "it settles at {remedied} s; the law as printed: {status}; the nominal controller never settles"
       not_reproduced: "neither the printed law ({status}) nor the prefiltered one settles"
     docs: manipulator.md
   - where: "Figs. 6-9"
     claim: "the Elman compensator (14)/(15) reaches the reference"
+    quote: "The two constructed neural networks reached the theoretical position in the case of unknown perturbations and incomplete dynamic model data"
     paper: "reaches it (plots)"
     ours: "manipulator-elman-paper:settle_time_s"
     baseline: "manipulator-nominal:settle_time_s"
     values: {rms: "manipulator-elman-paper:joint_rms_error_rad[0]", tuned: "manipulator-elman:settle_time_s"}
     unit: "s to settle (errors < 0.01 rad for good)"
-    rule: {reproduced: "ours < 15", partly: "tuned < 15"}
+    rule:
+      reproduced: "ours < 15"
+      modified: "tuned < 15"
+      modification: "adaptation gain 1000 instead of the printed 20 (manipulator-elman)"
+    reading: "As for the RBF law: settled within 15 s with the printed gains."
     why:
       reproduced: "the printed gains settle at {ours} s"
-      partly: "with the printed gain 20 it never settles (joint-1 rms {rms} rad); with gain 1000 (manipulator-elman) it settles at {tuned} s"
+      modified: "it settles at {tuned} s; with the printed gain 20 it never settles (joint-1 rms {rms} rad)"
       not_reproduced: "it does not settle, printed gain or raised"
     docs: manipulator.md
   - where: "Sec. 5 (conclusion)"
     claim: "the RBF controller is faster, the Elman compensator more accurate"
+    quote: "although the response speed of the RBF adaptive neural network was faster, its accuracy was lower than that of the Elman neural network"
     paper: "RBF faster, Elman more accurate"
     ours: "manipulator-rbf:settle_time_s"
-    values: {elman_settle: "manipulator-elman:settle_time_s", rbf_rms: "manipulator-rbf:joint_rms_error_rad[0]", elman_rms: "manipulator-elman:joint_rms_error_rad[0]"}
+    values: {elman_settle: "manipulator-elman:settle_time_s", rbf_rms: "manipulator-rbf:joint_rms_error_rad[0]", elman_rms: "manipulator-elman:joint_rms_error_rad[0]", p_rbf: "manipulator-rbf-paper:settle_time_s", p_elman: "manipulator-elman-paper:settle_time_s", p_rbf_rms: "manipulator-rbf-paper:joint_rms_error_rad[0]", p_elman_rms: "manipulator-elman-paper:joint_rms_error_rad[0]"}
     unit: s
-    rule: {reproduced: "ours < elman_settle and elman_rms < rbf_rms", partly: "ours < elman_settle or elman_rms < rbf_rms"}
+    rule:
+      reproduced: "p_rbf < p_elman and p_elman_rms < p_rbf_rms"
+      modified: "ours < elman_settle and elman_rms < rbf_rms"
+      modification: "the prefilter (RBF) and gain 1000 (Elman): the printed laws do not settle"
+      parts: {rbf_faster: "ours < elman_settle", elman_more_accurate: "elman_rms < rbf_rms"}
+    reading: "Two quantities: faster = settles sooner; more accurate = smaller joint-1 rms error over the last 5 s."
     why:
-      reproduced: "RBF settles at {ours} s, Elman at {elman_settle} s; joint-1 rms Elman {elman_rms}, RBF {rbf_rms} rad"
-      partly: "half of it: settle RBF {ours} s, Elman {elman_settle} s; joint-1 rms Elman {elman_rms}, RBF {rbf_rms} rad"
+      reproduced: "as printed: RBF settles at {p_rbf} s, Elman at {p_elman} s; joint-1 rms Elman {p_elman_rms}, RBF {p_rbf_rms} rad"
+      modified: "RBF settles at {ours} s, Elman at {elman_settle} s; joint-1 rms Elman {elman_rms}, RBF {rbf_rms} rad"
+      partly: "settle RBF {ours} s, Elman {elman_settle} s; joint-1 rms Elman {elman_rms}, RBF {rbf_rms} rad"
       not_reproduced: "neither half: settle RBF {ours} s, Elman {elman_settle} s; joint-1 rms Elman {elman_rms}, RBF {rbf_rms} rad"
     docs: manipulator.md
   - where: "Figs. 4, 8"
     claim: "the disturbance is cancelled after about 1 s"
+    quote: "The unknown perturbation was almost completely cancelled after 1 s."
     paper: "about 1 s"
     ours: "manipulator-rbf:disturbance_cancel_time_s"
-    values: {elman: "manipulator-elman:disturbance_cancel_time_s"}
+    values: {elman: "manipulator-elman:disturbance_cancel_time_s", p_elman: "manipulator-elman-paper:disturbance_cancel_time_s"}
     unit: s
-    rule: {reproduced: "ours <= 2 or elman <= 2", partly: "ours <= 5 or elman <= 5"}
+    rule:
+      reproduced: "p_elman <= 2"
+      modified: "ours <= 2 or elman <= 2"
+      modification: "the prefilter (RBF) or gain 1000 (Elman)"
+    reading: "'After 1 s', read as about 1 s: the model + disturbance residual stays below 1 N m from 2 s on at the latest."
     why:
-      reproduced: "the model + disturbance residual stays below 1 N m from {ours} s (RBF) / {elman} s (Elman)"
-      partly: "the residual stays below 1 N m only from {ours} s (RBF) / {elman} s (Elman)"
-      not_reproduced: "the model + disturbance residual falls below 1 N m for good only at {ours} s (RBF) / {elman} s (Elman): the tracking is good, the cancellation is not"
+      reproduced: "the printed Elman law's residual stays below 1 N m from {p_elman} s"
+      modified: "the residual stays below 1 N m from {ours} s (RBF) / {elman} s (Elman)"
+      not_reproduced: "the model + disturbance residual falls below 1 N m for good only at {ours} s (RBF) / {elman} s (Elman), {p_elman} s for the printed Elman law: the tracking is good, the cancellation is not"
     docs: manipulator.md
   - where: "beyond the paper"
-    claim: "both laws hold over model errors 20-90 %, disturbances x0.5-3 and three initial states"
+    claim: "the prefiltered RBF law (manipulator-rbf) settles over model errors 20-90 %, disturbances x0.5-3 and three initial states"
+    quote: "(the paper runs the 60 % model error and one disturbance only)"
     paper: "(60 % and one disturbance only)"
-    ours: "campaign/manipulator-robustness/rbf:success_rate"
-    baseline: "campaign/manipulator-robustness/nominal:success_rate"
-    values: {elman: "campaign/manipulator-robustness/elman:success_rate", n: "campaign/manipulator-robustness/rbf:n"}
-    rule: {reproduced: "ours >= 0.9 and elman >= 0.9", partly: "ours >= 0.5 or elman >= 0.5"}
+    seeds: {campaign: manipulator-robustness, controller: rbf}
+    values: {nominal: "campaign/manipulator-robustness/nominal:success_rate"}
+    rule: {}
+    reading: "A random draw: judged as k of n draws settled within 15 s; reproduced needs n >= 20 and k/n >= 0.9."
     why:
-      reproduced: "settled within 15 s in {ours:.0%} (RBF) and {elman:.0%} (Elman) of {n} draws; nominal {baseline:.0%}"
-      partly: "settled in {ours:.0%} (RBF) and {elman:.0%} (Elman) of {n} draws; nominal {baseline:.0%}"
-      not_reproduced: "settled in {ours:.0%} (RBF) and {elman:.0%} (Elman) of {n} draws"
+      reproduced: "settled in {k} of {n} draws (95 % interval {lo:.0%}-{hi:.0%}); nominal {nominal:.0%}"
+      not_reproduced: "settled in {k} of {n} draws (95 % interval {lo:.0%}-{hi:.0%}); nominal {nominal:.0%}"
+    docs: campaigns.md
+  - where: "beyond the paper"
+    claim: "the Elman compensator with gain 1000 (manipulator-elman) settles over model errors 20-90 %, disturbances x0.5-3 and three initial states"
+    quote: "(the paper runs the 60 % model error and one disturbance only)"
+    paper: "(60 % and one disturbance only)"
+    seeds: {campaign: manipulator-robustness, controller: elman}
+    values: {nominal: "campaign/manipulator-robustness/nominal:success_rate"}
+    rule: {}
+    reading: "A random draw: judged as k of n draws settled within 15 s; reproduced needs n >= 20 and k/n >= 0.9."
+    why:
+      reproduced: "settled in {k} of {n} draws (95 % interval {lo:.0%}-{hi:.0%}); nominal {nominal:.0%}"
+      not_reproduced: "settled in {k} of {n} draws (95 % interval {lo:.0%}-{hi:.0%}); nominal {nominal:.0%}"
     docs: campaigns.md
 figures:
   - !Overlay

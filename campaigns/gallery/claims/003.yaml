@@ -19,7 +19,9 @@ claims:
     ours: "helicopter-ppc:inside_envelope"
     baseline: "helicopter-backstepping:inside_envelope"
     values: {margin: "helicopter-ppc:envelope_margin_min_rad", base_margin: "helicopter-backstepping:envelope_margin_min_rad"}
+    quote: "From the curves in Figures 1-3, it can be seen that the tracking trajectories soon reach the target trajectories, and the tracking errors are bounded in the appointed region."
     rule: {reproduced: "ours == true"}
+    reading: "'Bounded in the appointed region': |e| < rho(t) at every 5-ms plant sample."
     why:
       reproduced: "inside at every 5-ms plant sample, smallest margin {margin} rad (plain backstepping: {base_margin} rad)"
       not_reproduced: "leaves the envelope (smallest margin {margin} rad)"
@@ -29,7 +31,9 @@ claims:
     paper: "inside the envelope"
     ours: "helicopter-ppc-30s:inside_envelope"
     values: {margin: "helicopter-ppc-30s:envelope_margin_min_rad"}
+    quote: "the tracking errors are bounded in the appointed region"
     rule: {reproduced: "ours == true"}
+    reading: "As over 10 s, on a run three times longer than the paper's."
     why:
       reproduced: "inside for 30 s, smallest margin {margin} rad"
       not_reproduced: "leaves the envelope (smallest margin {margin} rad)"
@@ -39,7 +43,9 @@ claims:
     paper: "bounded"
     ours: "helicopter-ppc:status"
     values: {vc: "helicopter-ppc:v_c_max_abs", w: "helicopter-ppc:nn_weight_norm_max"}
+    quote: "thus the closed-loop signals are bounded, and the output trajectories are satisfying the prescribed performance conditions"
     rule: {reproduced: "ours == 'ok'"}
+    reading: "Bounded: the run ends ok (no state leaves the loop's envelope); the plausibility column flags a control beyond the paper's plotted range."
     why:
       reproduced: "the run ends ok; max |v_c| = {vc} (a, b [rad], T_T [N]), network weight norm <= {w}"
       not_reproduced: "the run did not end ok ({ours})"
@@ -51,10 +57,11 @@ claims:
     baseline: "helicopter-no-rbf:tracking_error_rms_last5s_rad[1]"
     values: {w: "helicopter-ppc:nn_weight_norm_max"}
     unit: "rad (theta, last 5 s)"
-    rule: {reproduced: "ours <= 0.9 * baseline", partly: "ours <= 0.97 * baseline"}
+    quote: "the RBF neural network is used to approximate the unknown nonlinear function (Sec. 3)"
+    rule: {reproduced: "ours <= 0.9 * baseline"}
+    reading: "A part of the design earns its place when removing it raises the theta rms error by at least 10 %."
     why:
       reproduced: "theta rms error {ours} rad with the network, {baseline} rad without it"
-      partly: "a small gain: {ours} against {baseline} rad"
       not_reproduced: "theta rms error {ours} rad with the network, {baseline} rad without it (baseline = DOB only): with the printed gains its weights stay below {w}"
     docs: helicopter.md
   - where: "Sec. 3, DOB"
@@ -63,11 +70,12 @@ claims:
     ours: "helicopter-ppc:tracking_error_rms_last5s_rad[1]"
     baseline: "helicopter-no-dob:tracking_error_rms_last5s_rad[1]"
     unit: "rad (theta, last 5 s)"
-    rule: {reproduced: "ours <= 0.5 * baseline", partly: "ours < baseline"}
+    quote: "combining the DOB (67) and neural network update law (66) (Theorem 8)"
+    rule: {reproduced: "ours <= 0.5 * baseline"}
+    reading: "The observer rejects the disturbance when it at least halves the theta rms error of the loop without it."
     why:
       reproduced: "theta rms error {ours} rad with the DOB, {baseline} rad without it (baseline = RBF only)"
-      partly: "a small gain: {ours} against {baseline} rad"
-      not_reproduced: "no gain: {ours} against {baseline} rad"
+      not_reproduced: "less than half: {ours} against {baseline} rad"
     docs: helicopter.md
 figures:
   - !Overlay

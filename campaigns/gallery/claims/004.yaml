@@ -2,7 +2,7 @@
 paper: "004"
 title: "Adaptive HJI sliding mode with two RBF networks: 3-D overhead crane"
 source: "Adaptive HJI Sliding Mode Control of Three Dimensional Overhead Cranes (the project's copy prints neither authors nor venue)"
-summary: "Trolley, bridge and rope length to step targets with the total actuator force limited to 15 N; 20 s per run."
+summary: "Bridge x, trolley y and rope length l to step targets with the total actuator force limited to 15 N; 20 s per run."
 docs: [crane.md]
 families: [crane]
 runs:
@@ -14,59 +14,73 @@ runs:
   - {name: crane-position-friction, quick: false}
 claims:
   - where: "Figs. 3-4"
-    claim: "trolley, bridge and rope length reach the targets (1.0, 0.5, 1.5) m"
+    claim: "bridge x, trolley y and rope length l reach the targets (1.0, 0.5, 1.5) m"
+    quote: "These responses illustrated in Fig. 3 asymptotically converge to desired destinations."
     paper: "reached"
     ours: "crane:targets_reached"
     baseline: "crane-baseline:targets_reached"
     values: {err: "crane:final_error_m", base_err: "crane-baseline:final_error_m"}
     rule: {reproduced: "ours == true"}
+    reading: "Reached: targets_reached (each final error within the family's tolerance, docs/crane.md). The paper's text names the 1.0 m axis the trolley and the 0.5 m one the bridge, its Sec. 4 list the reverse; here x is the bridge, y the trolley (docs/crane.md)."
     why:
-      reproduced: "final errors x, y, l = {err} m; without the networks {base_err} m"
+      reproduced: "final errors x (bridge), y (trolley), l = {err} m; without the networks {base_err} m"
       not_reproduced: "final errors {err} m"
     docs: crane.md
   - where: "Sec. 4 text"
     claim: "the far targets (1, 1, 3) m are reached too"
+    quote: "The control forces drive bridge to move to 1.0 m displacement, trolley to reach to 1.0 m reference and suspended cargo to be lifted to 3 m desired length."
     paper: "reached"
     ours: "crane-far:targets_reached"
     baseline: "crane-far-baseline:targets_reached"
     values: {err: "crane-far:final_error_m"}
     rule: {reproduced: "ours == true"}
+    reading: "As for the near targets."
     why:
       reproduced: "final errors {err} m"
       not_reproduced: "final errors {err} m"
     docs: crane.md
-  - where: "Fig. 5"
+  - where: "Fig. 4"
     claim: "the swing stays below 2 deg"
+    quote: "the cargo vibrations ... are suppressed to the maximum amplitude of 2 degrees and absolutely eliminated at steady states"
     paper: "< 2 deg"
     ours: "crane:swing_max_deg"
     baseline: "crane-baseline:swing_max_deg"
     values: {smooth: "crane-smooth:swing_max_deg"}
     unit: "deg (phi, theta)"
-    rule: {reproduced: "max(ours) < 2", partly: "max(smooth) < 2"}
+    rule:
+      reproduced: "max(ours) < 2"
+      modified: "max(smooth) < 2"
+      modification: "a minimum-jerk reference instead of the step targets (crane-smooth)"
+    reading: "The paper's number: the peak of both swing angles below 2 deg, with the paper's step targets and 15 N limit."
     why:
       reproduced: "peak swing {ours} deg"
-      partly: "with the step targets and the 15 N limit the peak swing is {ours} deg; with a minimum-jerk reference (crane-smooth) {smooth} deg"
+      modified: "peak swing {smooth} deg; with the step targets and the 15 N limit it is {ours} deg"
       not_reproduced: "peak swing {ours} deg, {smooth} deg with the smooth reference"
     docs: crane.md
-  - where: "Fig. 5"
+  - where: "Fig. 4"
     claim: "the swing is removed at rest"
+    quote: "absolutely eliminated at steady states"
     paper: "removed"
     ours: "crane:swing_residual_deg"
     baseline: "crane-baseline:swing_residual_deg"
     unit: "deg, last 2 s"
-    rule: {reproduced: "max(ours) < 0.1", partly: "max(ours) < 0.5"}
+    rule: {reproduced: "max(ours) < 0.1"}
+    reading: "'Absolutely eliminated': below 0.1 deg over the last 2 s of the run."
     why:
       reproduced: "residual swing {ours} deg over the last 2 s; without the networks {baseline} deg"
-      partly: "a residual swing of {ours} deg remains"
       not_reproduced: "a residual swing of {ours} deg remains"
     docs: crane.md
-  - where: "Fig. 6"
+  - where: "Fig. 5"
     claim: "the control force stays within |u| <= 15 N"
+    quote: "It deals with the effects of actuator saturation ... u = sat(v) (Fig. 5: control force of bridge, trolley and cable)"
     paper: "<= 15 N"
     ours: "crane:u_command_max_abs_N"
     values: {applied: "crane:u_applied_max_abs_N"}
     unit: "N (x, y, l)"
-    rule: {reproduced: "max(ours) <= 15", partly: "max(applied) <= 15"}
+    rule:
+      reproduced: "max(ours) <= 15 and max(applied) <= 15"
+      parts: {command_within: "max(ours) <= 15", applied_within: "max(applied) <= 15"}
+    reading: "Two quantities: the controller's command v and the applied force u = sat(v) both within 15 N (the paper plots one force)."
     why:
       reproduced: "the controller's command stays within 15 N ({ours} N)"
       partly: "the controller asks for up to {ours} N; the actuator saturation applies at most {applied} N (the saturation network learns the difference)"
@@ -78,19 +92,20 @@ claims:
     ours: "crane:final_error_m"
     baseline: "crane-baseline:final_error_m"
     unit: "m (x, y, l)"
-    rule: {reproduced: "max(ours) <= 0.1 * max(baseline)", partly: "max(ours) < max(baseline)"}
+    quote: "an adaptation mechanism based on RBF neural networks is proposed to adjust the inputs and uncertainties"
+    rule: {reproduced: "max(ours) <= 0.1 * max(baseline)"}
+    reading: "The networks earn their place when the largest final error is at most a tenth of the loop's without them."
     why:
       reproduced: "the networks remove the baseline's friction stall: final error {ours} m against {baseline} m without them"
-      partly: "a small gain: {ours} m against {baseline} m"
-      not_reproduced: "no gain: {ours} m against {baseline} m"
+      not_reproduced: "less than a 10-fold cut: {ours} m against {baseline} m"
     docs: crane.md
 figures:
   - !Overlay
-    title: "trolley position x: adaptive HJI + networks, no networks, smooth reference"
+    title: "bridge position x: adaptive HJI + networks, no networks, smooth reference"
     runs: [crane, crane-baseline, crane-smooth]
     y: {logger: crane, signal: x}
     reference: {logger: reference, signal: x_d}
-    ylabel: "x [m]"
+    ylabel: "x (bridge) [m]"
   - !Overlay
     title: "swing angle phi"
     runs: [crane, crane-baseline, crane-smooth]
