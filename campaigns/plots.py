@@ -16,7 +16,13 @@ others as black crosses.
 ECDF.  One panel per metric in the campaign's ``metrics``: the empirical CDF of the
 metric over the runs with status ok of each controller, as a fraction of all its
 samples; the legend says how many samples of that controller have no value
-(diverged, error, or a null metric).
+(diverged, error, or a null metric).  A controller with fewer than ``ECDF_MIN_N``
+values gets no curve (its legend entry says so), and a campaign where every controller
+has fewer gets no ECDF figure: a step curve of one or two points reads as a
+distribution it is not.
+
+Sizes: at least ``plotting.MIN_WIDTH_IN`` wide at 100 dpi (1000 px), fonts of at least
+8 pt (11 px at 100 dpi); each controller keeps its colour (``plotting.controller_color``).
 """
 import math
 from pathlib import Path
@@ -29,7 +35,10 @@ import numpy as np  # noqa: E402
 
 from neuroadapt.campaigns.results import is_categorical, numeric  # noqa: E402
 from neuroadapt.campaigns.spec import Campaign  # noqa: E402
-from neuroadapt.scenarios.plotting import save  # noqa: E402
+from neuroadapt.scenarios.plotting import MIN_WIDTH_IN, controller_color, save  # noqa: E402
+
+ECDF_MIN_N = 5
+MAX_WIDTH_IN = 13.5          # 1350 px at 100 dpi: the page's column, drawn 1:1
 
 
 def _levels(campaign: Campaign, name: str):
@@ -114,7 +123,8 @@ def envelope_figure(campaign: Campaign, table: list[dict], env):
         present = {r.get(env.by) for r in table}
         by_levels = [v for v in (_levels(campaign, env.by) or []) if v in present] or [None]
     nr = len(by_levels)
-    fig, axes = plt.subplots(nr, n, figsize=(4.3 * n + 1.2, 0.9 + 3.4 * nr), squeeze=False,
+    width = max(MIN_WIDTH_IN, min(MAX_WIDTH_IN, 3.3 * n + 1.6))
+    fig, axes = plt.subplots(nr, n, figsize=(width, 1.2 + 3.6 * nr), squeeze=False,
                              sharey=True, sharex=True, layout="constrained")
     xs, ys = _levels(campaign, env.x), _levels(campaign, env.y)
     success = env.metric == "success"
@@ -159,14 +169,14 @@ def envelope_figure(campaign: Campaign, table: list[dict], env):
                         if N[iy, ix] == 0:
                             any_not_run = True
                             ax.add_patch(Rectangle((ix - 0.5, iy - 0.5), 1, 1, **NOT_RUN))
-                            ax.text(ix, iy, "not run", ha="center", va="center", fontsize=7,
+                            ax.text(ix, iy, "not run", ha="center", va="center", fontsize=8,
                                     color="0.3", bbox={"facecolor": "white", "edgecolor": "none",
                                                        "pad": 0.5})
                             continue
                         any_no_value |= not np.isfinite(z)
                         txt = "x" if not np.isfinite(z) else (f"{100 * z:.0f}%" if success else f"{z:.3g}")
                         white = not np.isfinite(z) or (not success and frac[iy, ix] > 0.6)
-                        ax.text(ix, iy, txt, ha="center", va="center", fontsize=7,
+                        ax.text(ix, iy, txt, ha="center", va="center", fontsize=8,
                                 color="w" if white else "k")
                 ax.set_xticks(range(len(xs)), [_cell(v) for v in xs], fontsize=8)
                 ax.set_yticks(range(len(ys)), [_cell(v) for v in ys], fontsize=8)
@@ -213,7 +223,7 @@ def envelope_figure(campaign: Campaign, table: list[dict], env):
 def ecdfs(campaign: Campaign, table: list[dict], metrics: list[str], path: Path) -> Path:
     ctrls = list(dict.fromkeys(r["controller"] for r in table))
     n = max(1, len(metrics))
-    fig, axes = plt.subplots(n, 1, figsize=(8.5, 1.0 + 2.8 * n), squeeze=False)
+    fig, axes = plt.subplots(n, 1, figsize=(MIN_WIDTH_IN + 1.5, 1.0 + 2.8 * n), squeeze=False)
     fig.suptitle(f"campaign {campaign.name}: empirical CDFs over the runs with status ok "
                  "(a curve tops out at its share of such runs)", fontsize=10)
     for ax, m in zip(axes[:, 0], metrics):
@@ -222,16 +232,18 @@ def ecdfs(campaign: Campaign, table: list[dict], metrics: list[str], path: Path)
             vals = sorted(v for v in (numeric(r.get(m)) for r in rs if r["status"] == "ok") if v is not None)
             missing = len(rs) - len(vals)
             lab = f"{c} (n = {len(vals)}" + (f", {missing} without a value" if missing else "") + ")"
-            if vals:
+            if len(vals) >= ECDF_MIN_N:
                 y = np.arange(1, len(vals) + 1) / len(rs)
-                ax.step(np.r_[vals[0], vals], np.r_[0.0, y], where="post", label=lab)
+                ax.step(np.r_[vals[0], vals], np.r_[0.0, y], where="post", label=lab,
+                        color=controller_color(c))
             else:
-                ax.plot([], [], label=lab)
+                ax.plot([], [], label=lab + f": fewer than {ECDF_MIN_N}, no ECDF",
+                        color=controller_color(c))
         ax.set_xlabel(m)
         ax.set_ylabel("fraction of samples")
         ax.set_ylim(0, 1.02)
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     return save(fig, path)
 
 
@@ -239,19 +251,21 @@ def counts(campaign: Campaign, table: list[dict], metric: str, path: Path) -> Pa
     """Grouped bars: how often each value of a categorical metric occurs, per controller."""
     ctrls = list(dict.fromkeys(r["controller"] for r in table))
     levels = sorted({str(r.get(metric)) for r in table if r.get(metric) is not None}) + ["(none)"]
-    fig, ax = plt.subplots(figsize=(1.2 + 1.1 * len(levels) * max(1, len(ctrls)) / 2, 3.6))
+    fig, ax = plt.subplots(figsize=(max(MIN_WIDTH_IN, min(MAX_WIDTH_IN, 1.2 + 1.1 * len(levels)
+                                                          * max(1, len(ctrls)) / 2)), 3.8))
     w = 0.8 / max(1, len(ctrls))
     for k, c in enumerate(ctrls):
         rs = [r for r in table if r["controller"] == c]
         cnt = [sum((str(r.get(metric)) if r.get(metric) is not None else "(none)") == lev for r in rs)
                for lev in levels]
-        ax.bar(np.arange(len(levels)) + (k - (len(ctrls) - 1) / 2) * w, cnt, w, label=f"{c} (n = {len(rs)})")
+        ax.bar(np.arange(len(levels)) + (k - (len(ctrls) - 1) / 2) * w, cnt, w, label=f"{c} (n = {len(rs)})",
+               color=controller_color(c))
     ax.set_xticks(range(len(levels)), levels)
     ax.set_xlabel(metric)
     ax.set_ylabel("samples")
     ax.set_title(f"campaign {campaign.name}: {metric} per controller", fontsize=10)
     ax.grid(True, axis="y", alpha=0.3)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     return save(fig, path)
 
 
@@ -266,7 +280,10 @@ def all_plots(campaign: Campaign, table: list[dict], out_dir: Path) -> list[Path
         files.append(envelope(campaign, table, env, out_dir / name))
     cats = [m for m in campaign.spec.metrics if is_categorical(table, m)]
     nums = [m for m in campaign.spec.metrics if m not in cats]
-    if nums:
+    per_ctrl = {}
+    for r in table:
+        per_ctrl[r["controller"]] = per_ctrl.get(r["controller"], 0) + 1
+    if nums and max(per_ctrl.values()) >= ECDF_MIN_N:
         files.append(ecdfs(campaign, table, nums, out_dir / "ecdf.png"))
     for m in cats:
         safe = m.replace(".", "_").replace("[", "_").replace("]", "")

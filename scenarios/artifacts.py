@@ -214,6 +214,9 @@ def write_timeseries(data: RunData, path: Path) -> Path:
         arrays[f"{key}/t"] = data.times[key]
         arrays[f"{key}/values"] = data.values[key]
         arrays[f"{key}/labels"] = np.array(data.signals[key])
+    # the loop's known events (failures), so that a reader can redraw the run's figures
+    arrays["__events__/t"] = np.array([e.time_s for e in data.events], dtype=float)
+    arrays["__events__/labels"] = np.array([e.label for e in data.events], dtype=str)
     np.savez_compressed(path, **arrays)
     return path
 

@@ -19,9 +19,54 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 EVENT_COLOR = "tab:red"
+#: each distinct event (a failure, a shear step) its own colour and dash, in order of time
+EVENT_STYLES = [("tab:red", ":"), ("tab:purple", "--"), ("tab:brown", "-."), ("tab:pink", (0, (1, 3))),
+                ("tab:olive", (0, (5, 2, 1, 2)))]
+MIN_WIDTH_IN = 10.0          # every figure at least 1000 px wide at 100 dpi (the gallery's column)
+
+#: one colour per controller name, in every chart (the gallery's overlays, ablation bars,
+#: campaign ECDFs and counts); a name not listed gets a fixed colour from its letters
+PALETTE = {
+    # published designs
+    "abnc": "tab:blue", "ssrc": "tab:blue", "msrc": "tab:cyan", "full": "tab:blue",
+    "rbf": "tab:blue", "elman": "tab:green", "ppc": "tab:blue", "nn": "tab:blue",
+    # baselines
+    "ndi": "tab:orange", "nominal": "tab:orange", "baseline": "tab:orange",
+    "backstepping": "tab:orange",
+    # modified designs
+    "abnc_plus": "tab:purple", "abnc-integral": "tab:purple", "ndi_plus": "tab:brown",
+    "integral": "tab:purple", "smooth": "tab:olive",
+    # ablations: a part removed
+    "no-rbf": "tab:green", "no-dob": "tab:red", "neither": "tab:orange", "none": "tab:orange",
+    "bias-only": "tab:gray", "nn-only": "tab:green", "robust-only": "tab:red",
+    "saturation-only": "tab:green", "disturbance-only": "tab:red", "both": "tab:blue",
+    "no-robust": "tab:green", "consistent": "tab:olive", "far": "tab:cyan",
+}
+_FALLBACK = ["tab:gray", "tab:olive", "tab:pink", "tab:cyan", "tab:brown", "tab:green", "tab:red",
+             "tab:purple"]
+
+# scenario names -> the controller they run (the gallery's overlays name runs)
+_RUN_ROLES = (("-plus-ndi", "ndi_plus"), ("-plus", "abnc_plus"), ("-ndi", "ndi"), ("-baseline", "baseline"),
+              ("manipulator-nominal", "nominal"), ("-integral", "integral"), ("-smooth", "smooth"),
+              ("-backstepping", "backstepping"), ("-no-rbf", "no-rbf"), ("-no-dob", "no-dob"),
+              ("-no-robust", "no-robust"), ("-consistent", "consistent"), ("-elman", "elman"),
+              ("-rbf", "rbf"))
 
 
-def figure(rows: int, title: str, width: float = 9.0, row_height: float = 2.6):
+def controller_color(name: str) -> str:
+    """The colour of a controller (or of a run, by the controller its name says)."""
+    key = str(name).lower()
+    if key in PALETTE:
+        return PALETTE[key]
+    for part, role in _RUN_ROLES:
+        if part in key:
+            return PALETTE[role]
+    if "-" in key or key in ("crane", "rbv", "short-period"):
+        return PALETTE["abnc"]        # a run of the published design: its colour
+    return _FALLBACK[sum(map(ord, key)) % len(_FALLBACK)]
+
+
+def figure(rows: int, title: str, width: float = MIN_WIDTH_IN, row_height: float = 2.6):
     """A figure with ``rows`` stacked axes sharing x; returns (fig, list of axes)."""
     fig, axes = plt.subplots(rows, 1, figsize=(width, 1.0 + row_height * rows), sharex=True,
                              squeeze=False)
@@ -46,11 +91,14 @@ def event_labels(events) -> dict:
 
 
 def mark_events(ax, events, label: bool = True) -> None:
-    """A dotted line per event; with ``label``, one legend entry per distinct event label
-    (six identical events give one entry listing their times, not six)."""
+    """A line per event, each distinct event label in its own colour and dash
+    (``EVENT_STYLES``); with ``label``, one legend entry per distinct event label (six
+    identical events give one entry listing their times, not six)."""
     texts = event_labels(events) if label else {}
+    order = list(dict.fromkeys(e.label for e in sorted(events, key=lambda e: e.time_s)))
     for e in events:
-        ax.axvline(e.time_s, color=EVENT_COLOR, ls=":", lw=1.2, label=texts.pop(e.label, None))
+        color, ls = EVENT_STYLES[order.index(e.label) % len(EVENT_STYLES)]
+        ax.axvline(e.time_s, color=color, ls=ls, lw=1.4, label=texts.pop(e.label, None))
 
 
 def finish(fig, axes, data, legend: bool = True) -> None:
@@ -229,6 +277,37 @@ class Plot:
     needs: Sequence[str] = ()
 
 
+def draw_shared(datas: Sequence, plot: Plot, path: Path, titles: Sequence[str] = ()) -> Path:
+    """``plot`` for several runs side by side in one figure: a column per run, a row per
+    panel, each row sharing its y axis and every panel the time axis (paired panels read
+    on the same scale); events, divergence points and legends as ``time_history``."""
+    nr, nc = len(plot.panels), len(datas)
+    fig, axes = plt.subplots(nr, nc, figsize=(max(MIN_WIDTH_IN, 6.5 * nc), 1.2 + 2.6 * nr),
+                             sharex=True, sharey="row", squeeze=False)
+    fig.suptitle(plot.title, fontsize=11)
+    for j, data in enumerate(datas):
+        col = list(axes[:, j])
+        for ax, panel in zip(col, plot.panels):
+            ax.grid(True, alpha=0.3)
+            panel.draw(ax, data)
+            if j:
+                ax.set_ylabel("")
+        col[0].set_title((titles[j] if j < len(titles) else data.scenario)
+                         + ("" if data.status == "ok" else f" ({data.status.upper()} at "
+                            f"t = {data.sim_time_s:.2f} s)"), fontsize=10)
+        col[-1].set_xlabel("time [s]")
+        for i, ax in enumerate(col):
+            mark_events(ax, [e for e in data.events if e.time_s <= data.sim_time_s], label=i == 0)
+            if data.status == "diverged":
+                ax.axvline(data.sim_time_s, color="k", lw=1.5, ls="--", label="diverged" if i == 0 else None)
+            if j == nc - 1:
+                legend_outside(ax)
+    for ax in axes[:, :-1].ravel():
+        if ax.get_legend_handles_labels()[0]:
+            ax.legend(loc="best", fontsize=8, framealpha=0.8)
+    return save(fig, path)
+
+
 def draw(data, plots: Sequence[Plot], out_dir: Path) -> list[Path]:
     """Every plot of ``plots`` whose loggers have samples; returns the written files.
 
@@ -246,4 +325,4 @@ def draw(data, plots: Sequence[Plot], out_dir: Path) -> list[Path]:
 def legend_outside(ax, **kw) -> None:
     """The axis legend to the right of the data, where it hides nothing."""
     if ax.get_legend_handles_labels()[0]:
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False, **kw)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False, **kw)

@@ -13,12 +13,39 @@ from pathlib import Path
 
 from neuroadapt.campaigns.gallery import figures
 from neuroadapt.campaigns.gallery.claims import Images, Overlay
-from neuroadapt.campaigns.gallery.verdict import fmt_value, judge
+from neuroadapt.campaigns.gallery.verdict import VERDICTS, fmt_value, judge
+from neuroadapt.scenarios.artifacts import provenance_text
 
 ROOT = Path(__file__).resolve().parents[2]
 DOCS = ROOT / "docs"
 CSS = (Path(__file__).resolve().parent / "style.css")
-VERDICT_CLASS = {"reproduced": "ok", "partly": "partly", "not reproduced": "no", "not run": "none"}
+VERDICT_CLASS = {"reproduced": "ok", "reproduced with a modification": "mod", "partly": "partly",
+                 "not reproduced": "no", "not run": "none"}
+assert tuple(VERDICT_CLASS) == VERDICTS
+
+
+def markdown_html(text: str) -> str:
+    """Markdown to HTML with markdown-it-py (CommonMark + tables, the ``gallery`` extra);
+    without it, the text as preformatted HTML and a note saying how to render it."""
+    try:
+        from markdown_it import MarkdownIt
+    except ImportError:
+        return ("<p class='missing'>markdown-it-py is not installed (pip install "
+                "'neuroadapt[gallery]'): the Markdown source as it is.</p><pre>" + e(text) + "</pre>")
+    return MarkdownIt("commonmark", {"html": False}).enable("table").render(text)
+
+
+def _md_page(title: str, body: str, note: str = "") -> str:
+    return (f'<!DOCTYPE html><html lang="en"><head><meta charset="utf-8"><title>{e(title)}</title>'
+            f'<style>{MD_CSS}</style></head><body><p class="back"><a href="{e(note)}">'
+            f'back to the gallery</a></p>{body}</body></html>')
+
+
+MD_CSS = ("body{font-family:system-ui,'DejaVu Sans',sans-serif;max-width:1100px;margin:0 auto;"
+          "padding:12px 24px;line-height:1.45;font-size:15px;color:#1d1d1f}"
+          "table{border-collapse:collapse}th,td{border:1px solid #ccc;padding:3px 6px}"
+          "img{max-width:100%}code{background:#f3f3f3}pre{background:#f6f6f6;padding:6px;"
+          "overflow:auto}p.outside{color:#8a6d3b;background:#fcf8e3;padding:6px}")
 
 
 def e(text) -> str:
@@ -53,16 +80,73 @@ class Assets:
         return sum(p.stat().st_size for p in self.root.rglob("*") if p.is_file())
 
 
+def render_doc(assets: Assets, name: str, cache: dict):
+    """docs/NAME.md rendered to assets/docs/NAME.html (links to other docs pages go to
+    their rendered pages, which are rendered too; images it shows are copied)."""
+    import re
+
+    if name in cache:
+        return cache[name]
+    src = DOCS / name
+    cache[name] = None
+    if not src.is_file():
+        return None
+    stem = Path(name).with_suffix(".html").as_posix()
+    cache[name] = f"assets/docs/{stem}"
+    body = markdown_html(src.read_text())
+    depth = "../" * (len(Path(name).parts) + 1)
+
+    def link(m):
+        href = m.group(2)
+        if re.match(r"^[a-z]+:", href) or href.startswith("#"):
+            return m.group(0)
+        target, _, anchor = href.partition("#")
+        path = (src.parent / target).resolve()
+        try:
+            rel = path.relative_to(DOCS.resolve()).as_posix()
+        except ValueError:
+            return f'{m.group(1)}="{e(href)}" class="outside" title="outside the page folder'
+        if rel.endswith(".md"):
+            render_doc(assets, rel, cache)
+            out = Path(rel).with_suffix(".html").as_posix()
+        else:
+            assets.copy(path, f"docs/{rel}")
+            out = rel
+        up = "../" * (len(Path(name).parts) - 1)
+        return f'{m.group(1)}="{up}{out}' + (f"#{anchor}" if anchor else "")
+    body = re.sub(r'(href|src)="([^"]+)', link, body)
+    assets.path(f"docs/{stem}").write_text(_md_page(f"docs/{name}", body, f"{depth}index.html"))
+    return cache[name]
+
+
 def _docs_link(assets: Assets, page: str, cache: dict) -> str:
-    """A link to a docs/ page, copied into the assets (plain Markdown, readable offline)."""
+    """A link to a docs/ page, rendered to HTML inside the page's assets."""
     if not page:
         return ""
     name, _, anchor = page.partition("#")
-    if name not in cache:
-        cache[name] = assets.copy(DOCS / name, f"docs/{name}")
-    href = cache[name]
+    href = render_doc(assets, name, cache)
     label = f"docs/{name}" + (f" ({anchor.replace('-', ' ')})" if anchor else "")
-    return f'<a href="{e(href)}">{e(label)}</a>' if href else f"<code>{e(label)}</code>"
+    return (f'<a href="{e(href)}{("#" + e(anchor)) if anchor else ""}">{e(label)}</a>' if href
+            else f"<code>{e(label)}</code>")
+
+
+def render_report(assets: Assets, run_dir: Path, name: str):
+    """A run's report.md rendered to assets/runs/NAME/report.html; its figures stay in
+    runs/NAME/ beside the page (outside the page folder), and the page says so."""
+    import re
+
+    src = Path(run_dir) / "report.md"
+    if not src.is_file():
+        return None
+    body = markdown_html(src.read_text())
+    body = re.sub(r'(src|href)="(?![a-z]+:|#)([^"]+)"', lambda m: f'{m.group(1)}="../../../runs/{name}/{m.group(2)}"',
+                  body)
+    note = (f"<p class='outside'>Rendered from <code>runs/{e(name)}/report.md</code>. Its figures "
+            f"and files load from <code>runs/{e(name)}/</code> beside the page folder (not part of "
+            f"<code>index.html</code> + <code>assets/</code>).</p>")
+    rel = f"runs/{name}/report.html"
+    assets.path(rel).write_text(_md_page(f"{name}: report", note + body, "../../../index.html"))
+    return f"assets/{rel}"
 
 
 def _ref_html(v, unit: str, run_ids: dict) -> str:
@@ -76,35 +160,127 @@ def _ref_html(v, unit: str, run_ids: dict) -> str:
     return f'<b>{e(val)}</b>{(" " + e(unit)) if unit and v.value is not None else ""}<div class="src">{src}</div>'
 
 
+def _seeds_html(c: dict, label: str = "") -> str:
+    if c is None:
+        return '<span class="na">not run</span>'
+    lo, hi = c["ci95"] or (None, None)
+    ci = f" [{lo:.0%}, {hi:.0%}]" if lo is not None else ""
+    where = "".join(f", {k} = {v}" for k, v in c["where"].items())
+    return (f"<b>{c['k']} of {c['n']}</b>{e(ci)}{(' ' + e(label)) if label else ''}"
+            f"<div class='src'>campaign/{e(c['campaign'])}/{e(c['controller'])}{e(where)}: success, "
+            f"95 % Wilson interval; needs n &ge; {c['n_min']} and k/n &ge; {c['rate_needed']:.0%}"
+            + (f"; {e(c['source'])}" if c.get("source") else "") + "</div>")
+
+
 def _img(src: str, alt: str, caption: str = "", cls: str = "") -> str:
     return (f'<figure class="{cls}"><a href="{e(src)}"><img src="{e(src)}" alt="{e(alt)}" loading="eager"></a>'
             + (f"<figcaption>{caption}</figcaption>" if caption else "") + "</figure>")
 
 
 def _rule_html(c) -> str:
-    parts = [f"reproduced if {c.rule.reproduced}"] + ([f"partly if {c.rule.partly}"] if c.rule.partly else [])
+    r = c.rule
+    if c.seeds is not None:
+        parts = [f"reproduced if k/n >= {c.seeds.rate:.0%} on n >= {c.seeds.n_min} samples of "
+                 f"{c.seeds.campaign}/{c.seeds.controller}"]
+        if c.modified_seeds is not None:
+            parts.append(f"with a modification if the same holds for {c.modified_seeds.controller}")
+    else:
+        parts = [f"reproduced if {r.reproduced}"]
+        if r.modified:
+            parts.append(f"with a modification if {r.modified}")
+        if r.parts:
+            parts.append("partly if some of: " + ", ".join(f"{k} ({x})" for k, x in r.parts.items()))
     return f'<div class="rule">{"; ".join(e(x) for x in parts)}</div>'
+
+
+def _plausibility(claim, v, g) -> list[dict]:
+    """The plausibility violations of the runs a claim's numbers come from."""
+    out = []
+    for ref in [v.ours, v.baseline, *v.values.values()]:
+        if ref is None or not ref.source or ref.source not in g.runs:
+            continue
+        m = g.runs[ref.source].get("metrics") or {}
+        for x in (m.get("plausibility") or {}).get("violations", []):
+            item = {"run": ref.source, **x}
+            if item not in out:
+                out.append(item)
+    return out
+
+
+def judge_all(paper, g) -> list:
+    """(claim, verdict) of every claim of ``paper`` in this build."""
+    tables = {n: r.table for n, r in g.campaigns.items() if r.table}
+    sources = {n: _campaign_source(r) for n, r in g.campaigns.items() if r.table}
+    return [(c, judge(c, g.runs, tables, quick_runs=g.quick_runs, sources=sources)) for c in paper.claims]
+
+
+def _campaign_source(res) -> str:
+    if res.source == "committed":
+        pv = res.provenance or {}
+        return (f"committed results/campaigns/{res.name}/"
+                + (f" ({provenance_text(pv)})" if pv else " (commit and versions not recorded)"))
+    return f"run by this build into campaigns/{res.name}/"
+
+
+def _bool_attr(v) -> str:
+    """data-ours-bool on a claim whose number is a boolean (the browser test reads it)."""
+    if v is not None and isinstance(v.value, bool):
+        return f' data-ours-bool="{"true" if v.value else "false"}"'
+    return ""
 
 
 def _claims_table(paper, g, assets, docs_cache, run_ids) -> tuple[str, list]:
     rows, data = [], []
-    for i, c in enumerate(paper.claims, 1):
-        v = judge(c, g.runs, {n: r.table for n, r in g.campaigns.items() if r.table})
+    for i, (c, v) in enumerate(judge_all(paper, g)):
+        cid = paper.claim_id(i)
         cls = VERDICT_CLASS[v.verdict]
         extra = "".join(f'<div class="src">{e(k)} = {e(fmt_value(x.value))} ({e(x.ref)})</div>'
                         for k, x in v.values.items())
+        if v.seeds is not None or c.seeds is not None:
+            ours = _seeds_html(v.seeds) + (
+                "<div class='mod'>" + _seeds_html(v.modified_seeds, f"({c.rule.modification.split(' (')[0]})")
+                + "</div>" if c.modified_seeds is not None else "")
+            ours += (f"<div class='src'>seed 0 run: {_ref_html(v.ours, c.unit, run_ids)}</div>"
+                     if c.ours else "")
+        else:
+            ours = _ref_html(v.ours, c.unit, run_ids)
+        plaus = _plausibility(c, v, g)
+        groups = {}
+        for x in plaus:
+            groups.setdefault((x["name"], x["max"], x["unit"], x["source"]), []).append(x)
+        ptext = "".join(
+            f"<div class='plaus'>implausible: {e(name)} (&gt; {e(fmt_value(mx))} {e(unit)}): "
+            + ", ".join(f"<code>{e(x['run'])}</code> {e(fmt_value(x['value']))}" for x in xs)
+            + f"<span class='src'> ({e(src)})</span></div>"
+            for (name, mx, unit, src), xs in groups.items())
+        smoke = "<span class='badge smoke' title='made from fewer draws than the full form'>smoke</span>" \
+            if v.smoke else ""
         rows.append(
-            f'<tr class="v-{cls}"><td>{i}</td><td>{e(c.where)}</td><td>{e(c.claim)}</td>'
-            f"<td>{e(c.paper)}</td><td>{_ref_html(v.ours, c.unit, run_ids)}{extra}</td>"
+            f'<tr class="v-{cls}" id="claim-{e(cid)}"{_bool_attr(v.ours) if c.seeds is None else ""}><td>{e(cid)}</td><td>{e(c.where)}</td><td>{e(c.claim)}'
+            f'<div class="quote">&ldquo;{e(c.quote)}&rdquo;</div></td>'
+            f"<td>{e(c.paper)}</td><td>{ours}{extra}</td>"
             f"<td>{_ref_html(v.baseline, c.unit, run_ids) if v.baseline else '-'}</td>"
-            f'<td><span class="badge {cls}">{e(v.verdict)}</span>{_rule_html(c)}</td>'
+            f'<td><span class="badge {cls}">{e(v.verdict)}</span>{smoke}{_rule_html(c)}{ptext}</td>'
             f'<td>{e(v.why)} {_docs_link(assets, c.docs, docs_cache)}</td></tr>')
-        data.append({"where": c.where, "claim": c.claim, "paper": c.paper, "verdict": v.verdict,
-                     "why": v.why, "ours": {"ref": v.ours.ref, "value": v.ours.value},
-                     "baseline": ({"ref": v.baseline.ref, "value": v.baseline.value} if v.baseline else None),
-                     "values": {k: {"ref": x.ref, "value": x.value} for k, x in v.values.items()}})
-    head = ("<tr><th>#</th><th>where</th><th>claim</th><th>paper</th><th>ours (run:key)</th>"
-            "<th>baseline</th><th>verdict</th><th>why</th></tr>")
+        item = {"id": cid, "where": c.where, "claim": c.claim, "quote": c.quote, "paper": c.paper,
+                "verdict": v.verdict, "smoke": v.smoke, "why": v.why, "reading": c.reading,
+                "ours": {"ref": v.ours.ref, "value": v.ours.value},
+                "baseline": ({"ref": v.baseline.ref, "value": v.baseline.value} if v.baseline else None),
+                "values": {k: {"ref": x.ref, "value": x.value} for k, x in v.values.items()},
+                "parts": v.parts, "plausibility": plaus,
+                "modification": c.rule.modification or None}
+        if c.seeds is not None:
+            s0 = v.seeds or {}
+            item["ours"].update({"k": s0.get("k"), "n": s0.get("n"), "ci95": s0.get("ci95"),
+                                 "campaign": c.seeds.campaign, "controller": c.seeds.controller})
+            if c.modified_seeds is not None:
+                m0 = v.modified_seeds or {}
+                item["modified"] = {"k": m0.get("k"), "n": m0.get("n"), "ci95": m0.get("ci95"),
+                                    "campaign": c.modified_seeds.campaign,
+                                    "controller": c.modified_seeds.controller}
+        data.append(item)
+    head = ("<tr><th>#</th><th>where</th><th>claim, and the paper's words</th><th>paper</th>"
+            "<th>ours (run:key, or k of n seeds)</th><th>baseline</th><th>verdict</th><th>why</th></tr>")
     return (f'<table class="claims" id="claims-{e(paper.paper)}"><thead>{head}</thead>'
             f'<tbody>{"".join(rows)}</tbody></table>'), data
 
@@ -131,16 +307,30 @@ def _figures(paper, g, assets) -> str:
                 + f". <span class='src'>Drawn from the timeseries.npz of {', '.join(e(r) for r in f.runs)}.</span>"
             parts.append(f'<div class="figrow one">{_img("assets/" + rel, f.title, cap, "wide")}</div>')
         elif isinstance(f, Images):
+            rel = f"figures/{paper.paper}-{k:02d}.png"
+            try:
+                path, note = (figures.pair(f, dirs, g.run_defs, assets.path(rel)) if len(f.runs) > 1
+                              else (None, "one run"))
+            except (ValueError, KeyError, OSError, TypeError) as exc:
+                path, note = None, f"{type(exc).__name__}: {exc}"
+            if path is not None:
+                cap = (f"<b>{e(f.title)}</b>. <span class='src'>Redrawn from the timeseries.npz of "
+                       f"{', '.join(e(r) for r in f.runs)}: a column per run, each row on one y axis.</span>")
+                parts.append(f'<div class="figrow one">{_img("assets/" + rel, f.title, cap, "wide")}</div>')
+                continue
             cells = []
             for r in f.runs:
                 src = dirs.get(r)
                 rel = assets.copy(src / f.file, f"runs/{r}/{f.file}") if src is not None else None
                 if rel:
-                    cells.append(_img(rel, f"{r} {f.file}", f"<b>{e(r)}</b>: {e(f.file)}"))
+                    cells.append(_img(rel, f"{r} {f.file}", f"<b>{e(r)}</b>: {e(f.file)}", "wide"))
                 else:
                     cells.append(f'<div class="missing">{e(r)}: {e(f.file)} not made in this build</div>')
+            shared = ("" if len(f.runs) < 2 else
+                      f"<p class='note'>Each run's own figure, one under the other ({e(note)}: the axes "
+                      f"are each run's own).</p>")
             parts.append(f'<h4>{e(f.title)}</h4>' + (f"<p class='note'>{e(f.note)}</p>" if f.note else "")
-                         + f'<div class="figrow">{"".join(cells)}</div>')
+                         + shared + f'<div class="figrow one">{"".join(cells)}</div>')
     return "\n".join(parts) or '<p class="missing">no figures listed</p>'
 
 
@@ -209,21 +399,54 @@ def _sample_note(res, markup: bool = True) -> str:
     return f"all {n} samples"
 
 
+def _rates_table(table: list[dict]) -> str:
+    """k of n successes per controller with the 95 % Wilson interval."""
+    from neuroadapt.campaigns.gallery.verdict import wilson
+
+    rows = []
+    for c in dict.fromkeys(r["controller"] for r in table):
+        rs = [r for r in table if r["controller"] == c]
+        k = sum(r.get("success") is True for r in rs)
+        lo, hi = wilson(k, len(rs))
+        div = sum(r.get("status") != "ok" for r in rs)
+        rows.append(f"<tr><td><code>{e(c)}</code></td><td><b>{k} of {len(rs)}</b></td>"
+                    f"<td>{lo:.0%}-{hi:.0%}</td><td>{div}</td></tr>")
+    return ("<table class='stats'><thead><tr><th>controller (scenario)</th><th>success</th>"
+            "<th>95 % Wilson interval</th><th>not ok (diverged, error)</th></tr></thead>"
+            f"<tbody>{''.join(rows)}</tbody></table>")
+
+
 def _campaign_block(res, assets, role) -> str:
     name = res.name
     if res.error:
-        return f'<div class="campaign"><h4>{e(name)}</h4><p class="missing">not built: {e(res.error)}</p></div>'
+        return (f'<div class="campaign" id="campaign-{e(name)}"><h4>{e(name)}</h4>'
+                f'<p class="missing">not run: {e(res.error)}</p></div>')
     spec = res.spec
     desc = e(spec.description) if spec is not None else ""
     info = res.info
+    if res.source == "committed":
+        head = (f'<div class="campaign" id="campaign-{e(name)}"><h4>{e(name)}</h4><p>{desc}</p>'
+                f"<p class='src'><b>read from the committed results</b> "
+                f"<code>results/campaigns/{e(name)}/</code> (not re-run by this build; "
+                f"<code>--rerun</code> remakes it): {len(res.table)} of "
+                f"{e(info.get('samples_total', '?'))} samples, "
+                f"{e(provenance_text(res.provenance)) if res.provenance else 'commit and versions not recorded'}</p>")
+        return head + _campaign_body(res, assets, role, spec, desc) + "</div>"
     head = (f'<div class="campaign" id="campaign-{e(name)}"><h4>{e(name)}</h4><p>{desc}</p>'
-            f"<p class='src'>campaign <code>campaigns/{e(name)}.yaml</code>: {_sample_note(res)}, "
+            f"<p class='src'>campaign <code>campaigns/{e(name)}.yaml</code>, <b>run by this build</b>: {_sample_note(res)}, "
             f"{e(info.get('engine'))}, {info.get('workers')} worker{'s' if info.get('workers') != 1 else ''}, "
             f"{e(fmt_value(info.get('elapsed_s')))} s"
             + (f", {info.get('resumed')} resumed" if info.get("resumed") else "") + "</p>")
+    return head + _campaign_body(res, assets, role, spec, desc) + "</div>"
+
+
+def _campaign_body(res, assets, role, spec, desc) -> str:
+    name = res.name
     body = []
     metrics = list(spec.metrics) if spec is not None else []
-    if role == "ablation":
+    if role == "seeds":
+        body.append(_rates_table(res.table))
+    elif role == "ablation":
         rel = f"campaigns/{name}/ablation.png"
         chart = figures.ablation_chart(name, res.table, metrics, assets.path(rel),
                                        note=_sample_note(res, markup=False))
@@ -247,23 +470,24 @@ def _campaign_block(res, assets, role) -> str:
     for f in res.figures:
         rel = assets.copy(f, f"campaigns/{name}/{Path(f).name}")
         if rel:
-            imgs.append(_img(rel, f"{name} {Path(f).stem}", e(Path(f).stem)))
+            imgs.append(_img(rel, f"{name} {Path(f).stem}", e(Path(f).stem), "wide"))
     if imgs:
-        body.append(f'<div class="figrow">{"".join(imgs)}</div>')
-    return head + "\n".join(body) + "</div>"
+        body.append(f'<div class="figrow one">{"".join(imgs)}</div>')
+    return "\n".join(body)
 
 
 def _campaigns(paper, g, assets, role) -> str:
-    items = [(n, r) for n, r, _ in g.planned_campaigns.get(paper.paper, []) if r == role]
+    roles = ("envelope", "seeds") if role == "envelope" else (role,)
+    items = [(n, r) for n, r, _ in g.planned_campaigns.get(paper.paper, []) if r in roles]
     if not items:
         if role == "ablation":
             return ('<p class="missing">not built: no <code>campaigns/*-ablation.yaml</code> for this '
                     f"paper's families ({', '.join(e(f) for f in paper.families)}) in this commit.</p>")
         return '<p class="missing">no envelope campaign for this paper.</p>'
-    return "\n".join(_campaign_block(g.campaigns[n], assets, role) for n, _ in items)
+    return "\n".join(_campaign_block(g.campaigns[n], assets, r) for n, r in items)
 
 
-def _runs_table(names, g, run_ids, assets) -> str:
+def _runs_table(names, g, run_ids, assets, expected: dict) -> str:
     rows = []
     for n in names:
         d = g.run_defs.get(n)
@@ -278,12 +502,19 @@ def _runs_table(names, g, run_ids, assets) -> str:
             continue
         m = rec.get("metrics") or {}
         mj = assets.copy(g.out / "runs" / n / "metrics.json", f"runs/{n}/metrics.json")
+        rep = render_report(assets, g.out / "runs" / n, n)
         links = (f'<a href="{e(mj)}">metrics.json</a>' if mj else "") + \
-            (f' · <a href="runs/{e(n)}/report.md">report.md</a>' if (g.out / "runs" / n / "report.md").exists() else "")
+            (f' · <a href="{e(rep)}">report</a>' if rep else "")
         st = rec.get("status")
-        rows.append(f"<tr id='{run_ids[n]}'><td><code>{e(n)}</code></td>"
+        exp = expected.get(n, "ok")
+        mark = (f" <span class='expected'>(expected: a negative control)</span>" if st == exp != "ok"
+                else (f" <span class='unexpected'>(expected {e(exp)})</span>" if st != exp else ""))
+        viol = (m.get("plausibility") or {}).get("violations", [])
+        pl = "".join(f"<div class='plaus'>{e(x['name'])}: {e(fmt_value(x['value']))} {e(x['unit'])}</div>"
+                     for x in viol)
+        rows.append(f"<tr id='{run_ids[n]}'><td><code>{e(n)}</code>{pl}</td>"
                     f"<td>{', '.join('<code>' + e(o) + '</code>' for o in d.overrides) or '-'}</td>"
-                    f"<td class='st-{e(st)}'>{e(st)}{(': ' + e(rec.get('reason'))) if rec.get('reason') else ''}</td>"
+                    f"<td class='st-{e(st)}'>{e(st)}{(': ' + e(rec.get('reason'))) if rec.get('reason') else ''}{mark}</td>"
                     f"<td>{e(fmt_value(m.get('sim_time_s')))}</td><td>{e(fmt_value(rec.get('sample_time_s')))}</td>"
                     f"<td>{links}</td></tr>")
     return ("<table class='runs'><thead><tr><th>scenario (neuroadapt run NAME)</th><th>overrides</th>"
@@ -292,6 +523,16 @@ def _runs_table(names, g, run_ids, assets) -> str:
 
 
 SCRIPT = """
+// the sticky navigation never hides a jump target: scroll-padding follows its height
+(function () {
+  var nav = document.getElementById('contents');
+  function pad() {
+    document.documentElement.style.scrollPaddingTop = (nav.offsetHeight + 8) + 'px';
+  }
+  pad();
+  window.addEventListener('resize', pad);
+  if (location.hash) { var t = document.getElementById(location.hash.slice(1)); if (t) t.scrollIntoView(); }
+})();
 document.querySelectorAll('button.show-replay').forEach(function (b) {
   b.addEventListener('click', function () {
     var box = b.parentNode.querySelector('.replay-frame');
@@ -304,6 +545,24 @@ document.querySelectorAll('button.show-replay').forEach(function (b) {
 """
 
 
+def expected_status(papers) -> dict:
+    """run -> the status its claims file expects (``diverged`` for a negative control)."""
+    return {r.name: r.expect for p in papers for r in p.runs}
+
+
+def totals(papers_data: list) -> dict:
+    """Verdict totals over every claim; smoke verdicts counted apart."""
+    out = {k: 0 for k in VERDICTS}
+    out["smoke"] = {k: 0 for k in VERDICTS}
+    for p in papers_data:
+        for c in p["claims"]:
+            if c["smoke"]:
+                out["smoke"][c["verdict"]] += 1
+            else:
+                out[c["verdict"]] += 1
+    return out
+
+
 def write_page(g, prov: dict, t0: float) -> Path:
     out = Path(g.out)
     assets = Assets(out)
@@ -312,32 +571,36 @@ def write_page(g, prov: dict, t0: float) -> Path:
     sections, nav, summary_rows, data = [], [], [], {"papers": []}
     for p in g.papers:
         table, claims = _claims_table(p, g, assets, docs_cache, run_ids)
-        counts = {k: sum(c["verdict"] == k for c in claims) for k in VERDICT_CLASS}
+        counts = {k: sum(c["verdict"] == k and not c["smoke"] for c in claims) for k in VERDICTS}
+        smoke = sum(c["smoke"] for c in claims)
         sid = f"paper-{p.paper}"
         nav.append(f'<a href="#{sid}">{e(p.paper)} {e(p.title.split(":")[0])}</a>')
         summary_rows.append(
             f"<tr><td><a href='#{sid}'>{e(p.paper)}</a></td><td>{e(p.title)}</td>"
-            + "".join(f"<td class='n-{VERDICT_CLASS[k]}'>{counts[k]}</td>" for k in VERDICT_CLASS) + "</tr>")
+            + "".join(f"<td class='n-{VERDICT_CLASS[k]}'>{counts[k]}</td>" for k in VERDICTS)
+            + f"<td class='n-smoke'>{smoke}</td></tr>")
         docs = ", ".join(_docs_link(assets, d, docs_cache) for d in p.docs)
         sections.append(f"""
 <section class="paper" id="{sid}">
 <h2>Paper {e(p.paper)}: {e(p.title)}</h2>
 <p class="source">{e(p.source)}. {e(p.summary)} Design pages: {docs}.</p>
-<h3>Claims</h3>
+<h3 id="{sid}-claims">Claims</h3>
 {table}
-<h3>Key figures: ours beside the baseline</h3>
+<h3 id="{sid}-figures">Key figures: ours beside the baseline</h3>
 {_figures(p, g, assets)}
 <h3>Block diagram</h3>
 {_diagrams(p, g, assets) or '<p class="missing">none listed</p>'}
 {('<h3>3-D replay</h3>' + _replays(p, g, assets)) if p.replays else ''}
-<h3>Ablations: which part earns its place</h3>
+<h3 id="{sid}-ablations">Ablations: which part earns its place</h3>
 {_campaigns(p, g, assets, 'ablation')}
-<h3>Campaign envelopes</h3>
+<h3 id="{sid}-campaigns">Seed campaigns and envelopes</h3>
 {_campaigns(p, g, assets, 'envelope')}
-<h3>Runs behind this section</h3>
-{_runs_table([r.name for r in p.runs], g, run_ids, assets)}
+<h3 id="{sid}-runs">Runs behind this section</h3>
+{_runs_table([r.name for r in p.runs], g, run_ids, assets, {r.name: r.expect for r in p.runs})}
 </section>""")
-        data["papers"].append({"paper": p.paper, "title": p.title, "claims": claims, "counts": counts})
+        data["papers"].append({"paper": p.paper, "title": p.title, "claims": claims, "counts": counts,
+                               "smoke": smoke})
+    tot = totals(data["papers"])
     elapsed = time.perf_counter() - t0
     quick_note = ""
     if g.quick:
@@ -345,45 +608,71 @@ def write_page(g, prov: dict, t0: float) -> Path:
                       "<code>quick</code> in the claims files, with their <code>quick_set</code> overrides "
                       "(listed in each section's run table); envelope campaigns run their first "
                       "<code>quick_samples</code> samples and ablations their first draws (each campaign "
-                      "says how many). Verdicts marked <i>not run</i> need the full gallery; "
-                      "campaign numbers from a few samples are a smoke test, not the reproduction.</p>")
+                      "says how many). Verdicts marked <i>not run</i> need the full gallery; a verdict "
+                      "labelled <span class='badge smoke'>smoke</span> comes from fewer draws or a "
+                      "shortened run, and the summary counts it apart.</p>")
+    expected = expected_status(g.papers)
     total_runs = len(g.runs)
-    n_bad = sum(r.get("status") != "ok" for r in g.runs.values())
+    n_bad = sum(r.get("status") != expected.get(n, "ok") for n, r in g.runs.items())
+    n_neg = sum(r.get("status") == expected.get(n, "ok") != "ok" for n, r in g.runs.items())
     cpu = sum((r.get("cpu_time_s") or 0) for r in g.runs.values()) + sum(
-        (row.get("cpu_time_s") or 0) for c in g.campaigns.values() for row in c.table)
+        (row.get("cpu_time_s") or 0) for c in g.campaigns.values() if c.source == "run" for row in c.table)
+    committed = [n for n, c in g.campaigns.items() if c.source == "committed" and not c.error]
+    ran = [n for n, c in g.campaigns.items() if c.source == "run" and not c.error]
+    missing = [n for n, c in g.campaigns.items() if c.error]
+    camp_line = (f"{len(ran)} campaign{'s' if len(ran) != 1 else ''} run by this build"
+                 + (f" ({', '.join(e(n) for n in ran)})" if ran else "")
+                 + f"; {len(committed)} read from the committed <code>results/campaigns/</code>"
+                 + (f" ({', '.join(e(n) for n in committed)})" if committed else "")
+                 + ("; <code>--rerun</code> was given: every campaign was recomputed" if g.rerun else "")
+                 + (f"; not run: {', '.join(e(n) for n in missing)}" if missing else ""))
+    versions = prov.get("versions") or {}
     css = CSS.read_text()
     body_html = "\n".join(sections)
+    totals_html = ", ".join(f"{tot[k]} {e(k)}" for k in VERDICTS) + (
+        f"; smoke (counted apart): " + ", ".join(f"{tot['smoke'][k]} {e(k)}" for k in VERDICTS if tot["smoke"][k])
+        if any(tot["smoke"].values()) else "")
     html_head = f"""<!DOCTYPE html>
 <html lang="en"><head><meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <title>neuroadapt reproduction gallery{' (quick form)' if g.quick else ''}</title>
 <style>{css}</style></head>
 <body>
-<nav id="contents"><b>neuroadapt gallery</b> {' '.join(nav)} <a href="#made">how it was made</a></nav>
+<nav id="contents"><b>neuroadapt gallery</b> <a href="#summary">summary</a> {' '.join(nav)} <a href="#made">how it was made</a></nav>
 <header>
 <h1>Reproduction gallery{' <span class="quickmark">quick form</span>' if g.quick else ''}</h1>
-<p>For each of the five papers: what it claims, what comes out here, and what a non-learning
-baseline does. Every number is read from a run named beside it (<code>RUN:KEY</code> is key
-<code>KEY</code> of that run's <code>metrics.json</code>; <code>campaign/NAME/CONTROLLER:STAT</code>
-a statistic over a campaign's samples). The verdicts are computed from those numbers at build time
-by the rules in <code>campaigns/gallery/claims/NNN.yaml</code>.</p>
+<p>For each of the five papers: what it claims, in its own words, what comes out here, and what a
+non-learning baseline does. Every number is read from a run named beside it (<code>RUN:KEY</code> is key
+<code>KEY</code> of that run's <code>metrics.json</code>; <code>campaign/NAME/CONTROLLER</code> a
+campaign's samples). The verdicts are computed from those numbers at build time by the rules in
+<code>campaigns/gallery/claims/NNN.yaml</code>, each rule and its reading in
+{_docs_link(assets, 'gallery.md', docs_cache)}: <i>reproduced</i>; <i>reproduced with a
+modification</i> (named); <i>partly</i> (the parts that hold are named); <i>not reproduced</i>;
+<i>not run</i>. A claim with turbulence or a random draw is judged as k of n seeds with a 95 %
+Wilson interval and needs n &ge; 20 and k/n &ge; 0.9.</p>
 {quick_note}
 <table class="prov">
 <tr><th>commit</th><td><code>{e(prov['commit'])}</code>{' (working tree had uncommitted changes)' if prov['dirty'] else ''}
  {e(prov.get('commit_date', ''))}</td></tr>
+<tr><th>versions</th><td>{e(provenance_text(versions)) if versions else 'not recorded'}</td></tr>
 <tr><th>made</th><td>{e(g.started_utc)}</td></tr>
 <tr><th>remake it</th><td><code>{e(g.command)}</code></td></tr>
 <tr><th>machine</th><td>{prov['cores']} cores, {e(prov['cpu'])}; load average at start {e(prov['load_start'])};
  Python {e(prov['python'])}</td></tr>
 <tr><th>time</th><td>{elapsed:.0f} s wall ({elapsed / 60:.1f} min) for the whole build, {e(g.engine)},
  {g.workers} worker{'s' if g.workers != 1 else ''}{f', {g.resumed} runs resumed' if g.resumed else ''};
- {total_runs} runs ({n_bad} not ok), {sum(len(c.table) for c in g.campaigns.values())} campaign samples,
+ {total_runs} runs ({n_bad} not as expected{f', {n_neg} negative control{"s" if n_neg != 1 else ""} diverged as expected' if n_neg else ''}),
+ {sum(len(c.table) for c in g.campaigns.values() if c.source == 'run')} campaign samples run,
  {cpu:.0f} s CPU in the runs and samples</td></tr>
-<tr><th>size</th><td>PAGE_SIZE_MB MB (index.html + assets/)</td></tr>
+<tr><th>campaigns</th><td>{camp_line}</td></tr>
+<tr><th>size</th><td>PAGE_SIZE_MB MB (index.html + assets/). The docs and each run's report are
+ rendered inside <code>assets/</code>; the reports' own figures and the full outputs stay in
+ <code>runs/</code> and <code>campaigns/</code> beside the page, outside its folder.</td></tr>
 </table>
-<h2>Summary</h2>
-<table class="summary"><thead><tr><th>paper</th><th>design</th><th>reproduced</th><th>partly</th>
-<th>not reproduced</th><th>not run</th></tr></thead><tbody>{''.join(summary_rows)}</tbody></table>
+<h2 id="summary">Summary</h2>
+<p class="totals"><b>Verdicts:</b> {totals_html}.</p>
+<table class="summary"><thead><tr><th>paper</th><th>design</th>{''.join(f'<th>{e(k)}</th>' for k in VERDICTS)}
+<th>smoke (apart)</th></tr></thead><tbody>{''.join(summary_rows)}</tbody></table>
 </header>
 """
     footer = f"""
@@ -391,9 +680,10 @@ by the rules in <code>campaigns/gallery/claims/NNN.yaml</code>.</p>
 <p><code>{e(g.command)}</code> ran every scenario named in the claims files through the campaign
 engine (<code>neuroadapt.campaigns.execute</code>: {e(g.engine)}, journal and <code>--resume</code>)
 into <code>runs/NAME/</code> (all the artifacts of <code>neuroadapt run NAME</code>), then the
-campaigns into <code>campaigns/NAME/</code>, then drew this page. The page and its
-<code>assets/</code> folder open without a network; <code>runs/</code> and <code>campaigns/</code>
-beside it hold the full outputs. <code>gallery.json</code> has the verdicts as data.</p>
+campaigns into <code>campaigns/NAME/</code> (or read their committed results), then drew this page.
+The page and its <code>assets/</code> folder open without a network; <code>runs/</code> and
+<code>campaigns/</code> beside it hold the full outputs. <code>gallery.json</code> has the verdicts
+as data.</p>
 </footer>
 <script>{SCRIPT}</script>
 </body></html>
@@ -403,12 +693,16 @@ beside it hold the full outputs. <code>gallery.json</code> has the verdicts as d
     path = out / "index.html"
     path.write_text(page)
     size = page_bytes(out)
-    data.update({"commit": prov["commit"], "made": g.started_utc, "command": g.command,
-                 "quick": g.quick, "elapsed_s": round(elapsed, 1), "page_bytes": size,
+    data.update({"commit": prov["commit"], "versions": versions, "made": g.started_utc,
+                 "command": g.command, "quick": g.quick, "rerun": g.rerun,
+                 "elapsed_s": round(elapsed, 1), "page_bytes": size, "totals": tot,
                  "machine": {k: prov[k] for k in ("cores", "cpu", "load_start")},
-                 "runs": {n: {"status": r.get("status"), "reason": r.get("reason"),
-                              "sample_time_s": r.get("sample_time_s")} for n, r in g.runs.items()},
-                 "campaigns": {n: {"samples": len(c.table), "error": c.error, "role": c.role}
+                 "runs": {n: {"status": r.get("status"), "expected": expected.get(n, "ok"),
+                              "reason": r.get("reason"), "sample_time_s": r.get("sample_time_s"),
+                              "plausibility": ((r.get("metrics") or {}).get("plausibility"))}
+                          for n, r in g.runs.items()},
+                 "campaigns": {n: {"samples": len(c.table), "error": c.error, "role": c.role,
+                                   "source": c.source, "provenance": c.provenance or None}
                                for n, c in g.campaigns.items()}})
     (out / "gallery.json").write_text(json.dumps(data, indent=1, default=str) + "\n")
     return path

@@ -434,7 +434,7 @@ def judge(claim, runs: dict, campaigns: dict, quick_runs: Sequence[str] = (),
     line = why_line(why, names)
     if verdict == MODIFIED and claim.rule.modification:
         line = f"with {claim.rule.modification}: " + line
-    if parts:
+    if parts and verdict == PARTLY:
         held = [k for k, v in parts.items() if v]
         failed = [k for k, v in parts.items() if not v]
         line += (" [" + (f"holds: {', '.join(held)}" if held else "none holds")

@@ -262,7 +262,7 @@ def _fig4(data: RunData, config: dg.Config, td: dict, out_dir: Path) -> Path:
     import matplotlib.pyplot as plt
     P = LandingPath(config.trajectory)
     north, east, h = _state(data, "north", "east", "h")
-    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 10), gridspec_kw={"height_ratios": [3, 2]})
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(10, 10), gridspec_kw={"height_ratios": [3, 2]})
     fig.suptitle(f"{data.scenario}: ground track and altitude profile (cf. paper Fig. 4)",
                  fontsize=10)
     _ground_track(a1, P, north, east, td)
@@ -270,7 +270,7 @@ def _fig4(data: RunData, config: dg.Config, td: dict, out_dir: Path) -> Path:
     a1.set_xlabel("east y [m]")
     a1.set_ylabel("north x (runway) [m]")
     a1.grid(True, alpha=0.3)
-    a1.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+    a1.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     # inset: the touchdown zone, at least 10 m either side of the centreline (x stretched),
     # widened to show a touchdown outside the box
     ins = a1.inset_axes([1.04, 0.0, 0.3, 0.55])
@@ -281,7 +281,7 @@ def _fig4(data: RunData, config: dg.Config, td: dict, out_dir: Path) -> Path:
         half = max(half, abs(td["y_m"]) + 3.0)
     ins.set_xlim(-half, half)
     ins.set_ylim(lo, hi)
-    ins.set_title("touchdown zone (x not to scale)", fontsize=7)
+    ins.set_title("touchdown zone (x not to scale)", fontsize=8)
     ins.tick_params(labelsize=6)
     ins.grid(True, alpha=0.3)
     xs = np.linspace(P.x_3, P.x_flare, 400)
@@ -297,14 +297,14 @@ def _fig4(data: RunData, config: dg.Config, td: dict, out_dir: Path) -> Path:
     a2.set_xlabel("north x (runway) [m]")
     a2.set_ylabel("altitude h [m]")
     a2.grid(True, alpha=0.3)
-    a2.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+    a2.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     return save(fig, out_dir / "fig4_ground_track_profile.png")
 
 
 def _fig4b(data: RunData, td: dict, out_dir: Path) -> Path:
     import matplotlib.pyplot as plt
     north, east, h = _state(data, "north", "east", "h")
-    fig, (b1, b2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
+    fig, (b1, b2) = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
     fig.suptitle(f"{data.scenario}: final approach and flare (last 1.5 km)", fontsize=10)
     m = north > -1500
     b1.plot(north[m], east[m], lw=1.2, label="cross-track y")
@@ -320,7 +320,7 @@ def _fig4b(data: RunData, td: dict, out_dir: Path) -> Path:
         if td.get("occurred"):
             ax.axvline(td["x_m"], color="r", ls=":", lw=1, label=f"touchdown x = {td['x_m']:.0f} m")
         ax.grid(True, alpha=0.3)
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     return save(fig, out_dir / "fig4b_final_approach.png")
 
 
@@ -333,7 +333,7 @@ def _fig5(data: RunData, out_dir: Path) -> Path:
     east, down = data.column("wind", "wind_east"), data.column("wind", "wind_down")
     calm = not (np.any(ug != 0.0) or np.any(east != 0.0) or np.any(down != 0.0)
                 or np.any(data.column("wind", "wind_north") != 0.0))
-    fig, axes = plt.subplots(2, 1, figsize=(9, 7))
+    fig, axes = plt.subplots(2, 1, figsize=(10, 7))
     fig.suptitle(f"{data.scenario}: winds (cf. paper Fig. 5)" + (" - no wind" if calm else ""),
                  fontsize=10)
     for ax, xv, xl in ((axes[0], h, "altitude h [m]"), (axes[1], t, "time [s]")):
@@ -346,7 +346,7 @@ def _fig5(data: RunData, out_dir: Path) -> Path:
             ax.plot(xv, east, lw=1.2, label="east wind (v_w step + u_g share)")
             ax.plot(xv, down, lw=1.2, label="down wind (w_w step + u_g share)")
             ax.set_ylabel("wind [m/s]")
-            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False)
+            ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
         ax.set_xlabel(xl)
         ax.grid(True, alpha=0.3)
     axes[0].set_xlim(float(np.max(h)) + 10.0, 0.0)
@@ -359,17 +359,36 @@ def _integer_ticks(ax, data) -> None:
     ax.yaxis.set_major_locator(MaxNLocator(integer=True))
 
 
+def _shear_steps(label: bool):
+    """A panel extra: a grey dash-dot line at each shear step's latch time (logger
+    ``wind_steps``), named once."""
+    def extra(ax, data):
+        v = data.values.get("wind_steps")
+        if v is None or not v.size:
+            return
+        times = sorted({float(x) for x in v[-1] if x >= 0})
+        for i, t in enumerate(times):
+            ax.axvline(t, color="0.45", ls="-.", lw=1.0,
+                       label=(f"shear steps ({', '.join(f'{x:.0f}' for x in times)} s)"
+                              if label and i == 0 else None))
+    return extra
+
+
 def time_plots(config: dg.Config) -> list[Plot]:
     """The time-history figures (cf. paper Figs. 6-8), as panel specs."""
     lo, hi = config.actuator.position_min_deg, config.actuator.position_max_deg
     plots = [
         Plot("fig6a_states.png", "states (cf. paper Figs. 6a-8a)", [
             Panel("altitude [m]", [Curve("state", "h", "h"),
-                                   Curve("path", "h_ref", "h_ref", style="k--", lw=0.8)]),
+                                   Curve("path", "h_ref", "h_ref", style="k--", lw=0.8)],
+                  extra=_shear_steps(True)),
             Panel("speed [m/s]", [Curve("wind_axes", "V_a", "V_a (airspeed)"),
-                                  Curve("path", "V_ref", "V_d", style="k--", lw=0.8)]),
-            Panel("sideslip [deg]", [Curve("wind_axes", "beta_a", "beta_a", scale=R2D)]),
-            Panel("cross-track [m]", [Curve("path", "cross_track", "y (cross-track)")]),
+                                  Curve("path", "V_ref", "V_d", style="k--", lw=0.8)],
+                  extra=_shear_steps(False)),
+            Panel("sideslip [deg]", [Curve("wind_axes", "beta_a", "beta_a", scale=R2D)],
+                  extra=_shear_steps(False)),
+            Panel("cross-track [m]", [Curve("path", "cross_track", "y (cross-track)")],
+                  extra=_shear_steps(False)),
         ], needs=("state",)),
         Plot("fig6b_surfaces_throttle.png", "surfaces and throttle (cf. paper Figs. 6b-8b)",
              [Panel(f"{s} [deg]", [Curve("controls", s, s, scale=R2D)],
@@ -380,9 +399,14 @@ def time_plots(config: dg.Config) -> list[Plot]:
     if isinstance(config.controller, dg.Abnc):
         outs = {"nn3": STAGE_OUTPUTS[3], "nn2": STAGE_OUTPUTS[2],
                 "nn1": output_names(config.allocation)}
+        n_max = config.controller.growth.n_max
+        styles = ("-", "--", "-.", ":")           # nine lines that may coincide: each its dash
         plots.append(Plot("neurons.png", "neurons per MISO network", [
-            Panel("neurons [-]", [Curve(k, f"neurons_{o}", f"{k.upper()} {o}", step=True)
-                                  for k in ("nn3", "nn2", "nn1") for o in outs[k]],
+            Panel("neurons [-]", [Curve(k, f"neurons_{o}", f"{k.upper()} {o}", step=True,
+                                        style=styles[i % 4], lw=2.2 - 0.2 * i)
+                                  for i, (k, o) in enumerate((k, o) for k in ("nn3", "nn2", "nn1")
+                                                             for o in outs[k])],
+                  limits=[Limits([n_max], f"n_max = {n_max}", color="k", style=(0, (6, 3)))],
                   extra=_integer_ticks)], needs=("nn1",)))
     return plots
 

@@ -194,7 +194,7 @@ def finish(fig, axes, data: RunData) -> None:
         top = axes[0].secondary_xaxis("top")
         top.set_xticks([e.time_s for e in events],
                        [textwrap.fill(e.label, 22) for e in events], rotation=90,
-                       fontsize=6, color=plotting.EVENT_COLOR)
+                       fontsize=8, color=plotting.EVENT_COLOR)
         top.tick_params(length=0, pad=2)
 
 

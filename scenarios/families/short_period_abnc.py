@@ -9,7 +9,7 @@ import numpy as np
 from neuroadapt.diagrams import short_period_abnc as dg
 from neuroadapt.scenarios.family import Family, RunData
 from neuroadapt.scenarios.metrics import WindowSpec, rms, window_values
-from neuroadapt.scenarios.plotting import Curve, Panel, Plot, draw, figure, save
+from neuroadapt.scenarios.plotting import Limits, Curve, Panel, Plot, draw, figure, save
 from neuroadapt.scenarios.plausibility import Limit
 from neuroadapt.systems.networks import growing_rbf as grbf
 
@@ -93,8 +93,11 @@ def figures(config: dg.Config) -> list[Plot]:
     if isinstance(config.controller, dg.Abnc):
         nets = (("nn1", "NN1 (q -> elevator)"), ("nn2", "NN2 (alpha -> q_d)"))
         plots.append(Plot("fig3b_network_parameters.png", "network parameters (cf. paper Fig. 3b)", [
-            Panel(ylabel, curves=[Curve(label=label, series=_network_series(config, key, what))
-                                  for key, label in nets])
+            Panel(ylabel, curves=[Curve(label=label, series=_network_series(config, key, what),
+                                        style=("-", "--")[i], lw=(2.0, 1.2)[i])
+                                  for i, (key, label) in enumerate(nets)],
+                  limits=([Limits(sorted({config.controller.nn1.n_max, config.controller.nn2.n_max}),
+                                  "n_max", color="k")] if what == "neurons" else []))
             for what, ylabel in (("bias", "bias W0 [output unit]"),
                                  ("weight_norm", "weight norm ||W||"),
                                  ("neurons", "neurons [-]"))],
@@ -123,7 +126,7 @@ def plots(data: RunData, config: dg.Config, out_dir: Path) -> list[Path]:
             ax.plot(X[:, 0], y, ".", ms=1.5, label=f"t = {ts:g} s")
         ax.set_xlabel("v2 [rad/s]")
         ax.set_ylabel("NN2 output q_d [rad/s]")
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, markerscale=6,
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, markerscale=6,
                   frameon=False)
         files.append(save(fig, out_dir / "fig3c_nn2_function.png"))
     return files

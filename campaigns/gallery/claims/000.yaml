@@ -162,7 +162,7 @@ claims:
     docs: landing.md
   - where: "Sec. II.F"
     claim: "negative control: SSRC cannot fly with both ailerons failed"
-    quote: "This method will not work for the case of two similar control surface failures (left and right ailerons)."
+    quote: "This method will not [work] ... for the case of two similar control surface failures (left and right ailerons)."
     paper: "loses control"
     ours: "landing-ssrc-ail-ail:status"
     values: {t: "landing-ssrc-ail-ail:sim_time_s"}
@@ -179,7 +179,7 @@ figures:
     y: {logger: aircraft, signal: alpha, scale: 57.29577951308232}
     reference: {logger: alpha_command, signal: alpha_d, scale: 57.29577951308232}
     ylabel: "alpha [deg]"
-    note: "the left elevator goes hardover to -10 deg at 300 s"
+    events: true
   - !Overlay
     title: "Fig. 3a, zoom on the failure (260-420 s)"
     runs: [short-period, short-period-integral, short-period-ndi]
@@ -187,6 +187,7 @@ figures:
     reference: {logger: alpha_command, signal: alpha_d, scale: 57.29577951308232}
     ylabel: "alpha [deg]"
     xlim: [260, 420]
+    events: true
   - !Images
     title: "Fig. 3a as each run draws it: ABNC (left), NDI baseline (right)"
     runs: [short-period, short-period-ndi]
@@ -196,14 +197,27 @@ figures:
     runs: [landing-calm, landing-ndi-calm, landing-ssrc-nominal, landing-ssrc-el-ail]
     x: {logger: state, signal: north}
     y: {logger: state, signal: h}
-    xlabel: "north [m]"
+    xlabel: "north = x along the runway from the threshold [m]"
     ylabel: "h [m]"
+    vband: [100.0, 300.0]
+    band_label: "pill box: 100 <= x <= 300 m (Table 1)"
+  - !Overlay
+    title: "Landing: the flare and the touchdown against the pill box's x range (seed 0 in wind)"
+    runs: [landing-calm, landing-ndi-calm, landing-ssrc-nominal, landing-ssrc-el-ail]
+    x: {logger: state, signal: north}
+    y: {logger: state, signal: h}
+    xlabel: "north = x along the runway from the threshold [m]"
+    ylabel: "h [m]"
+    xlim: [-600.0, 600.0]
+    ylim: [0.0, 20.0]
+    vband: [100.0, 300.0]
+    band_label: "pill box: 100 <= x <= 300 m (Table 1)"
   - !Images
     title: "Fig. 4: ground track and profile, ABNC (left) and NDI (right), calm air"
     runs: [landing-calm, landing-ndi-calm]
     file: fig4_ground_track_profile.png
   - !Images
-    title: "Fig. 6: states with the elevator and aileron failures in wind, ABNC SSRC (left) and NDI (right)"
+    title: "Fig. 6: states with the elevator and aileron failures in wind (seed 0), ABNC SSRC (left) and NDI (right); grey dash-dot: the shear steps"
     runs: [landing-ssrc-el-ail, landing-ndi-el-ail]
     file: fig6a_states.png
 diagrams: [short-period, landing-calm]

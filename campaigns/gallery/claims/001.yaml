@@ -24,7 +24,7 @@ claims:
     ours: "rbv-plus30:alpha_error_rms_deg"
     baseline: "rbv-plus30-ndi:alpha_error_rms_deg"
     unit: deg
-    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is [30 %] ... , this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
     rule: {reproduced: "ours <= 0.25 * baseline"}
     reading: "'Reduce the requirement of model accuracy' under the +-30 % error: the network must cut the rms alpha error of the same NDI without it at least 4 times."
     why:
@@ -37,7 +37,7 @@ claims:
     ours: "rbv-minus30:alpha_error_rms_deg"
     baseline: "rbv-minus30-ndi:alpha_error_rms_deg"
     unit: deg
-    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is [30 %] ... , this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
     rule: {reproduced: "ours <= 0.25 * baseline"}
     reading: "As for +30 %: the network must cut the NDI's rms alpha error at least 4 times."
     why:
@@ -50,7 +50,7 @@ claims:
     ours: "rbv-onset:alpha_error_rms_deg"
     baseline: "rbv-onset-ndi:alpha_error_rms_deg"
     unit: deg
-    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is [30 %] ... , this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
     rule: {reproduced: "ours <= 0.25 * baseline"}
     reading: "As for +30 %: the network must cut the NDI's rms alpha error at least 4 times."
     why:
@@ -63,7 +63,7 @@ claims:
     ours: "rbv-unstable:alpha_error_rms_deg"
     baseline: "rbv-unstable-ndi:alpha_error_rms_deg"
     unit: deg
-    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is [30 %] ... , this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
     rule: {reproduced: "ours <= 0.25 * baseline"}
     reading: "As for +30 %: the network must cut the NDI's rms alpha error at least 4 times."
     why:
@@ -76,7 +76,7 @@ claims:
     ours: "rbv-plus30:bank_error_rms_deg"
     baseline: "rbv-plus30-ndi:bank_error_rms_deg"
     unit: deg
-    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is 30 %, this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
+    quote: "The simulation results indicate that when aerodynamic moment parameter perturbation is [30 %] ... , this methodology can reduce the requirement of RBV model accuracy and improve the control system robustness"
     rule: {reproduced: "ours <= 0.5 * baseline"}
     reading: "'Improve the robustness' on bank: the network must at least halve the NDI's rms bank error."
     why:
@@ -89,7 +89,7 @@ claims:
     ours: "rbv-plus30:beta_error_rms_deg"
     baseline: "rbv-plus30-ndi:beta_error_rms_deg"
     unit: deg
-    quote: "Fig. 8 (sideslip plotted near zero; no number in the text)"
+    quote: "[Fig. 8 plots the sideslip near zero; the text states no number]"
     rule:
       reproduced: "ours < 0.01 and ours <= baseline"
       parts: {near_zero: "ours < 0.01", no_worse_than_ndi: "ours <= baseline"}

@@ -88,7 +88,7 @@ claims:
     docs: manipulator.md
   - where: "beyond the paper"
     claim: "the prefiltered RBF law (manipulator-rbf) settles over model errors 20-90 %, disturbances x0.5-3 and three initial states"
-    quote: "(the paper runs the 60 % model error and one disturbance only)"
+    quote: "[no sentence: the paper runs the 60 % model error and one disturbance only]"
     paper: "(60 % and one disturbance only)"
     seeds: {campaign: manipulator-robustness, controller: rbf}
     values: {nominal: "campaign/manipulator-robustness/nominal:success_rate"}
@@ -100,7 +100,7 @@ claims:
     docs: campaigns.md
   - where: "beyond the paper"
     claim: "the Elman compensator with gain 1000 (manipulator-elman) settles over model errors 20-90 %, disturbances x0.5-3 and three initial states"
-    quote: "(the paper runs the 60 % model error and one disturbance only)"
+    quote: "[no sentence: the paper runs the 60 % model error and one disturbance only]"
     paper: "(60 % and one disturbance only)"
     seeds: {campaign: manipulator-robustness, controller: elman}
     values: {nominal: "campaign/manipulator-robustness/nominal:success_rate"}

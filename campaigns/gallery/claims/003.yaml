@@ -57,7 +57,7 @@ claims:
     baseline: "helicopter-no-rbf:tracking_error_rms_last5s_rad[1]"
     values: {w: "helicopter-ppc:nn_weight_norm_max"}
     unit: "rad (theta, last 5 s)"
-    quote: "the RBF neural network is used to approximate the unknown nonlinear function (Sec. 3)"
+    quote: "Since [the lumped term] is unknown, using the RBFNN to approximate it, we obtain"
     rule: {reproduced: "ours <= 0.9 * baseline"}
     reading: "A part of the design earns its place when removing it raises the theta rms error by at least 10 %."
     why:
@@ -70,7 +70,7 @@ claims:
     ours: "helicopter-ppc:tracking_error_rms_last5s_rad[1]"
     baseline: "helicopter-no-dob:tracking_error_rms_last5s_rad[1]"
     unit: "rad (theta, last 5 s)"
-    quote: "combining the DOB (67) and neural network update law (66) (Theorem 8)"
+    quote: "combining the DOB (67) and neural network update law (66) [Theorem 8]"
     rule: {reproduced: "ours <= 0.5 * baseline"}
     reading: "The observer rejects the disturbance when it at least halves the theta rms error of the loop without it."
     why:
@@ -88,6 +88,14 @@ figures:
     title: "errors and envelope: full design (left), plain backstepping (right)"
     runs: [helicopter-ppc, helicopter-backstepping]
     file: tracking_errors_envelope.png
+  - !Images
+    title: "errors and bound from t = 3 s, where the 0.04 rad margin is: full design (left), plain backstepping (right)"
+    runs: [helicopter-ppc, helicopter-backstepping]
+    file: tracking_errors_zoom.png
+  - !Images
+    title: "control v_c against the paper's plotted range +-0.3 rad: full design (left), plain backstepping (right)"
+    runs: [helicopter-ppc, helicopter-backstepping]
+    file: control_v_c.png
   - !Images
     title: "disturbance observer estimate (full design)"
     runs: [helicopter-ppc]

@@ -72,7 +72,7 @@ claims:
     docs: crane.md
   - where: "Fig. 5"
     claim: "the control force stays within |u| <= 15 N"
-    quote: "It deals with the effects of actuator saturation ... u = sat(v) (Fig. 5: control force of bridge, trolley and cable)"
+    quote: "It deals with the effects of actuator saturation ... u = sat(v) ... Fig. 5. Control force of bridge, trolley and cable"
     paper: "<= 15 N"
     ours: "crane:u_command_max_abs_N"
     values: {applied: "crane:u_applied_max_abs_N"}
@@ -92,7 +92,7 @@ claims:
     ours: "crane:final_error_m"
     baseline: "crane-baseline:final_error_m"
     unit: "m (x, y, l)"
-    quote: "an adaptation mechanism based on RBF neural networks is proposed to adjust the inputs and uncertainties"
+    quote: "an adaptation mechanism based on RBF neural networks is proposed to adjust the inputs and uncertain disturbances of the crane system"
     rule: {reproduced: "max(ours) <= 0.1 * max(baseline)"}
     reading: "The networks earn their place when the largest final error is at most a tenth of the loop's without them."
     why:
@@ -111,7 +111,7 @@ figures:
     runs: [crane, crane-baseline, crane-smooth]
     y: {logger: crane, signal: phi, scale: 57.29577951308232}
     ylabel: "phi [deg]"
-    note: "the paper's bound is 2 deg"
+    hlines: [{at: 2.0, label: "the paper's bound, 2 deg (Fig. 4 text)"}, {at: -2.0}]
   - !Images
     title: "positions: with the networks (left), without (right)"
     runs: [crane, crane-baseline]

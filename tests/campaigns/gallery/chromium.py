@@ -49,7 +49,35 @@ CHECK_JS = r"""
     nav: Array.from(document.querySelectorAll('nav#contents a')).map(a => a.getAttribute('href')),
     images: imgs, external: external,
     verdicts: Array.from(document.querySelectorAll('table.claims .badge')).map(b => b.textContent),
+    figures: Array.from(document.querySelectorAll('figure:not(.diagram) img')).map(i => ({
+        src: i.getAttribute('src'), w: i.naturalWidth, shown: i.getBoundingClientRect().width})),
+    claims: Array.from(document.querySelectorAll('table.claims tbody tr')).map(r => ({
+        id: r.id, ours_bool: r.getAttribute('data-ours-bool'),
+        verdict: (r.querySelector('.badge') || {}).textContent})),
   };
+})()
+"""
+
+# Every jump target of the navigation and of the page's own links, scrolled to as a click
+# does, must start below the sticky navigation (measured at the current width).
+TARGETS_JS = r"""
+(() => {
+  const nav = document.getElementById('contents');
+  const ids = Array.from(new Set(Array.from(document.querySelectorAll('a[href^="#"]'))
+      .map(a => a.getAttribute('href').slice(1)).filter(x => x)));
+  const hidden = [];
+  let checked = 0;
+  for (const id of ids) {
+    const t = document.getElementById(id);
+    if (!t) { hidden.push(id + ' (no such element)'); continue; }
+    location.hash = '#' + id;
+    const top = t.getBoundingClientRect().top, bottom = nav.getBoundingClientRect().bottom;
+    const atEnd = window.scrollY + window.innerHeight >= document.documentElement.scrollHeight - 2;
+    checked += 1;
+    if (top < bottom - 0.5 && !(atEnd && top >= bottom - 0.5)) hidden.push(id + ' top ' + top.toFixed(0) + ' < nav ' + bottom.toFixed(0));
+  }
+  return {checked: checked, hidden: hidden, nav_height: nav.offsetHeight,
+          width: window.innerWidth};
 })()
 """
 
@@ -115,7 +143,8 @@ class Pipe:
 
 
 def load_page(url: str, screenshot: Path, width: int = 1400, height: int = 1000,
-              timeout: float = 120.0) -> dict:
+              timeout: float = 120.0, target_widths=()) -> dict:
+    """... ``target_widths``: widths at which TARGETS_JS also runs (result ``targets``)."""
     exe = find_chromium()
     if exe is None:
         raise FileNotFoundError("chromium not found")
@@ -158,6 +187,14 @@ def load_page(url: str, screenshot: Path, width: int = 1400, height: int = 1000,
         check = result["result"]["value"]
         shot = cdp.send("Page.captureScreenshot", {"format": "png"}, session=session, timeout=timeout)
         Path(screenshot).write_bytes(base64.b64decode(shot["data"]))
+        targets = {}
+        for w in target_widths:
+            cdp.send("Emulation.setDeviceMetricsOverride",
+                     {"width": w, "height": height, "deviceScaleFactor": 1, "mobile": False}, session=session)
+            time.sleep(0.3)
+            r = cdp.send("Runtime.evaluate", {"expression": TARGETS_JS, "returnByValue": True},
+                         session=session, timeout=timeout)
+            targets[w] = r["result"]["value"]
         time.sleep(0.5)                       # late console messages
         try:
             cdp.send("Runtime.evaluate", {"expression": "1"}, session=session, timeout=10)
@@ -177,7 +214,7 @@ def load_page(url: str, screenshot: Path, width: int = 1400, height: int = 1000,
                 requests.append(p.get("request", {}).get("url", ""))
             elif meth == "Network.loadingFailed":
                 errors.append("network: " + p.get("errorText", "") + " " + p.get("requestId", ""))
-        return {"check": check, "errors": errors, "requests": requests}
+        return {"check": check, "errors": errors, "requests": requests, "targets": targets}
     finally:
         try:
             cdp.send("Browser.close", timeout=10)

@@ -16,6 +16,8 @@ runs:
 claims:
   - where: "Fig. 1"
     claim: "inside the envelope"
+    quote: "the tracking errors are bounded in the appointed region"
+    reading: "inside at every sample"
     ours: "helicopter-no-rbf:inside_envelope"
     baseline: "helicopter-backstepping:inside_envelope"
     values: {m: "helicopter-no-rbf:envelope_margin_min_rad"}

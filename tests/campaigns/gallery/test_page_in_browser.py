@@ -3,8 +3,10 @@
 Builds ``neuroadapt gallery --quick`` (2 workers) once, loads ``index.html`` from file://
 in Debian's ``chromium`` over the DevTools protocol (tests/campaigns/gallery/chromium.py)
 and checks: no console errors, exceptions or failed loads; every image loaded
-(naturalWidth > 0); a section and a claims table for every paper; no external URL in the
-page and no request other than file: / data:.  The screenshot is saved beside the page
+(naturalWidth > 0) and every figure at least 1000 px wide; a section and a claims table for
+every paper; no external URL in the page and no request outside the page's folder; every jump
+target visible under the sticky navigation at 1000, 1400 and 1920 px; no claim whose number is
+a failed boolean with the verdict reproduced or partly.  The screenshot is saved beside the page
 (``gallery-screenshot.png``) and, when NEUROADAPT_SCREENSHOT_DIR is set, copied there.
 Skipped, with the reason, when chromium is not installed.
 """
@@ -17,6 +19,7 @@ import pytest
 
 from neuroadapt.campaigns.gallery.build import build
 from neuroadapt.campaigns.gallery.claims import load_all
+from neuroadapt.campaigns.gallery.verdict import VERDICTS
 from tests.campaigns.gallery import chromium
 
 PAPERS = [p.paper for p in load_all()]
@@ -37,8 +40,14 @@ def test_quick_gallery_files(quick_gallery):
     # every claim has a verdict, and a made claim names the run its number came from
     for p in data["papers"]:
         for c in p["claims"]:
-            assert c["verdict"] in ("reproduced", "partly", "not reproduced", "not run")
-            assert c["ours"]["ref"]
+            assert c["verdict"] in VERDICTS
+            assert c["ours"]["ref"] or "k" in c["ours"]
+            if "k" in c["ours"] and c["ours"]["n"]:          # a seed claim: k of n and its interval
+                lo, hi = c["ours"]["ci95"]
+                assert 0 <= lo <= c["ours"]["k"] / c["ours"]["n"] <= hi <= 1
+    assert data["versions"]["drake"] and data["versions"]["numpy"] and data["versions"]["python"]
+    t = data["totals"]
+    assert sum(t[k] for k in VERDICTS) + sum(t["smoke"].values()) == sum(len(p["claims"]) for p in data["papers"])
     size = (out / "index.html").stat().st_size + sum(f.stat().st_size for f in (out / "assets").rglob("*")
                                                      if f.is_file())
     assert size == data["page_bytes"] and size < 30e6
@@ -52,13 +61,25 @@ def test_quick_gallery_in_chromium(quick_gallery):
         pytest.skip("chromium is not installed (Debian: apt-get install chromium); "
                     "the gallery's browser check needs it")
     shot = quick_gallery.parent / "gallery-screenshot.png"
-    seen = chromium.load_page(quick_gallery.resolve().as_uri(), shot)
+    seen = chromium.load_page(quick_gallery.resolve().as_uri(), shot, target_widths=(1000, 1400, 1920))
     if os.environ.get("NEUROADAPT_SCREENSHOT_DIR"):
         shutil.copy(shot, Path(os.environ["NEUROADAPT_SCREENSHOT_DIR"]) / shot.name)
     check = seen["check"]
     assert seen["errors"] == [], seen["errors"]
-    bad = [u for u in seen["requests"] if not u.startswith(("file:", "data:", "about:"))]
+    # no request leaves the page: only the page's own folder (index.html and assets/)
+    folder = quick_gallery.parent.resolve().as_uri() + "/"
+    bad = [u for u in seen["requests"] if not (u.startswith(folder) or u.startswith(("data:", "about:")))]
     assert bad == [], bad
+    # jump targets are visible under the sticky navigation at every width
+    for w, t in seen["targets"].items():
+        assert t["checked"] > 10 and t["hidden"] == [], (w, t)
+    # every figure is at least 1000 px wide in its natural size
+    narrow = [(f["src"], f["w"]) for f in check["figures"] if f["w"] < 1000]
+    assert check["figures"] and narrow == [], narrow
+    # no claim whose result is a failed boolean shows reproduced or partly
+    kind = [c["id"] for c in check["claims"] if c["ours_bool"] == "false"
+            and c["verdict"] in ("reproduced", "partly")]
+    assert kind == [], kind
     assert check["external"] == []
     assert check["sections"] == [f"paper-{p}" for p in PAPERS]
     tables = {t["in_section"]: t for t in check["claims_tables"]}

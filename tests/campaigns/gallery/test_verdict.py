@@ -63,9 +63,10 @@ def test_formatting():
 
 
 def _claim(**kw):
-    c = Claim(where="Fig. 1", claim="c", ours="a:x", baseline="b:x",
-              rule=Rule(reproduced="ours <= 0.5 * baseline", partly="ours < baseline"),
-              why=Why(reproduced="R {ours} {baseline}", partly="P", not_reproduced="N"))
+    c = Claim(where="Fig. 1", claim="c", quote="q", reading="r", ours="a:x", baseline="b:x",
+              rule=Rule(reproduced="ours <= 0.5 * baseline", parts={"lower": "ours < baseline"}),
+              why=Why(reproduced="R {ours} {baseline}", partly="P", not_reproduced="N",
+                      modified="M"))
     for k, v in kw.items():
         setattr(c, k, v)
     return c
@@ -75,8 +76,10 @@ def test_verdicts_follow_the_numbers():
     assert judge(_claim(), RUNS, CAMPS).verdict == "reproduced"        # 0.2 <= 0.4
     assert judge(_claim(), RUNS, CAMPS).why == "R 0.2 0.8"
     assert judge(_claim(ours="b:x", baseline="a:x"), RUNS, CAMPS).verdict == "not reproduced"
-    assert judge(_claim(rule=Rule(reproduced="ours < 0.1", partly="ours < baseline")),
-                 RUNS, CAMPS).verdict == "partly"
+    v = judge(_claim(rule=Rule(reproduced="ours < 0.1", parts={"lower": "ours < baseline",
+                                                               "tiny": "ours < 0.01"})), RUNS, CAMPS)
+    assert v.verdict == "partly" and v.parts == {"lower": True, "tiny": False}
+    assert "holds: lower" in v.why and "does not hold: tiny" in v.why
     # a diverged run gives no number: the rule does not hold, and the why says why
     v = judge(_claim(ours="d:x"), RUNS, CAMPS)
     assert v.verdict == "not reproduced" and "diverged" in v.why
@@ -85,3 +88,55 @@ def test_verdicts_follow_the_numbers():
     assert judge(_claim(baseline="e:x"), RUNS, CAMPS).verdict == "not run"
     # ... unless the rule does not read it
     assert judge(_claim(baseline="e:x", rule=Rule(reproduced="ours < 1")), RUNS, CAMPS).verdict == "reproduced"
+
+
+def test_the_claimed_outcome_failing_is_not_reproduced_whatever_else_holds():
+    """Flying to touchdown is not landing in the box: without parts, a failed outcome is
+    'not reproduced' even when other numbers of the run are fine."""
+    c = _claim(ours="a:box.pass", values={"status": "a:status"},
+               rule=Rule(reproduced="ours == true"))
+    assert judge(c, RUNS, CAMPS).verdict == "not reproduced"
+
+
+def test_a_modification_is_named():
+    c = _claim(rule=Rule(reproduced="ours < 0.1", modified="baseline < 1", modification="the prefilter"))
+    v = judge(c, RUNS, CAMPS)
+    assert v.verdict == "reproduced with a modification" and v.why.startswith("with the prefilter: M")
+
+
+def test_wilson_interval_against_the_formula():
+    from neuroadapt.campaigns.gallery.verdict import wilson
+    # k = 18 of 20: p = 0.9, z = 1.96; Wilson (1927): (p + z^2/2n +- z sqrt(p(1-p)/n + z^2/4n^2)) / (1 + z^2/n)
+    import math
+    z, n, p = 1.959963984540054, 20, 0.9
+    c = (p + z * z / (2 * n)) / (1 + z * z / n)
+    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / (1 + z * z / n)
+    lo, hi = wilson(18, 20)
+    assert lo == pytest.approx(c - h) and hi == pytest.approx(c + h)
+    assert lo == pytest.approx(0.699, abs=1e-3) and hi == pytest.approx(0.972, abs=1e-3)
+    assert wilson(0, 5)[0] == 0.0 and wilson(5, 5)[1] == 1.0
+
+
+def _seed_rows(ctrl, k, n):
+    return [{"controller": ctrl, "status": "ok" if i < n - 1 else "diverged", "success": i < k}
+            for i in range(n)]
+
+
+def test_seed_claims_are_k_of_n_with_twenty_seeds_at_least():
+    from neuroadapt.campaigns.gallery.claims import Seeds
+    camps = {"s": _seed_rows("pub", 17, 20) + _seed_rows("plus", 19, 20) + _seed_rows("few", 3, 3)}
+    c = _claim(ours="", seeds=Seeds(campaign="s", controller="pub"),
+               modified_seeds=Seeds(campaign="s", controller="plus"),
+               rule=Rule(modification="ABNC+"),
+               why=Why(reproduced="{k}/{n}", modified="{mk}/{mn}", not_reproduced="{k} of {n}"))
+    v = judge(c, RUNS, camps)
+    assert v.verdict == "reproduced with a modification" and v.seeds["k"] == 17 and v.seeds["n"] == 20
+    assert v.modified_seeds["k"] == 19 and not v.smoke
+    c.modified_seeds = None
+    assert judge(c, RUNS, camps).verdict == "not reproduced"          # 17/20 < 0.9
+    c.seeds = Seeds(campaign="s", controller="few")
+    v = judge(c, RUNS, camps)
+    assert v.smoke and v.seeds["n"] == 3                                # fewer than 20: smoke
+    c.seeds = Seeds(campaign="absent", controller="pub")
+    v = judge(c, RUNS, camps)
+    assert v.verdict == "not run" and "results/campaigns/absent" in v.why
