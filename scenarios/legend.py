@@ -310,7 +310,7 @@ NOTES: dict[str, list[str]] = {
     "manipulator": ["Lists are [joint 1, joint 2]. The paper prints no error values; its "
                     "numeric claim is the 1 s disturbance cancellation (docs/manipulator.md)."],
     "helicopter": ["Lists are [phi, theta, psi] (roll, pitch, yaw) unless marked otherwise."],
-    "crane": ["Lists are [x trolley, y bridge, l rope] or [phi, theta] for the swing."],
+    "crane": ["Lists are [x (bridge), y (trolley), l (rope)] or [phi, theta] for the swing."],
     "f16_open_loop": ["Excursions from the approach trim after an open-loop elevator doublet."],
 }
 
