@@ -177,6 +177,8 @@ def summary(result, out: Path) -> list[str]:
     if more:
         shown = more if len(more) <= 6 else more[:4] + [f"and {len(more) - 4} more"]
         lines.append(f"  more in report.md: {', '.join(shown)}")
+    if result.analysis:
+        lines.append("  analysis (tables, linear model): analysis.md and report.md")
     lines.append(f"files: {out}/ (report.md, metrics.json, timeseries.npz, scenario.yaml, plots, "
                  f"diagram)")
     return lines

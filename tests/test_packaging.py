@@ -30,8 +30,22 @@ def test_every_package_folder_is_listed():
     assert not missing, f"pyproject.toml [tool.setuptools] packages lacks: {missing}"
 
 
+def _data_folders():
+    """Data-only folders listed as packages for their package-data (the gallery's claims/):
+    setuptools warns about an importable data folder that ``packages`` leaves out."""
+    cfg, out = _config(), {}
+    for pkg in tomllib.loads((ROOT / "pyproject.toml").read_text())["tool"]["setuptools"].get(
+            "package-data", {}):
+        for root, folder in cfg["package-dir"].items():
+            if pkg.startswith(root + "."):
+                path = ROOT / folder / Path(*pkg[len(root) + 1:].split("."))
+                if path.is_dir() and not (path / "__init__.py").exists():
+                    out[pkg] = path
+    return out
+
+
 def test_every_listed_package_exists():
-    stale = sorted(set(_config()["packages"]) - set(_folders_on_disk()))
+    stale = sorted(set(_config()["packages"]) - set(_folders_on_disk()) - set(_data_folders()))
     assert not stale, f"pyproject.toml lists packages with no folder: {stale}"
 
 

@@ -281,6 +281,10 @@ def test_summaries_count_in_plain_words(reference, tmp_path, capsys):
     assert first.startswith("tiny: 8 samples (2 controllers on the same 4 draws) in ")
     assert first.endswith("(in-process, 1 worker), 8 resumed from the journal")
     assert results.draws_text({"draws": 1, "controllers": 1}) == "1 controller, 1 draw"
+    # --samples N: the summary says how many of how many
+    assert cli.main(["campaign", TINY, "--workers", "1", "--samples", "3", "--out", str(tmp_path / "part")]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first.startswith("tiny: 3 of 8 samples (--samples 3) (2 controllers on the same 4 draws) in ")
 
 
 def test_campaign_help_is_plain_text(capsys):

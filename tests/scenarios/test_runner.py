@@ -13,6 +13,22 @@ def test_list_shows_the_short_period_scenarios(capsys):
     out = capsys.readouterr().out
     for name in ("short-period", "short-period-integral", "short-period-ndi"):
         assert name in out
+    # grouped by paper, each base before its variants (indented under it)
+    lines = out.splitlines()
+    heads = [ln for ln in lines if ln.startswith("paper ")]
+    assert heads[0].startswith("paper 000") and heads[-1].startswith("paper 004")
+    names = [ln.split()[0] for ln in lines if ln.startswith("  ")]
+    assert names.index("short-period") < names.index("short-period-ndi")
+    assert names.index("crane") < names.index("crane-baseline")
+    assert any(ln.startswith("    short-period-ndi") for ln in lines)
+
+
+def test_help_lists_every_command(capsys):
+    with pytest.raises(SystemExit):
+        cli.main(["--help"])
+    out = capsys.readouterr().out
+    for cmd in ("list", "show", "run", "diagram", "campaign", "gallery"):
+        assert f"neuroadapt {cmd}" in out
 
 
 def test_unknown_scenario_suggests_the_closest():
@@ -185,7 +201,8 @@ def test_json_prints_the_metrics(tmp_path, capsys):
 def test_quiet_silences_the_analysis_block(tmp_path, capsys):
     assert cli.main(["run", "f16-trim", "--set", "duration_s=1", "--out", str(tmp_path / "a")]) == 0
     loud = capsys.readouterr().out
-    assert "| condition |" in loud                                        # the trim table
+    assert "| condition |" not in loud and "analysis.md" in loud          # the trim table stays in the files
+    assert "| condition |" in (tmp_path / "a" / "report.md").read_text()
     assert cli.main(["run", "f16-trim", "--set", "duration_s=1", "--quiet", "--out", str(tmp_path / "b")]) == 0
     quiet = capsys.readouterr().out.strip().splitlines()
     assert len(quiet) == 2 and quiet[0].startswith("f16-trim: ok") and quiet[1].startswith("files: ")
