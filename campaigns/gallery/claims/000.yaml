@@ -11,16 +11,20 @@ runs:
   - {name: short-period-integral}
   - {name: short-period-ndi}
   - {name: landing-calm}
-  - {name: landing-ndi-calm, quick: false}
+  - {name: landing-ndi-calm}                  # the baseline half of the quick form's pairs
   - {name: landing-ssrc-nominal, quick: false}
   - {name: landing-ndi-nominal, quick: false}
   - {name: landing-ssrc-el-ail}
-  - {name: landing-ndi-el-ail, quick: false}
+  - {name: landing-ndi-el-ail}
   - {name: landing-msrc-nominal, quick: false}
   - {name: landing-msrc-el-ail, quick: false}
   - {name: landing-msrc-ail-ail, quick: false}
   - {name: landing-ndi-msrc-ail-ail, quick: false}
   - {name: landing-ssrc-ail-ail, expect: diverged}     # the negative control
+  # the modified designs' seed-0 runs (their rates come from landing-report-seeds)
+  - {name: landing-plus-ssrc-nominal, quick: false}
+  - {name: landing-plus-ssrc-el-ail, quick: false}
+  - {name: landing-plus-ndi-el-ail, quick: false}
 campaigns:
   - {name: short-period-envelope, quick_samples: 6}
   # 336 draws x 3 controllers in the file; the seed is its outermost grid entry, so the first
@@ -90,7 +94,7 @@ claims:
     quote: "Figure 6a shows the time history of altitude, velocity, sideslip, and cross track deviation for the complete landing trajectory for both normal and failure cases for the SSRC design."
     paper: "inside the pill box"
     ours: "landing-ssrc-nominal:pill_box.pass"
-    values: {worst: "landing-ssrc-nominal:pill_box.worst"}
+    values: {worst: "landing-ssrc-nominal:pill_box.worst", plus_seed0: "landing-plus-ssrc-nominal:pill_box.pass"}
     seeds: {campaign: landing-report-seeds, controller: landing-ssrc-nominal}
     modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-ssrc-nominal}
     rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
@@ -105,7 +109,7 @@ claims:
     quote: "The failure case corresponds to the left elevator stuck at -8 deg at 10 s and the left aleron stuck at 8 deg at 8 s. ... The result is a successful touchdown under failure meeting all the specifications."
     paper: "inside the pill box"
     ours: "landing-ssrc-el-ail:pill_box.pass"
-    values: {worst: "landing-ssrc-el-ail:pill_box.worst"}
+    values: {worst: "landing-ssrc-el-ail:pill_box.worst", plus_seed0: "landing-plus-ssrc-el-ail:pill_box.pass", ndi_plus_seed0: "landing-plus-ndi-el-ail:pill_box.pass"}
     seeds: {campaign: landing-report-seeds, controller: landing-ssrc-el-ail}
     modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-ssrc-el-ail}
     rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
