@@ -119,9 +119,9 @@ def finish(fig, axes, data, legend: bool = True) -> None:
                      fontsize=10, color="darkred")
 
 
-def save(fig, path: Path) -> Path:
+def save(fig, path: Path, dpi: int = 110) -> Path:
     fig.tight_layout()
-    fig.savefig(path, dpi=110, bbox_inches="tight")
+    fig.savefig(path, dpi=dpi, bbox_inches="tight")
     plt.close(fig)
     return Path(path)
 
@@ -281,8 +281,14 @@ def draw_shared(datas: Sequence, plot: Plot, path: Path, titles: Sequence[str] =
     """``plot`` for several runs side by side in one figure: a column per run, a row per
     panel, each row sharing its y axis and every panel the time axis (paired panels read
     on the same scale); events, divergence points and legends as ``time_history``."""
+    fig, _ = shared_figure(datas, plot, titles)
+    return save(fig, path, dpi=100)       # about 1350 px with its legends: drawn 1:1 on the page
+
+
+def shared_figure(datas: Sequence, plot: Plot, titles: Sequence[str] = ()):
+    """The figure of ``draw_shared``, not yet saved: (fig, axes[row][column])."""
     nr, nc = len(plot.panels), len(datas)
-    fig, axes = plt.subplots(nr, nc, figsize=(max(MIN_WIDTH_IN, 6.5 * nc), 1.2 + 2.6 * nr),
+    fig, axes = plt.subplots(nr, nc, figsize=(max(MIN_WIDTH_IN, 6.0 * nc), 1.2 + 2.6 * nr),
                              sharex=True, sharey="row", squeeze=False)
     fig.suptitle(plot.title, fontsize=11)
     for j, data in enumerate(datas):
@@ -301,11 +307,11 @@ def draw_shared(datas: Sequence, plot: Plot, path: Path, titles: Sequence[str] =
             if data.status == "diverged":
                 ax.axvline(data.sim_time_s, color="k", lw=1.5, ls="--", label="diverged" if i == 0 else None)
             if j == nc - 1:
-                legend_outside(ax)
+                legend_outside(ax, fontsize=9)
     for ax in axes[:, :-1].ravel():
         if ax.get_legend_handles_labels()[0]:
-            ax.legend(loc="best", fontsize=8, framealpha=0.8)
-    return save(fig, path)
+            ax.legend(loc="best", fontsize=9, framealpha=0.8)
+    return fig, axes
 
 
 def draw(data, plots: Sequence[Plot], out_dir: Path) -> list[Path]:
@@ -322,7 +328,7 @@ def draw(data, plots: Sequence[Plot], out_dir: Path) -> list[Path]:
     return files
 
 
-def legend_outside(ax, **kw) -> None:
+def legend_outside(ax, fontsize: float = 8, **kw) -> None:
     """The axis legend to the right of the data, where it hides nothing."""
     if ax.get_legend_handles_labels()[0]:
-        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False, **kw)
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=fontsize, frameon=False, **kw)

@@ -180,7 +180,8 @@ def run_data(run_dir: Path, name: str):
         m = json.loads((Path(run_dir) / "metrics.json").read_text())
     except (OSError, ValueError):
         m = {}
-    return RunData(name, times, values, signals, float(m.get("sim_time_s") or 0.0),
+    t_end = max((float(t[-1]) for t in times.values() if len(t)), default=0.0)
+    return RunData(name, times, values, signals, float(m.get("sim_time_s") or t_end),
                    status=m.get("status") or "ok", reason=m.get("reason"), events=events)
 
 

@@ -44,3 +44,30 @@ def test_overlay_reads_signals_by_label_and_names_what_is_missing(tmp_path):
     spec.y = Signal(logger="plant", signal="nothing")
     path, note = figures.overlay(spec, dirs, tmp_path / "p.png")
     assert path is None and "no signal plant/nothing" in note
+
+
+def test_paired_panels_share_their_y_axis_and_events_come_back(tmp_path):
+    """Two runs of one declared Plot, one figure: each row on one y scale (the larger
+    run's range), and the events stored in timeseries.npz drawn in both columns."""
+    from neuroadapt.diagrams.loop import Event
+    from neuroadapt.scenarios.artifacts import write_timeseries
+    from neuroadapt.scenarios.family import RunData
+    from neuroadapt.scenarios.plotting import Curve, Panel, Plot, shared_figure
+
+    t = np.linspace(0, 10, 101)
+    runs = []
+    for k, amp in enumerate((1.0, 5.0)):
+        d = RunData(f"r{k}", {"plant": t}, {"plant": np.c_[amp * np.sin(t)]}, {"plant": ["y [m]"]}, 10.0,
+                    events=[Event(3.0, "left elevator hardover"), Event(6.0, "left aileron hardover")])
+        (tmp_path / d.scenario).mkdir()
+        write_timeseries(d, tmp_path / d.scenario / "timeseries.npz")
+        runs.append(figures.run_data(tmp_path / d.scenario, d.scenario))
+    assert [(e.time_s, e.label) for e in runs[0].events] == [(3.0, "left elevator hardover"),
+                                                             (6.0, "left aileron hardover")]
+    plot = Plot("p.png", "p", [Panel("y [m]", [Curve("plant", "y", "y")])])
+    fig, axes = shared_figure(runs, plot)
+    lo0, hi0 = axes[0][0].get_ylim()
+    assert (lo0, hi0) == axes[0][1].get_ylim() and hi0 >= 5.0
+    # each failure in its own colour
+    lines = [ln for ln in axes[0][0].get_lines() if ln.get_xdata()[0] in (3.0, 6.0)]
+    assert len({ln.get_color() for ln in lines}) == 2
