@@ -87,6 +87,7 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
                             f"out/campaigns/{campaign.name})")
     todo = ex.expand(campaign, limit=samples)
     ex.check_samples(campaign, todo)
+    made_with = provenance()             # the code as it was when the samples started
     # connect before the output folder, the journal and the progress bar: a scheduler
     # that cannot be reached (or Dask not installed) is one line and leaves nothing behind
     engine = execute.connect(scheduler, workers) if scheduler else None
@@ -136,7 +137,7 @@ def _run_and_write(campaign, todo, out: Path, journal, engine, *, workers, sched
             "samples_requested": samples, "resumed": skipped,
             "journal_skipped": journal.skipped,
             "elapsed_s": round(time.perf_counter() - t0, 2), "interrupted": interrupted,
-            "provenance": provenance()}
+            "provenance": made_with}
     # every file whole or not at all (results.write_atomic): a kill while they are written
     # leaves the previous file or the new one
     table = results.rows(campaign, todo, records)
