@@ -1,12 +1,13 @@
 # The report seeds of paper 000's F-16 landing (issue 21, issue 22): every paper case
-# (SSRC and MSRC, normal and with the Fig. 6/7/8 failures) for the ABNC as published,
-# the NDI baseline, ABNC+ and NDI+, each on turbulence seeds 0-19 at the spec's winds
+# (SSRC and MSRC, normal and with the Fig. 6/7/8 failures) for the ABNC as published and
+# the NDI baseline, each on turbulence seeds 0-19 at the spec's winds
 # (W20 = 30 kt, POE 1e-3, shear scale 1: the scenarios' defaults).  A controller is a
 # shipped scenario, named as it is, so that a gallery claim reads its k of n by name.
+# ABNC+ and NDI+ on the same seeds: campaigns/landing-v3-report.yaml (issue 21).
 # Success: touchdown inside the pill box (Table 1).  The gallery reads the committed
 # results/campaigns/landing-report-seeds/ (neuroadapt campaign landing-report-seeds
 # --workers 2 --out results/campaigns/landing-report-seeds).
-description: "F-16 landing, report seeds 0-19: every paper case, ABNC as published, NDI, ABNC+, NDI+"
+description: "F-16 landing, report seeds 0-19: every paper case, ABNC as published and the NDI baseline"
 base: landing-ssrc-nominal
 controllers:
   - {name: landing-ssrc-nominal}
@@ -17,13 +18,6 @@ controllers:
   - {name: landing-ndi-nominal, scenario: landing-ndi-nominal}
   - {name: landing-ndi-el-ail, scenario: landing-ndi-el-ail}
   - {name: landing-ndi-msrc-ail-ail, scenario: landing-ndi-msrc-ail-ail}
-  - {name: landing-plus-ssrc-nominal, scenario: landing-plus-ssrc-nominal}
-  - {name: landing-plus-ssrc-el-ail, scenario: landing-plus-ssrc-el-ail}
-  - {name: landing-plus-msrc-nominal, scenario: landing-plus-msrc-nominal}
-  - {name: landing-plus-msrc-el-ail, scenario: landing-plus-msrc-el-ail}
-  - {name: landing-plus-msrc-ail-ail, scenario: landing-plus-msrc-ail-ail}
-  - {name: landing-plus-ndi-nominal, scenario: landing-plus-ndi-nominal}
-  - {name: landing-plus-ndi-el-ail, scenario: landing-plus-ndi-el-ail}
 vary:
   - {name: turbulence_seed, keys: [seed], values: [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19]}
 num_samples: 1

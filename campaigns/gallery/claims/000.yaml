@@ -30,9 +30,11 @@ campaigns:
   # 336 draws x 3 controllers in the file; the seed is its outermost grid entry, so the first
   # 252 samples are every cell at turbulence seeds 0 and 1 (about 2300 s of CPU)
   - {name: landing-wind-envelope, samples: 252, quick_samples: 0}
-  # the report seeds 0-19 of every paper case (ABNC as published, NDI, ABNC+, NDI+): read from
+  # the report seeds 0-19 of every paper case (ABNC as published and the NDI): read from
   # the committed results/campaigns/landing-report-seeds/ (issue 21); --rerun remakes it
   - {name: landing-report-seeds, quick_samples: 0, seeds: true}
+  # ABNC+ and NDI+ (v3, issue 21) on the same seeds: the landing work's report campaign
+  - {name: landing-v3-report, quick_samples: 0, seeds: true}
   - {name: landing-plus-monte-carlo, quick_samples: 0, seeds: true}
 claims:
   - where: "Fig. 3a, 100-300 s"
@@ -96,8 +98,8 @@ claims:
     ours: "landing-ssrc-nominal:pill_box.pass"
     values: {worst: "landing-ssrc-nominal:pill_box.worst", plus_seed0: "landing-plus-ssrc-nominal:pill_box.pass"}
     seeds: {campaign: landing-report-seeds, controller: landing-ssrc-nominal}
-    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-ssrc-nominal}
-    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    modified_seeds: {campaign: landing-v3-report, controller: abnc_plus_ssrc_nominal}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md, landing-v3-*: guidance feed-forwards, aim-point flare)"}
     reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
       reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"
@@ -111,8 +113,8 @@ claims:
     ours: "landing-ssrc-el-ail:pill_box.pass"
     values: {worst: "landing-ssrc-el-ail:pill_box.worst", plus_seed0: "landing-plus-ssrc-el-ail:pill_box.pass", ndi_plus_seed0: "landing-plus-ndi-el-ail:pill_box.pass"}
     seeds: {campaign: landing-report-seeds, controller: landing-ssrc-el-ail}
-    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-ssrc-el-ail}
-    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    modified_seeds: {campaign: landing-v3-report, controller: abnc_plus_ssrc_el_ail}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md, landing-v3-*: guidance feed-forwards, aim-point flare)"}
     reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
       reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"
@@ -126,8 +128,8 @@ claims:
     ours: "landing-msrc-nominal:pill_box.pass"
     values: {worst: "landing-msrc-nominal:pill_box.worst"}
     seeds: {campaign: landing-report-seeds, controller: landing-msrc-nominal}
-    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-msrc-nominal}
-    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    modified_seeds: {campaign: landing-v3-report, controller: abnc_plus_msrc_nominal}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md, landing-v3-*: guidance feed-forwards, aim-point flare)"}
     reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
       reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"
@@ -141,8 +143,8 @@ claims:
     ours: "landing-msrc-el-ail:pill_box.pass"
     values: {worst: "landing-msrc-el-ail:pill_box.worst"}
     seeds: {campaign: landing-report-seeds, controller: landing-msrc-el-ail}
-    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-msrc-el-ail}
-    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    modified_seeds: {campaign: landing-v3-report, controller: abnc_plus_msrc_el_ail}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md, landing-v3-*: guidance feed-forwards, aim-point flare)"}
     reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
       reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"
@@ -156,8 +158,8 @@ claims:
     ours: "landing-msrc-ail-ail:pill_box.pass"
     values: {worst: "landing-msrc-ail-ail:pill_box.worst"}
     seeds: {campaign: landing-report-seeds, controller: landing-msrc-ail-ail}
-    modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-msrc-ail-ail}
-    rule: {modification: "ABNC+ (the redesign of docs/landing.md: energy loop, touchdown-point guidance, flare)"}
+    modified_seeds: {campaign: landing-v3-report, controller: abnc_plus_msrc_ail_ail}
+    rule: {modification: "ABNC+ (the redesign of docs/landing.md, landing-v3-*: guidance feed-forwards, aim-point flare)"}
     reading: "Turbulence is random: judged on the report seeds 0-19 (W20 = 30 kt, POE 1e-3, shear scale 1). A successful touchdown is the paper's claim for its run; read as at least 18 of 20 seeds in the box (k/n >= 0.9, n >= 20). Reaching touchdown outside the box is a failure."
     why:
       reproduced: "{k} of {n} seeds inside the pill box (95 % interval {lo:.0%}-{hi:.0%})"

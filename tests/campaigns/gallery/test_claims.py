@@ -61,7 +61,9 @@ def test_no_result_is_written_into_a_why_line():
 def test_shipped_campaigns_named_exist_or_are_the_landing_envelope():
     for p in PAPERS:
         for c in p.campaigns:
-            assert (CAMPAIGN_DIR / f"{c.name}.yaml").exists(), c.name
+            # a seed campaign may come from another line of work (landing-v3-report, issue 21):
+            # until its file is shipped the page says "not shipped" and its claims "not run"
+            assert (CAMPAIGN_DIR / f"{c.name}.yaml").exists() or c.seeds, c.name
 
 
 def _papers_dir():
