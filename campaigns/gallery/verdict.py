@@ -439,7 +439,7 @@ def judge(claim, runs: dict, campaigns: dict, quick_runs: Sequence[str] = (),
         failed = [k for k, v in parts.items() if not v]
         line += (" [" + (f"holds: {', '.join(held)}" if held else "none holds")
                  + (f"; does not hold: {', '.join(failed)}" if failed else "") + "]")
-    notes = [v.note for v in refs.values() if v is not None and v.note and v.value is None] + missing
+    notes = [v.note for v in refs.values() if v is not None and v.ref and v.note and v.value is None] + missing
     if notes:
         line = (line + " " if line else "") + "(" + "; ".join(dict.fromkeys(notes)) + ")"
     read = {r for k, v in refs.items() if k in used and v is not None for r in [v.source]}
