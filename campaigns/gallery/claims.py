@@ -189,6 +189,7 @@ Figure = typing.Union[Overlay, Images]
 class Paper:
     paper: str = ""
     title: str = ""
+    short: str = ""                        # a word or two for the navigation bar
     source: str = ""
     summary: str = ""
     docs: list[str] = field(default_factory=list)

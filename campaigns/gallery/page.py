@@ -162,7 +162,7 @@ def _ref_html(v, unit: str, run_ids: dict) -> str:
 
 def _seeds_html(c: dict, label: str = "") -> str:
     if c is None:
-        return '<span class="na">not run</span>'
+        return f'<span class="na">not run{(" " + e(label)) if label else ""}</span>'
     lo, hi = c["ci95"] or (None, None)
     ci = f" [{lo:.0%}, {hi:.0%}]" if lo is not None else ""
     where = "".join(f", {k} = {v}" for k, v in c["where"].items())
@@ -574,7 +574,7 @@ def write_page(g, prov: dict, t0: float) -> Path:
         counts = {k: sum(c["verdict"] == k and not c["smoke"] for c in claims) for k in VERDICTS}
         smoke = sum(c["smoke"] for c in claims)
         sid = f"paper-{p.paper}"
-        nav.append(f'<a href="#{sid}">{e(p.paper)} {e(p.title.split(":")[0])}</a>')
+        nav.append(f'<a href="#{sid}">{e(p.paper)} {e(p.short or p.title.split(":")[0])}</a>')
         summary_rows.append(
             f"<tr><td><a href='#{sid}'>{e(p.paper)}</a></td><td>{e(p.title)}</td>"
             + "".join(f"<td class='n-{VERDICT_CLASS[k]}'>{counts[k]}</td>" for k in VERDICTS)

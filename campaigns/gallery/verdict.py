@@ -375,7 +375,7 @@ def _seed_counts(claim, campaigns: dict, sources: dict) -> tuple:
         rows = campaigns.get(sd.campaign)
         if rows is None:
             missing.append(f"campaign {sd.campaign} not run (no committed results/campaigns/"
-                           f"{sd.campaign}/results.csv; neuroadapt gallery --rerun makes it)")
+                           f"{sd.campaign}/; --rerun makes it)")
             out.append(None)
             continue
         c = seed_count(rows, sd)

@@ -446,8 +446,9 @@ def analysis(config: dg.Config) -> str:
 PLAUSIBILITY = (
     Limit("bank beyond the path's 40 deg turn by more than 5 deg", "envelope.phi_max_abs_deg", 45.0,
           "docs/landing-spec.md, path segment 2 (coordinated turn at bank 40 deg)", "deg"),
-    Limit("throttle on a limit for more than a quarter of the flight", "throttle.saturated_s", 0.25,
-          "a speed loop on its stop has no authority (throttle limits [0, 1], docs/landing-spec.md)",
+    Limit("throttle on a limit for more than half the flight", "throttle.saturated_s", 0.5,
+          "the -6 deg glide trims near idle (docs/landing-spec.md), so part of the path sits on "
+          "the stop by design; beyond half the flight the speed loop has lost its authority",
           "of the run", per_sim_time=True),
 )
 

@@ -2,6 +2,7 @@
 # The claims as the paper states them; the numbers come from the runs named.
 paper: "000"
 title: "ABNC: adaptive backstepping with growing RBF networks (short-period demo, F-16 landing)"
+short: "ABNC aircraft"
 source: "A. A. Pashilkar, N. Sundararajan, P. Saratchandran, Journal of Guidance, Control, and Dynamics, 2007"
 summary: "A linear short-period demo with an elevator hardover (Fig. 3), then an F-16-class landing under surface failures judged by the Table 1 pill box (Figs. 4-8)."
 docs: [abnc.md, landing.md, f16.md]

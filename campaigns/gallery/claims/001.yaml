@@ -1,6 +1,7 @@
 # Paper 001: NN robust adaptive dynamic inversion, reusable booster (RBV).
 paper: "001"
 title: "NN robust adaptive dynamic inversion: reusable booster attitude"
+short: "RBV booster"
 source: "Neural network robust adaptive dynamic inversion of a reusable boosted vehicle (the project's copy prints neither authors nor venue)"
 summary: "Two-time-scale NDI plus a single-hidden-layer network and a robust term, alpha / bank manoeuvre at Mach 6 with a +-30 % aerodynamic moment error unknown to the controller."
 docs: [rbv.md]

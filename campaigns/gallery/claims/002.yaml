@@ -1,6 +1,7 @@
 # Paper 002: Elman and adaptive-RBF compensators, two-link arm.
 paper: "002"
 title: "Elman and adaptive-RBF compensators: two-link robot arm"
+short: "two-link arm"
 source: "Z. Yan, Y. Klochkov, L. Xi, Improving the Accuracy of a Robot by Using Neural Networks (open-access journal article)"
 summary: "A two-link arm (MultibodyPlant) follows a sinusoidal reference under the disturbance d = 2 + 3e + 6de/dt with a controller model 60 % wrong; errors over the last 5 s of 20 s."
 docs: [manipulator.md]

@@ -1,6 +1,7 @@
 # Paper 003: prescribed-performance backstepping + RBF + DOB, unmanned helicopter.
 paper: "003"
 title: "Prescribed-performance backstepping with an RBF network and a disturbance observer: helicopter attitude"
+short: "helicopter"
 source: "R. Li et al., Mathematical Problems in Engineering, 2018 (open access)"
 summary: "Helicopter attitude with an input time-delay term and a sinusoidal disturbance; the errors must stay inside the prescribed envelope rho(t). 10 s at 50 Hz."
 docs: [helicopter.md]

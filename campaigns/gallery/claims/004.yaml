@@ -1,6 +1,7 @@
 # Paper 004: adaptive HJI sliding mode + two RBF networks, 3-D overhead crane.
 paper: "004"
 title: "Adaptive HJI sliding mode with two RBF networks: 3-D overhead crane"
+short: "3-D crane"
 source: "Adaptive HJI Sliding Mode Control of Three Dimensional Overhead Cranes (the project's copy prints neither authors nor venue)"
 summary: "Bridge x, trolley y and rope length l to step targets with the total actuator force limited to 15 N; 20 s per run."
 docs: [crane.md]
