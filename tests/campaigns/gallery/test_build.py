@@ -63,3 +63,50 @@ def test_full_build_on_a_dask_local_cluster(tmp_path, claims_dir):
     assert sorted(data["runs"]) == ["helicopter-backstepping", "helicopter-no-rbf"]
     assert all(r["status"] == "ok" for r in data["runs"].values())
     assert "dask (local)" in (out / "index.html").read_text()
+
+
+SEEDS = """
+paper: "901"
+title: "seed test"
+families: []
+runs:
+  - {name: helicopter-no-rbf}
+campaigns:
+  - {name: manipulator-robustness, seeds: true}
+claims:
+  - where: "beyond"
+    claim: "rbf settles"
+    quote: "[none]"
+    reading: "k of n"
+    seeds: {campaign: manipulator-robustness, controller: rbf}
+    rule: {}
+    why: {reproduced: "{k} of {n}", not_reproduced: "{k} of {n}"}
+"""
+
+
+def test_seed_claims_read_the_committed_results_or_say_not_run(tmp_path):
+    """The committed results/campaigns/manipulator-robustness/ give k of n and the Wilson
+    interval without re-running; with no committed results the claim is not run."""
+    from neuroadapt.campaigns.gallery.build import RESULTS_DIR, committed
+    from neuroadapt.campaigns.gallery.verdict import wilson
+
+    table, info = committed("manipulator-robustness")
+    rows = [r for r in table if r["controller"] == "rbf"]
+    k = sum(r["success"] is True for r in rows)
+    d = tmp_path / "claims"
+    d.mkdir()
+    (d / "901.yaml").write_text(SEEDS)
+    out = tmp_path / "g"
+    build(out, workers=1, quick=True, claims_dir=d)
+    data = json.loads((out / "gallery.json").read_text())
+    c = data["papers"][0]["claims"][0]
+    assert (c["ours"]["k"], c["ours"]["n"]) == (k, len(rows)) and len(rows) >= 20
+    assert c["ours"]["ci95"] == list(wilson(k, len(rows)))
+    assert data["campaigns"]["manipulator-robustness"]["source"] == "committed"
+    assert info["provenance"]["drake"] and data["campaigns"]["manipulator-robustness"]["provenance"]
+    assert "read from the committed results" in (out / "index.html").read_text()
+    assert (RESULTS_DIR / "manipulator-robustness" / "results.csv").is_file()
+    # no committed results (another folder): not run, and the page says how to make them
+    build(tmp_path / "h", workers=1, quick=True, claims_dir=d, results_dir=tmp_path / "none")
+    c = json.loads((tmp_path / "h" / "gallery.json").read_text())["papers"][0]["claims"][0]
+    assert c["verdict"] == "not run" and "--rerun" in c["why"]
