@@ -359,6 +359,9 @@ def _integer_ticks(ax, data) -> None:
     ax.yaxis.set_major_locator(MaxNLocator(integer=True))
 
 
+NEURON_SHIFT = 0.15      # neurons.png: the vertical shift between two networks' lines
+
+
 def _shear_steps(label: bool):
     """A panel extra: a grey dash-dot line at each shear step's latch time (logger
     ``wind_steps``), named once."""
@@ -401,11 +404,16 @@ def time_plots(config: dg.Config) -> list[Plot]:
                 "nn1": output_names(config.allocation)}
         n_max = config.controller.growth.n_max
         styles = ("-", "--", "-.", ":")           # nine lines that may coincide: each its dash
-        plots.append(Plot("neurons.png", "neurons per MISO network", [
-            Panel("neurons [-]", [Curve(k, f"neurons_{o}", f"{k.upper()} {o}", step=True,
-                                        style=styles[i % 4], lw=2.2 - 0.2 * i)
-                                  for i, (k, o) in enumerate((k, o) for k in ("nn3", "nn2", "nn1")
-                                                             for o in outs[k])],
+        pairs = [(k, o) for k in ("nn3", "nn2", "nn1") for o in outs[k]]
+
+        def shifted(k, o, d):                 # the counts coincide at n_max: each line shifted
+            return lambda data: ((data.times[k], data.column(k, f"neurons_{o}") + d)
+                                 if data.values.get(k) is not None and data.values[k].size else None)
+        plots.append(Plot("neurons.png", "neurons per MISO network (lines shifted by multiples of "
+                          f"{NEURON_SHIFT:g} so that coinciding counts stay visible)", [
+            Panel("neurons [-]", [Curve(label=f"{k.upper()} {o}", step=True, style=styles[i % 4],
+                                        lw=1.6, series=shifted(k, o, NEURON_SHIFT * (i - len(pairs) // 2)))
+                                  for i, (k, o) in enumerate(pairs)],
                   limits=[Limits([n_max], f"n_max = {n_max}", color="k", style=(0, (6, 3)))],
                   extra=_integer_ticks)], needs=("nn1",)))
     return plots
