@@ -314,7 +314,8 @@ def wilson(k: int, n: int, z: float = 1.959963984540054) -> tuple:
         return (None, None)
     c = (k + z * z / 2) / (n + z * z)
     h = z * math.sqrt(k * (n - k) / n + z * z / 4) / (n + z * z)
-    return (max(0.0, c - h), min(1.0, c + h))
+    # exactly 0 at k = 0 and 1 at k = n (c -+ h is, up to rounding)
+    return (0.0 if k == 0 else max(0.0, c - h), 1.0 if k == n else min(1.0, c + h))
 
 
 def _truthy(v) -> bool:

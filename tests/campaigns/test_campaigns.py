@@ -141,9 +141,10 @@ def reference(tmp_path_factory):
 
 def test_reference_outputs(reference):
     out = reference.out
-    for f in ("results.csv", "results.json", "summary.md", "journal.jsonl", "ecdf.png",
+    for f in ("results.csv", "results.json", "summary.md", "journal.jsonl",
               "envelope_success_model_scale_disturbance_scale.png", "scenarios/sample-00007.yaml"):
         assert (out / f).is_file(), f
+    assert not (out / "ecdf.png").exists()            # 4 draws per controller: fewer than 5, no ECDF
     doc = json.loads((out / "results.json").read_text())
     assert len(doc["samples"]) == 8 and [s["index"] for s in doc["samples"]] == list(range(8))
     s5 = doc["samples"][5]
