@@ -87,7 +87,6 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
                             f"out/campaigns/{campaign.name})")
     todo = ex.expand(campaign, limit=samples)
     ex.check_samples(campaign, todo)
-    made_with = provenance()             # the code as it was when the samples started
     # connect before the output folder, the journal and the progress bar: a scheduler
     # that cannot be reached (or Dask not installed) is one line and leaves nothing behind
     engine = execute.connect(scheduler, workers) if scheduler else None
@@ -115,6 +114,7 @@ def run_campaign(name: str, out: Optional[Path] = None, *, workers: Optional[int
 def _run_and_write(campaign, todo, out: Path, journal, engine, *, workers, scheduler, samples,
                    total, n_draws, quiet, progress_stream, fn, pool) -> CampaignRun:
     dicts = [s.to_dict() for s in todo]
+    made_with = provenance()             # the code as it was when the samples started
     skipped = sum(journal.finished(d) is not None for d in dicts)
     prog = None if quiet else execute.Progress(campaign.name, len(todo), skipped=skipped,
                                                stream=progress_stream)
