@@ -12,19 +12,31 @@ makes for it, the figures to show, and each claim of the paper in one line::
       - {name: short-period}            # a shipped scenario, run as it is
       - {name: landing-calm, quick: false}        # not run by --quick
       - {name: crane, quick_set: [duration_s=12]}  # the --quick short form (stated on the page)
+      - {name: landing-ssrc-ail-ail, expect: diverged}   # a negative control
     campaigns:
       - {name: short-period-envelope, quick_samples: 6}   # 0: not run by --quick
       - {name: landing-wind-envelope, samples: 252}   # the full gallery: the first 252 samples
+      - {name: landing-report-seeds, seeds: true}   # read from results/campaigns/NAME (--rerun)
     claims:
       - where: "Fig. 3, 100-300 s"
         claim: "alpha tracks the pulse commands before the failure"
+        quote: "The actual and desired angle of attack signals are shown in Fig. 3a."  # the paper's words
         paper: "tracks (no number printed)"          # the paper's number or statement
         ours: "short-period:alpha_nrmse_pre_failure"  # a number reference (verdict.py)
         baseline: "short-period-ndi:alpha_nrmse_pre_failure"
         values: {post: "short-period:alpha_nrmse_post_failure"}   # more names for the rule
-        rule: {reproduced: "ours <= 0.3", partly: "ours <= 0.5"}  # else: not reproduced
-        why: {reproduced: "...{ours}...", partly: "...", not_reproduced: "..."}
+        rule:
+          reproduced: "ours <= 0.3"                  # the claimed outcome, the design as published
+          modified: "..."                            # optional: the same for a modified design,
+          modification: "the integral term"          #   which this names
+          parts: {tracks: "...", bounded: "..."}     # optional: the claimed quantities (partly)
+        reading: "why the rule reads the sentence so"  # docs/gallery.md
+        why: {reproduced: "...{ours}...", modified: "...", partly: "...", not_reproduced: "..."}
         docs: abnc.md
+      - where: "Fig. 6"                              # a stochastic claim: k of n seeds
+        seeds: {campaign: landing-report-seeds, controller: landing-ssrc-nominal}
+        modified_seeds: {campaign: landing-report-seeds, controller: landing-plus-ssrc-nominal}
+        rule: {modification: "ABNC+"}
     figures:
       - !Overlay {title: ..., runs: [short-period, short-period-ndi], y: {logger: aircraft, signal: alpha}}
       - !Images {title: ..., runs: [short-period, short-period-ndi], file: fig3a_alpha_elevators.png}
@@ -54,6 +66,7 @@ class Run:
     set: list[str] = field(default_factory=list)        # overrides (full and quick)
     quick: bool = True                     # run it in the --quick gallery
     quick_set: list[str] = field(default_factory=list)  # extra overrides in the quick form
+    expect: str = "ok"                     # the status the claim expects ("diverged": a negative control)
 
 
 @dataclass
@@ -63,25 +76,44 @@ class CampaignRef:
     name: str = ""
     samples: int = 0                       # first N samples in the full gallery; 0: all
     quick_samples: int = 0                 # first N samples in --quick; 0: not run by --quick
+    seeds: bool = False                    # a seed campaign: read from results/campaigns/NAME/
+                                           # (committed), run only by --rerun
 
 
 @dataclass
 class Rule:
-    reproduced: str = ""                   # expressions over ours, baseline, paper and values
-    partly: str = ""
+    reproduced: str = ""                   # the claimed outcome, for the design as published
+    modified: str = ""                     # the same outcome for the modified design ...
+    modification: str = ""                 # ... which this names (ABNC+, the prefilter, ...)
+    parts: dict[str, str] = field(default_factory=dict)   # claimed quantities one by one (partly)
 
 
 @dataclass
 class Why:
     reproduced: str = ""                   # one line each; {name} is replaced by the value
+    modified: str = ""
     partly: str = ""
     not_reproduced: str = ""
+
+
+@dataclass
+class Seeds:
+    """A stochastic claim's campaign: k of n samples of ``controller`` (and ``where``
+    column = value) with success; read from the committed results/campaigns/NAME/."""
+
+    campaign: str = ""
+    controller: str = ""
+    where: dict[str, str] = field(default_factory=dict)
+    rate: float = 0.9                      # the success rate needed (or the paper's own)
+    n_min: int = 20                        # the samples needed for a verdict that is not smoke
 
 
 @dataclass
 class Claim:
     where: str = ""                        # figure or section of the paper
     claim: str = ""
+    quote: str = ""                        # the paper's sentence or number the claim judges
+    reading: str = ""                      # why the rule reads the sentence so (docs/gallery.md)
     paper: str = ""                        # the paper's number or statement, as printed
     ours: str = ""                         # number reference (verdict.py)
     baseline: str = ""                     # number reference of the baseline ("" if none)
@@ -90,6 +122,8 @@ class Claim:
     rule: Rule = field(default_factory=Rule)
     why: Why = field(default_factory=Why)
     docs: str = ""                         # docs/ page (and #anchor) that explains it
+    seeds: Optional[Seeds] = None          # a stochastic claim: judged on a seed campaign
+    modified_seeds: Optional[Seeds] = None  # the same for the modified design (rule.modification)
 
 
 @dataclass
@@ -103,11 +137,20 @@ class Signal:
 
 
 @dataclass
+class Line:
+    """A reference line: its value and what it is (with its source)."""
+
+    at: float = 0.0
+    label: str = ""
+
+
+@dataclass
 class Overlay:
     """One axes, the same signal of several runs drawn over each other."""
 
     title: str = ""
     runs: list[str] = field(default_factory=list)
+    labels: list[str] = field(default_factory=list)   # legend names (the controllers); default: runs
     y: Signal = field(default_factory=Signal)
     x: Optional[Signal] = None             # default: time
     reference: Optional[Signal] = None     # drawn dashed from the first run (the command)
@@ -117,12 +160,21 @@ class Overlay:
     ylim: list[float] = field(default_factory=list)
     logy: bool = False
     equal: bool = False
+    events: bool = False                   # the first run's events (failures), each drawn distinctly
+    hlines: list[Line] = field(default_factory=list)   # a claimed limit, drawn and named
+    vlines: list[Line] = field(default_factory=list)   # an event time (a shear step, a failure)
+    hband: list[float] = field(default_factory=list)   # [lo, hi] of a claimed box along y
+    vband: list[float] = field(default_factory=list)   # [lo, hi] along x (the pill box's x)
+    band_label: str = ""                   # what the band is, with its source
     note: str = ""                         # one line under the figure
 
 
 @dataclass
 class Images:
-    """A PNG of each run (the same file name), side by side."""
+    """A figure of each run (the same file name).  When ``file`` is one of the family's
+    declared plots (``scenarios.plotting.Plot``), the gallery redraws the runs in one
+    figure, a column per run, paired panels sharing their y axis; otherwise the PNGs
+    are shown one under the other at full width."""
 
     title: str = ""
     runs: list[str] = field(default_factory=list)
@@ -137,6 +189,7 @@ Figure = typing.Union[Overlay, Images]
 class Paper:
     paper: str = ""
     title: str = ""
+    short: str = ""                        # a word or two for the navigation bar
     source: str = ""
     summary: str = ""
     docs: list[str] = field(default_factory=list)
@@ -148,16 +201,38 @@ class Paper:
     diagrams: list[str] = field(default_factory=list)
     replays: list[str] = field(default_factory=list)
 
+    def claim_id(self, i: int) -> str:
+        """The claim's id on the page and in docs/gallery.md: ``000-5`` (1-based)."""
+        return f"{self.paper}-{i + 1}"
+
 
 def _check(paper: Paper, where: str) -> None:
     names = [r.name for r in paper.runs]
     if len(set(names)) != len(names):
         raise ScenarioError(f"{where}: runs: a scenario is listed twice")
     for i, c in enumerate(paper.claims):
-        if not (c.where and c.claim and c.ours):
-            raise ScenarioError(f"{where}: claims[{i}]: needs where, claim and ours")
-        if not c.rule.reproduced:
+        if not (c.where and c.claim and (c.ours or c.seeds)):
+            raise ScenarioError(f"{where}: claims[{i}]: needs where, claim and ours (or seeds)")
+        if not c.quote:
+            raise ScenarioError(f"{where}: claims[{i}].quote: missing (the paper's sentence or "
+                                f"number the claim judges)")
+        if not c.reading:
+            raise ScenarioError(f"{where}: claims[{i}].reading: missing (why the rule reads the "
+                                f"paper's sentence so)")
+        if not c.rule.reproduced and c.seeds is None:
             raise ScenarioError(f"{where}: claims[{i}].rule.reproduced: missing")
+        if (c.rule.modified or c.modified_seeds is not None) and not c.rule.modification:
+            raise ScenarioError(f"{where}: claims[{i}].rule.modification: missing (name the "
+                                f"modification that rule.modified judges)")
+        for key in ("seeds", "modified_seeds"):
+            sd = getattr(c, key)
+            if sd is not None and not (sd.campaign and sd.controller):
+                raise ScenarioError(f"{where}: claims[{i}].{key}: needs campaign and controller")
+            if sd is not None and not (0 < sd.rate <= 1 and sd.n_min >= 1):
+                raise ScenarioError(f"{where}: claims[{i}].{key}: rate must be in (0, 1] and "
+                                    f"n_min >= 1")
+        if c.rule.parts and not c.why.partly:
+            raise ScenarioError(f"{where}: claims[{i}].why.partly: missing (rule.parts is set)")
     for i, f in enumerate(paper.figures):
         for r in f.runs:
             if r not in names:
@@ -183,3 +258,60 @@ def load_paper(path: Path) -> Paper:
 def load_all(folder: Path = CLAIMS_DIR) -> list[Paper]:
     """Every claims file, in paper order."""
     return [load_paper(p) for p in sorted(Path(folder).glob("*.yaml"))]
+
+
+def rule_text(c: Claim) -> str:
+    """A claim's rule in words (docs/gallery.md and the page)."""
+    r = c.rule
+    if c.seeds is not None:
+        s = c.seeds
+        out = (f"reproduced if k/n >= {s.rate:g} on n >= {s.n_min} samples of `{s.campaign}` / "
+               f"`{s.controller}`" + (f" ({', '.join(f'{k} = {v}' for k, v in s.where.items())})"
+                                      if s.where else ""))
+        if c.modified_seeds is not None:
+            out += (f"; reproduced with a modification ({r.modification}) if the same holds for "
+                    f"`{c.modified_seeds.controller}`")
+        return out
+    out = f"reproduced if `{r.reproduced}`"
+    if r.modified:
+        out += f"; reproduced with a modification ({r.modification}) if `{r.modified}`"
+    if r.parts:
+        out += "; partly if some of: " + ", ".join(f"{k} `{x}`" for k, x in r.parts.items())
+    return out + "; else not reproduced"
+
+
+DOCS_BEGIN = "<!-- rules: generated by python -m neuroadapt.campaigns.gallery.claims --docs -->"
+DOCS_END = "<!-- end of the generated rules -->"
+
+
+def rules_markdown(papers: list[Paper]) -> str:
+    """Every claim's rule with its reading and the paper's words, for docs/gallery.md."""
+    lines = [DOCS_BEGIN, ""]
+    for p in papers:
+        lines += [f"### Paper {p.paper}: {p.title}", ""]
+        for i, c in enumerate(p.claims):
+            lines += [f"- **{p.claim_id(i)}** ({c.where}): {c.claim}.",
+                      f"  - The paper: \"{c.quote}\"",
+                      f"  - Rule: {rule_text(c)}.",
+                      f"  - Reading: {c.reading}"]
+        lines.append("")
+    return "\n".join(lines + [DOCS_END])
+
+
+def main(argv=None) -> int:
+    """``--docs``: rewrite the generated rules section of docs/gallery.md."""
+    import sys
+
+    argv = sys.argv[1:] if argv is None else argv
+    if argv != ["--docs"]:
+        print("usage: python -m neuroadapt.campaigns.gallery.claims --docs", file=sys.stderr)
+        return 2
+    doc = Path(__file__).resolve().parents[2] / "docs" / "gallery.md"
+    text = doc.read_text()
+    a, b = text.index(DOCS_BEGIN), text.index(DOCS_END) + len(DOCS_END)
+    doc.write_text(text[:a] + rules_markdown(load_all()) + text[b:])
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -141,9 +141,10 @@ def reference(tmp_path_factory):
 
 def test_reference_outputs(reference):
     out = reference.out
-    for f in ("results.csv", "results.json", "summary.md", "journal.jsonl", "ecdf.png",
+    for f in ("results.csv", "results.json", "summary.md", "journal.jsonl",
               "envelope_success_model_scale_disturbance_scale.png", "scenarios/sample-00007.yaml"):
         assert (out / f).is_file(), f
+    assert not (out / "ecdf.png").exists()            # 4 draws per controller: fewer than 5, no ECDF
     doc = json.loads((out / "results.json").read_text())
     assert len(doc["samples"]) == 8 and [s["index"] for s in doc["samples"]] == list(range(8))
     s5 = doc["samples"][5]
@@ -281,6 +282,10 @@ def test_summaries_count_in_plain_words(reference, tmp_path, capsys):
     assert first.startswith("tiny: 8 samples (2 controllers on the same 4 draws) in ")
     assert first.endswith("(in-process, 1 worker), 8 resumed from the journal")
     assert results.draws_text({"draws": 1, "controllers": 1}) == "1 controller, 1 draw"
+    # --samples N: the summary says how many of how many
+    assert cli.main(["campaign", TINY, "--workers", "1", "--samples", "3", "--out", str(tmp_path / "part")]) == 0
+    first = capsys.readouterr().out.splitlines()[0]
+    assert first.startswith("tiny: 3 of 8 samples (--samples 3) (2 controllers on the same 4 draws) in ")
 
 
 def test_campaign_help_is_plain_text(capsys):
