@@ -3,7 +3,7 @@
     .venv/bin/python benchmarks/bench_startup.py [--old REV] [--repeat 3] [NAME ...]
 
 For each scenario (default: short-period, landing-ssrc-nominal, helicopter-ppc) the
-command ``neuroadapt run NAME --set duration_s=0.1 --out TMP`` runs in fresh
+command ``neuroadapt run NAME --set duration_s=2 --out TMP`` runs in fresh
 processes, alternately:
 
 * ``warm``: numba's cache already filled (the usual case after the first run);
@@ -12,7 +12,7 @@ processes, alternately:
 * ``plain``: ``NEUROADAPT_NO_NUMBA=1``, the same functions uncompiled (no numba import);
 * ``old``: the revision ``--old`` (checked out with ``git worktree``), when given.
 
-A 0.1 s run is almost all start-up: imports, loading and building the scenario, the
+A 2 s run is mostly start-up: imports, loading and building the scenario, the
 artifacts.  The table gives the best wall time of each, and warm - old.
 """
 import argparse
@@ -67,7 +67,7 @@ def main() -> None:
             print("|---|---|---|---|---|---|")
             for name in a.names:
                 cmd = [sys.executable, "-m", "neuroadapt.cli", "run", name, "--set",
-                       "duration_s=0.1", "--out", str(tmp / "out"), "--quiet"]
+                       "duration_s=2", "--out", str(tmp / "out"), "--quiet"]
                 _time(cmd, sides["warm"], tmp)            # fills the warm cache
                 best = {k: float("inf") for k in ("old", "warm", "cold", "plain")}
                 for i in range(a.repeat):
