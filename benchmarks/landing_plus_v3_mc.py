@@ -10,25 +10,14 @@ counted apart and blamed on no controller.
 """
 import argparse
 import json
-import math
 from collections import defaultdict
 from pathlib import Path
 
 from neuroadapt.campaigns import expand as ex
+from neuroadapt.campaigns.gallery.verdict import wilson
 from neuroadapt.campaigns.spec import load_campaign
 from neuroadapt.scenarios.families import landing as fam
 from neuroadapt.scenarios.loading import load_scenario
-
-
-def wilson(k: int, n: int, z: float = 1.96) -> tuple:
-    """95 % Wilson score interval of k successes in n trials."""
-    if n == 0:
-        return (float("nan"), float("nan"))
-    p = k / n
-    d = 1 + z * z / n
-    c = (p + z * z / (2 * n)) / d
-    h = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n)) / d
-    return max(0.0, c - h), min(1.0, c + h)
 
 
 def main():
@@ -61,9 +50,13 @@ def main():
         (ka, na), (kf, nf), (ki, ni) = (res[k][p] for p in ("all", "feasible", "infeasible"))
         la, ha = wilson(ka, na)
         lf, hf = wilson(kf, nf)
-        print(f"| {k} | {ka}/{na} ({ka / na:.0%}) | [{la:.0%}, {ha:.0%}] | "
-              f"{kf}/{nf} ({(kf / nf if nf else float('nan')):.0%}) | [{lf:.0%}, {hf:.0%}] | "
+        print(f"| {k} | {ka}/{na} ({_pct(ka / na if na else None)}) | [{_pct(la)}, {_pct(ha)}] | "
+              f"{kf}/{nf} ({_pct(kf / nf if nf else None)}) | [{_pct(lf)}, {_pct(hf)}] | "
               f"{ki}/{ni} |")
+
+
+def _pct(v) -> str:
+    return "-" if v is None else f"{v:.0%}"
 
 
 if __name__ == "__main__":
