@@ -49,8 +49,8 @@ MAX_DURATION_S = 1.0e5
 
 
 #: The largest scenario, campaign or gallery-claims file read [bytes].  The shipped
-#: scenario and campaign files are under 2 KB, the gallery's claims under 10 KB; 256 KiB
-#: is 25 times the largest, and PyYAML (pure Python, about 1 MB/s) reads it in well under
+#: scenario and campaign files are under 2 KB, the gallery's claims under 20 KB; 256 KiB
+#: is 16 times the largest, and PyYAML (pure Python, about 1 MB/s) reads it in well under
 #: a second.  A larger file is refused before it is parsed.
 MAX_FILE_BYTES = 256 * 1024
 
@@ -267,7 +267,7 @@ def read_text(path: Path) -> str:
         raise ScenarioError(f"{shown_path(path)}: cannot read ({exc.strerror})") from None
     if len(data) > MAX_FILE_BYTES:
         raise ScenarioError(f"{name}: larger than {MAX_FILE_BYTES // 1024} KiB (the limit of a "
-                            f"scenario file; the shipped ones are under 10 KB)")
+                            f"scenario file; the shipped ones are under 20 KB)")
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:

@@ -207,7 +207,7 @@ def test_a_huge_file_is_refused_before_it_is_read(kind, command, tmp_path):
     assert time.time() - t0 < 30
     assert one_line(c.err) == (f"neuroadapt: error: huge.yaml: larger than "
                                f"{loading.MAX_FILE_BYTES // 1024} KiB (the limit of a scenario file; "
-                               f"the shipped ones are under 10 KB)")
+                               f"the shipped ones are under 20 KB)")
 
 
 def test_the_shipped_files_are_well_inside_the_caps():
@@ -216,7 +216,7 @@ def test_the_shipped_files_are_well_inside_the_caps():
     files = sorted(loading.SCENARIO_DIR.glob("*.yaml")) + sorted((REPO / "campaigns").rglob("*.yaml"))
     assert len(files) > 40
     for f in files:
-        assert f.stat().st_size < loading.MAX_FILE_BYTES / 20, f
+        assert f.stat().st_size < loading.MAX_FILE_BYTES / 10, f
         depth = deepest = 0
         for ev in yaml.parse(f.read_text()):
             if isinstance(ev, (yaml.MappingStartEvent, yaml.SequenceStartEvent)):

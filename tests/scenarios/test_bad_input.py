@@ -214,7 +214,7 @@ def test_output_into_a_closed_pipe_is_quiet():
     code = ("import sys; from neuroadapt import cli; sys.exit(cli.main(['list']))")
     p = subprocess.run(f"{sys.executable} -c \"{code}\" | head -1", shell=True,
                        capture_output=True, text=True, timeout=120)
-    assert p.stdout.startswith("scenario")
+    assert p.stdout.startswith("paper 000")          # the first line of the grouped list
     assert "Traceback" not in p.stderr and "BrokenPipe" not in p.stderr, p.stderr
 
 
