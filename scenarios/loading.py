@@ -49,7 +49,7 @@ MAX_DURATION_S = 1.0e5
 
 
 #: The largest scenario, campaign or gallery-claims file read [bytes].  The shipped
-#: scenario and campaign files are under 2 KB, the gallery's claims under 20 KB; 256 KiB
+#: scenario and campaign files are under 4 KB, the gallery's claims under 20 KB; 256 KiB
 #: is 16 times the largest, and PyYAML (pure Python, about 1 MB/s) reads it in well under
 #: a second.  A larger file is refused before it is parsed.
 MAX_FILE_BYTES = 256 * 1024
