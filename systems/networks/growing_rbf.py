@@ -43,8 +43,8 @@ it for K single-output networks that share one input and one error (the landing
 stages' MISO networks, spec reading R1).  Both are compiled with numba where it is
 installed (``neuroadapt.compiled``); without it the same functions run as Python.
 
-Growth reading (docs/abnc.md, "Novelty threshold of growth"): add a neuron at the current input when the error
-is outside the dead zone, m < N_max, and the distance d to the nearest centre
+Growth reading (docs/abnc.md, "Novelty threshold of growth"): add a neuron at the current
+input when the error is outside the dead zone, m < N_max, and the distance d to the nearest centre
 exceeds ``novelty_distance``; its width is kappa_p * d (for the first neuron
 kappa_p * novelty_distance) and its weight is zero, so the output does not jump
 (MRAN, ref. [12] of the paper).
@@ -359,9 +359,9 @@ def append_neuron(z, centre, width, n, p, N):
 
 
 def evaluate_many(state: np.ndarray, X: np.ndarray, lay: Layout) -> np.ndarray:
-    """Network output (k x p) at many inputs X (k x n) for a fixed state (Fig. 3c)."""
-    m, _, W0, W, mu, s = unpack(state, lay)
-    if m == 0:
-        return np.tile(W0, (X.shape[0], 1))
-    d2 = ((X[:, None, :] - mu[None, :, :]) ** 2).sum(-1)
-    return W0[None, :] + np.exp(-d2 / (s * s)[None, :]) @ W
+    """Network output (k x p) at many inputs X (k x n) for a fixed state (Fig. 3c): (8) at
+    each row, through ``network_output``."""
+    _, _, W0, W, mu, s = unpack(state, lay)
+    W0, W, mu, s = (np.ascontiguousarray(a, dtype=float) for a in (W0, W, mu, s))
+    return np.array([network_output(np.ascontiguousarray(x, dtype=float), W0, W, mu, s)
+                     for x in np.asarray(X, dtype=float)]).reshape(len(X), lay.p)
