@@ -32,7 +32,7 @@ def main() -> None:
     ap.add_argument("out")
     ap.add_argument("names", nargs="*")
     ap.add_argument("--workers", type=int, default=2)
-    a = ap.parse_args()
+    a = ap.parse_intermixed_args()
     names = a.names or sorted(p.stem for p in (ROOT / "scenarios").glob("*.yaml"))
     out = {}
     with Pool(a.workers) as pool:

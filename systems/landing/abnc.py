@@ -243,7 +243,7 @@ class _AbncStage(LandingStage):
     Ports: those of every landing stage (``stage.LandingStage``); ``diagnostics``
     (6 + 2 n_out) = [e_eff (3), v (3), sigma (n_out) unclamped, neurons (n_out) -].
     A subclass per stage says what is tracked and what the networks read
-    (``measured``, ``v_index``, ``pseudo_control_scale``); ``stage_update`` is the law.
+    (``measured``, ``v_index``); ``stage_update`` is the law.
     """
 
     n_inputs = 0
@@ -288,21 +288,17 @@ class _AbncStage(LandingStage):
     v_index = 0
 
     def measured(self, context, x, wa):
-        """(tracked 3-vector, network input without v (zeros where v goes)) as arrays."""
+        """(tracked 3-vector, network input without v (zeros where v goes), gain (3),
+        divisor): arrays, and v enters the network input as gain v / divisor."""
         raise NotImplementedError
-
-    def pseudo_control_scale(self, context, wa):
-        """(gain (3), divisor): v enters the network input as gain v / divisor."""
-        return _ONES3, 1.0
 
     def _update(self, context, ds):
         x = self._state.Eval(context).tolist()
         wa = self._wa.Eval(context).tolist()
-        tracked, raw = self.measured(context, x, wa)
+        tracked, raw, gain, divisor = self.measured(context, x, wa)
         e = tracked - self._des.Eval(context)                                # (6)
         if self.wrap_first:
             e[0] = wrap(e[0])
-        gain, divisor = self.pseudo_control_scale(context, wa)
         stage_update(ds.get_mutable_value(self._nets), ds.get_mutable_value(self._z),
                      ds.get_mutable_value(self._cmd), ds.get_mutable_value(self._diag), e, raw,
                      self.v_index, gain, divisor, *self._constants)
@@ -336,7 +332,7 @@ class Nn3Stage(_AbncStage):
         dd = (EQUIVALENT @ surf).tolist()
         V = wa[3] if self.speed_signal == "airspeed" else x[0]
         raw = [x[6], x[7], x[8], wa[5], 0.0, 0.0, 0.0, gam, V, x[11]] + dd
-        return np.array([chi, gam, V]), np.array(raw)
+        return np.array([chi, gam, V]), np.array(raw), _ONES3, 1.0
 
 
 class Nn2Stage(_AbncStage):
@@ -356,7 +352,7 @@ class Nn2Stage(_AbncStage):
         gam = kinematics(x)[5]
         dd = (EQUIVALENT @ surf).tolist()
         raw = [0.0, 0.0, 0.0, wa[0], wa[4], wa[5], gam, wa[3], x[11]] + dd + [thr[0]]
-        return np.array([wa[0], wa[4], wa[5]]), np.array(raw)
+        return np.array([wa[0], wa[4], wa[5]]), np.array(raw), _ONES3, 1.0
 
 
 class Nn1Stage(_AbncStage):
@@ -374,13 +370,8 @@ class Nn1Stage(_AbncStage):
         self._v_terms = np.asarray(self.params.nn1_terms[:3], float)
 
     def measured(self, context, x, wa):
-        raw = nn1_features(x[6], x[7], x[8], wa[4], wa[5], self._qbar(context),
-                           max(wa[3], 1.0), (0.0, 0.0, 0.0), self.params.nn1_terms)
-        return np.array([x[6], x[7], x[8]]), np.array(raw)
-
-    def pseudo_control_scale(self, context, wa):
         """v enters NN1's first three inputs as terms[i] v_i / qbar (``nn1_features``)."""
-        return self._v_terms, self._qbar(context)
-
-    def _qbar(self, context) -> float:
-        return max(float(self._fd.Eval(context)[0]), 1.0)
+        qbar = max(float(self._fd.Eval(context)[0]), 1.0)
+        raw = nn1_features(x[6], x[7], x[8], wa[4], wa[5], qbar, max(wa[3], 1.0),
+                           (0.0, 0.0, 0.0), self.params.nn1_terms)
+        return np.array([x[6], x[7], x[8]]), np.array(raw), self._v_terms, qbar
